@@ -73,11 +73,9 @@ def run(paths: list[Path]) -> Report:
         try:
             loaded = runner.load_file(path, None)
             report.outcomes.extend(check_file(loaded))
-            report.cases_without_expect.extend(
-                f"{path}: {c.name}" for c in loaded.data.cases if not c.expect)
+            report.cases_without_expect.extend(f"{path}: {c.name}" for c in loaded.data.cases if not c.expect)
         except InputError as exc:
             report.problems.extend(exc.problems)
         except CalculationError as exc:
             report.failures.append(str(exc))
     return report
-

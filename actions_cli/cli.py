@@ -72,13 +72,13 @@ def _guard(debug: bool, body) -> None:
     except Exception as exc:  # an internal error: a bug to report, not bad input
         if debug:
             raise
-        _stderr().print(f"internal error: {type(exc).__name__}: {exc} (run with --debug for the traceback)",
-                        markup=False)
+        _stderr().print(
+            f"internal error: {type(exc).__name__}: {exc} (run with --debug for the traceback)", markup=False
+        )
         raise typer.Exit(EXIT_FAILED) from None
 
 
-def _calculate(command: str, files: list[Path], out: Path, fmt: str, as_json: bool, quiet: bool,
-               debug: bool) -> None:
+def _calculate(command: str, files: list[Path], out: Path, fmt: str, as_json: bool, quiet: bool, debug: bool) -> None:
     formats = _formats(fmt)
 
     def body() -> None:
@@ -112,8 +112,14 @@ def _calculate(command: str, files: list[Path], out: Path, fmt: str, as_json: bo
 
 
 def _register(command: str, summary: str) -> None:
-    def run(files: list[Path] = FILES, out: Path = OUT, format: str = FORMAT, json: bool = JSON,
-            quiet: bool = QUIET, debug: bool = DEBUG) -> None:
+    def run(
+        files: list[Path] = FILES,
+        out: Path = OUT,
+        format: str = FORMAT,
+        json: bool = JSON,
+        quiet: bool = QUIET,
+        debug: bool = DEBUG,
+    ) -> None:
         _calculate(command, files, out, format, json, quiet, debug)
 
     run.__doc__ = summary

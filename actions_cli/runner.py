@@ -48,8 +48,9 @@ def _expectations(module: ModuleType, data: CaseFile, file: str, lines: dict) ->
             if not commands.is_result_key(module, key):
                 close = difflib.get_close_matches(key, module.RESULT_KEYS, n=1, cutoff=0.6)
                 hint = f" (did you mean '{close[0]}'?)" if close else ""
-                problems.append(Problem(file, lines.get(path), yamlio.format_path(path),
-                                        f"unknown result key '{key}'{hint}"))
+                problems.append(
+                    Problem(file, lines.get(path), yamlio.format_path(path), f"unknown result key '{key}'{hint}")
+                )
                 continue
             try:
                 parsed[key] = expect.parse(raw)
@@ -67,11 +68,27 @@ def load_file(path: Path, command: str | None) -> LoadedFile:
     file = str(path)
     name = command or raw.get("command")
     if name is None:
-        raise InputError([Problem(file, 1, "command", "required key is missing: say which command "
-                                  f"the file is for ({', '.join(commands.MODULES)})")])
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    1,
+                    "command",
+                    f"required key is missing: say which command the file is for ({', '.join(commands.MODULES)})",
+                )
+            ]
+        )
     if name not in commands.MODULES:
-        raise InputError([Problem(file, lines.get(("command",)), "command",
-                                  f"expected one of {', '.join(commands.MODULES)}, got {name!r}")])
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    lines.get(("command",)),
+                    "command",
+                    f"expected one of {', '.join(commands.MODULES)}, got {name!r}",
+                )
+            ]
+        )
     module = commands.load(name)
     data = validate_file(raw, lines, file, module.CASE_MODEL, command)
     return LoadedFile(path, name, module, data, lines, _expectations(module, data, file, lines))
@@ -165,8 +182,15 @@ def check_stems(paths: list[Path]) -> None:
     problems = []
     for p in paths:
         if p.stem in seen and seen[p.stem].resolve() != p.resolve():
-            problems.append(Problem(str(p), None, "", f"its report would overwrite that of {seen[p.stem]} "
-                                    "(same file name): rename one or run them separately"))
+            problems.append(
+                Problem(
+                    str(p),
+                    None,
+                    "",
+                    f"its report would overwrite that of {seen[p.stem]} "
+                    "(same file name): rename one or run them separately",
+                )
+            )
         seen.setdefault(p.stem, p)
     if problems:
         raise InputError(problems)

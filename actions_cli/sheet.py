@@ -149,8 +149,15 @@ class CaseSheet:
     figures: list[FigureSpec] = field(default_factory=list)
 
     # -- recording -------------------------------------------------------------------
-    def given(self, symbol: str, description: str, value: float, si_unit: str,
-              source: str = "given", display: str | None = None) -> float:
+    def given(
+        self,
+        symbol: str,
+        description: str,
+        value: float,
+        si_unit: str,
+        source: str = "given",
+        display: str | None = None,
+    ) -> float:
         """Record an input value (SI) in the inputs table; return it unchanged."""
         self.inputs.append(InputRow(symbol, description, Quantity.from_si(value, si_unit, display), source))
         return value
@@ -159,8 +166,16 @@ class CaseSheet:
         self.inputs.append(InputRow(symbol, description, text, source))
         return text
 
-    def step(self, title: str, f: Formula, *, display: str | None = None, note: str = "",
-             ref: str | None = None, **kwargs: float) -> float:
+    def step(
+        self,
+        title: str,
+        f: Formula,
+        *,
+        display: str | None = None,
+        note: str = "",
+        ref: str | None = None,
+        **kwargs: float,
+    ) -> float:
         """Evaluate formula ``f`` on SI keyword arguments and record the step; return SI."""
         value = f(**kwargs)
         rendered = {}
@@ -172,8 +187,16 @@ class CaseSheet:
         self._append(title, ref or f.ref, f.latex, f.substitute(rendered), result, note)
         return float(value)
 
-    def record(self, title: str, reference: str, latex: str, result: Value,
-               substituted: str = "", note: str = "", symbol: str = "") -> None:
+    def record(
+        self,
+        title: str,
+        reference: str,
+        latex: str,
+        result: Value,
+        substituted: str = "",
+        note: str = "",
+        symbol: str = "",
+    ) -> None:
         """Record a step that is not a formula evaluation (a table look-up, a rule).
 
         ``symbol`` names the result when the LaTeX does not end in it ("… ⇒ Δ = 116 mm").
@@ -183,8 +206,9 @@ class CaseSheet:
     def _append(self, title, reference, latex, substituted, result, note, symbol="") -> None:
         self.steps.append(Step(len(self.steps) + 1, title, reference, latex, substituted, result, note, symbol))
 
-    def result(self, key: str, label: str, value: float | Value, si_unit: str | None = None,
-               display: str | None = None) -> None:
+    def result(
+        self, key: str, label: str, value: float | Value, si_unit: str | None = None, display: str | None = None
+    ) -> None:
         """Record a named result; ``value`` in SI with ``si_unit``, or a ready Value."""
         if si_unit is not None:
             value = Quantity.from_si(float(value), si_unit, display)  # type: ignore[arg-type]
@@ -202,4 +226,3 @@ class CaseSheet:
             "steps": [s.to_json() for s in self.steps],
             "warnings": list(self.warnings),
         }
-

@@ -102,8 +102,7 @@ def parse(value: object, kind: str) -> float:
     if isinstance(value, (int, float)):
         if spec.dimension:
             raise QuantityError(
-                f"expected {article} {spec.name} with a unit, such as '{spec.example}'; "
-                f"got the bare number {value}"
+                f"expected {article} {spec.name} with a unit, such as '{spec.example}'; got the bare number {value}"
             )
         si = float(value)
     else:
@@ -136,8 +135,7 @@ def _parse_text(text: str, spec: Kind, article: str) -> float:
         if spec.name == "acceleration" and q.check("[mass]"):
             hint = "; 'g' is grams: write standard gravity as 'g0' (for example '0.3 g0')"
         raise QuantityError(
-            f"expected {article} {spec.name} such as '{spec.example}', got '{text}' "
-            f"(a {_dimension_name(q)}){hint}"
+            f"expected {article} {spec.name} such as '{spec.example}', got '{text}' (a {_dimension_name(q)}){hint}"
         )
     return float(q.to(spec.si).magnitude)
 

@@ -47,8 +47,11 @@ class _Walker:
     def walk(self, node: yaml.Node, path: KeyPath) -> Any:
         self.count += 1
         if self.count > MAX_NODES:
-            raise self.problem(node, path[:1], f"the document expands to more than {MAX_NODES} values "
-                               "(an alias expansion?); refusing to read it")
+            raise self.problem(
+                node,
+                path[:1],
+                f"the document expands to more than {MAX_NODES} values (an alias expansion?); refusing to read it",
+            )
         self.lines.setdefault(path, node.start_mark.line + 1)
         if not isinstance(node, yaml.ScalarNode) and node.tag not in _COLLECTION_TAGS:
             raise self.problem(node, path, f"unsupported YAML tag {node.tag!r}")
@@ -106,8 +109,9 @@ def load(path: str | Path, text: bytes | None = None) -> tuple[dict[str, Any], d
         if node is None:
             raise InputError([Problem(file, None, "", "the file is empty: expected a mapping with 'cases:'")])
         if not isinstance(node, yaml.MappingNode):
-            raise InputError([Problem(file, node.start_mark.line + 1, "",
-                                      "the top level must be a mapping with 'cases:'")])
+            raise InputError(
+                [Problem(file, node.start_mark.line + 1, "", "the top level must be a mapping with 'cases:'")]
+            )
         walker = _Walker(loader, file)
         data = walker.walk(node, ())
         return data, walker.lines

@@ -21,29 +21,94 @@ from actions_cli.provisions import as1170_4 as a4
 # ---------------------------------------------------------------------------------------
 
 TABLE_3_2 = {
-    "Adelaide": 0.10, "Brisbane": 0.05, "Canberra": 0.08, "Darwin": 0.09, "Hobart": 0.03,
-    "Melbourne": 0.08, "Perth": 0.09, "Sydney": 0.08,
-    "Albany": 0.08, "Albury/Wodonga": 0.09, "Alice Springs": 0.08, "Ballarat": 0.08,
-    "Bathurst": 0.08, "Bendigo": 0.09, "Broome": 0.12, "Bundaberg": 0.11, "Burnie": 0.07,
-    "Cairns": 0.06, "Camden": 0.09, "Carnarvon": 0.09, "Coffs Harbour": 0.05, "Cooma": 0.08,
-    "Dampier": 0.12, "Derby": 0.09, "Dubbo": 0.08, "Esperance": 0.09, "Geelong": 0.10,
-    "Geraldton": 0.09, "Gladstone": 0.09, "Gold Coast": 0.05, "Gosford": 0.09,
-    "Grafton": 0.05, "Gippsland": 0.10, "Goulburn": 0.09, "Karratha": 0.12,
-    "Katoomba": 0.09, "Latrobe Valley": 0.10, "Launceston": 0.04, "Lismore": 0.05,
-    "Lorne": 0.10, "Mackay": 0.07, "Maitland": 0.10, "Mittagong": 0.09, "Morisset": 0.10,
-    "Newcastle": 0.11, "Noosa": 0.08, "Orange": 0.08, "Port Augusta": 0.11,
-    "Port Lincoln": 0.10, "Port Hedland": 0.12, "Port Macquarie": 0.06, "Port Pirie": 0.10,
-    "Robe": 0.10, "Rockhampton": 0.08, "Shepparton": 0.09, "Tamworth": 0.07, "Taree": 0.08,
-    "Tennant Creek": 0.13, "Toowoomba": 0.06, "Townsville": 0.07, "Tweed Heads": 0.05,
-    "Uluru": 0.08, "Wagga Wagga": 0.09, "Wangaratta": 0.09, "Whyalla": 0.09,
-    "Wollongong": 0.09, "Woomera": 0.08, "Wyndham": 0.09, "Wyong": 0.10,
+    "Adelaide": 0.10,
+    "Brisbane": 0.05,
+    "Canberra": 0.08,
+    "Darwin": 0.09,
+    "Hobart": 0.03,
+    "Melbourne": 0.08,
+    "Perth": 0.09,
+    "Sydney": 0.08,
+    "Albany": 0.08,
+    "Albury/Wodonga": 0.09,
+    "Alice Springs": 0.08,
+    "Ballarat": 0.08,
+    "Bathurst": 0.08,
+    "Bendigo": 0.09,
+    "Broome": 0.12,
+    "Bundaberg": 0.11,
+    "Burnie": 0.07,
+    "Cairns": 0.06,
+    "Camden": 0.09,
+    "Carnarvon": 0.09,
+    "Coffs Harbour": 0.05,
+    "Cooma": 0.08,
+    "Dampier": 0.12,
+    "Derby": 0.09,
+    "Dubbo": 0.08,
+    "Esperance": 0.09,
+    "Geelong": 0.10,
+    "Geraldton": 0.09,
+    "Gladstone": 0.09,
+    "Gold Coast": 0.05,
+    "Gosford": 0.09,
+    "Grafton": 0.05,
+    "Gippsland": 0.10,
+    "Goulburn": 0.09,
+    "Karratha": 0.12,
+    "Katoomba": 0.09,
+    "Latrobe Valley": 0.10,
+    "Launceston": 0.04,
+    "Lismore": 0.05,
+    "Lorne": 0.10,
+    "Mackay": 0.07,
+    "Maitland": 0.10,
+    "Mittagong": 0.09,
+    "Morisset": 0.10,
+    "Newcastle": 0.11,
+    "Noosa": 0.08,
+    "Orange": 0.08,
+    "Port Augusta": 0.11,
+    "Port Lincoln": 0.10,
+    "Port Hedland": 0.12,
+    "Port Macquarie": 0.06,
+    "Port Pirie": 0.10,
+    "Robe": 0.10,
+    "Rockhampton": 0.08,
+    "Shepparton": 0.09,
+    "Tamworth": 0.07,
+    "Taree": 0.08,
+    "Tennant Creek": 0.13,
+    "Toowoomba": 0.06,
+    "Townsville": 0.07,
+    "Tweed Heads": 0.05,
+    "Uluru": 0.08,
+    "Wagga Wagga": 0.09,
+    "Wangaratta": 0.09,
+    "Whyalla": 0.09,
+    "Wollongong": 0.09,
+    "Woomera": 0.08,
+    "Wyndham": 0.09,
+    "Wyong": 0.10,
     # Meckering region
-    "Ballidu": 0.15, "Corrigin": 0.14, "Cunderdin": 0.22, "Dowerin": 0.20,
-    "Goomalling": 0.16, "Kellerberrin": 0.14, "Meckering": 0.20, "Northam": 0.14,
-    "Wongan Hills": 0.15, "Wickepin": 0.15, "York": 0.14,
+    "Ballidu": 0.15,
+    "Corrigin": 0.14,
+    "Cunderdin": 0.22,
+    "Dowerin": 0.20,
+    "Goomalling": 0.16,
+    "Kellerberrin": 0.14,
+    "Meckering": 0.20,
+    "Northam": 0.14,
+    "Wongan Hills": 0.15,
+    "Wickepin": 0.15,
+    "York": 0.14,
     # islands
-    "Christmas Island": 0.15, "Cocos Islands": 0.08, "Heard Island": 0.10,
-    "Lord Howe Island": 0.06, "Macquarie Island": 0.60, "Norfolk Island": 0.08,
+    "Christmas Island": 0.15,
+    "Cocos Islands": 0.08,
+    "Heard Island": 0.10,
+    "Lord Howe Island": 0.06,
+    "Macquarie Island": 0.60,
+    "Norfolk Island": 0.08,
 }
 
 
@@ -120,8 +185,18 @@ def test_amendment_2_minimum_hazard_factor(z, expected):
 # ---------------------------------------------------------------------------------------
 
 TABLE_3_1 = [
-    (2500, 1.8), (2000, 1.7), (1500, 1.5), (1000, 1.3), (800, 1.25), (500, 1.0),
-    (250, 0.75), (200, 0.7), (100, 0.5), (50, 0.35), (25, 0.25), (20, 0.20),
+    (2500, 1.8),
+    (2000, 1.7),
+    (1500, 1.5),
+    (1000, 1.3),
+    (800, 1.25),
+    (500, 1.0),
+    (250, 0.75),
+    (200, 0.7),
+    (100, 0.5),
+    (50, 0.35),
+    (25, 0.25),
+    (20, 0.20),
 ]
 
 
@@ -153,9 +228,7 @@ def test_probability_not_in_table_lists_allowed(p):
         assert "1/500" in msg and "1/2500" in msg and "1/20" in msg
 
 
-@pytest.mark.parametrize(
-    ("rp", "floor"), [(500, 0.08), (1000, 0.10), (1500, 0.12), (2000, 0.14), (2500, 0.15)]
-)
+@pytest.mark.parametrize(("rp", "floor"), [(500, 0.08), (1000, 0.10), (1500, 0.12), (2000, 0.14), (2500, 0.15)])
 def test_minimum_kpz_rows(rp, floor):
     assert a4.minimum_kpz(1 / rp) == floor
 
@@ -259,12 +332,13 @@ EPS = 1e-9
 def test_ch_at_and_around_break_points(cls, ramp):
     cap, c2, *_ = TABLE_6_4[cls]
     t1 = c2 / cap
-    points = [0.0, EPS, 0.05, 0.1 - EPS, 0.1, 0.1 + EPS, t1 - 1e-6, t1, t1 + 1e-6,
-              1.5 - EPS, 1.5, 1.5 + EPS, 2.0, 5.0]
+    points = [0.0, EPS, 0.05, 0.1 - EPS, 0.1, 0.1 + EPS, t1 - 1e-6, t1, t1 + 1e-6, 1.5 - EPS, 1.5, 1.5 + EPS, 2.0, 5.0]
     for t in points:
-        assert a4.spectral_shape_factor(t, cls, ramp=ramp) == pytest.approx(
-            table_6_4(t, cls, ramp), rel=1e-12
-        ), (cls, t, ramp)
+        assert a4.spectral_shape_factor(t, cls, ramp=ramp) == pytest.approx(table_6_4(t, cls, ramp), rel=1e-12), (
+            cls,
+            t,
+            ramp,
+        )
 
 
 @pytest.mark.parametrize("cls", list(TABLE_6_4))
@@ -278,9 +352,7 @@ def test_ch_branch_edges(cls):
     assert a + b * 0.1 == pytest.approx(cap, rel=1e-12)
     # T = 1.5 belongs to the c2/T branch; just above is c3/T²
     assert a4.spectral_shape_factor(1.5, cls) == pytest.approx(c2 / 1.5, rel=1e-12)
-    assert a4.spectral_shape_factor(1.5 + 1e-6, cls) == pytest.approx(
-        c3 / (1.5 + 1e-6) ** 2, rel=1e-12
-    )
+    assert a4.spectral_shape_factor(1.5 + 1e-6, cls) == pytest.approx(c3 / (1.5 + 1e-6) ** 2, rel=1e-12)
 
 
 @pytest.mark.parametrize("cls", list(TABLE_6_4))
@@ -323,9 +395,7 @@ def test_ch_rejects_bad_periods(bad):
         a4.spectral_shape_factor(np.array([0.5, bad]), "Be")
 
 
-@pytest.mark.parametrize(
-    ("given", "canonical"), [("be", "Be"), ("BE", "Be"), ("B_e", "Be"), ("ee", "Ee")]
-)
+@pytest.mark.parametrize(("given", "canonical"), [("be", "Be"), ("BE", "Be"), ("B_e", "Be"), ("ee", "Ee")])
 def test_site_class_names(given, canonical):
     assert a4.site_class_name(given) == canonical
 

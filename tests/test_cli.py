@@ -82,9 +82,12 @@ def test_same_file_name_twice_is_refused(tmp_path, cli):
 
 def test_calculation_failure_exits_1_without_reports(tmp_path, cli, case_file):
     # the demand exceeds the capacity backbone: a calculation failure, not bad input
-    path = case_file(SECTION4.replace(
-        "target: {mass: 100 kg, period: 0.28 s, damping: 0.5 %}",
-        "target: {mass: 100 kg, capacity: [[0 mm, 0 kN], [10 mm, 1 kN]]}"))
+    path = case_file(
+        SECTION4.replace(
+            "target: {mass: 100 kg, period: 0.28 s, damping: 0.5 %}",
+            "target: {mass: 100 kg, capacity: [[0 mm, 0 kN], [10 mm, 1 kN]]}",
+        )
+    )
     out = tmp_path / "r"
     result = cli("impact", path, "-o", out)
     assert result.exit_code == 1
@@ -123,8 +126,10 @@ def test_check_needs_command_key(tmp_path, cli, case_file):
 
 
 def test_check_expect_units_convert(tmp_path, cli, case_file):
-    path = case_file(SECTION4 + "    expect:\n      reaction_force: 917.2 lbf ± 0.5%\n"
-                     "      displacement: 3.19 in ± 0.5%\n      target_velocity: 1.818 m/s\n")
+    path = case_file(
+        SECTION4 + "    expect:\n      reaction_force: 917.2 lbf ± 0.5%\n"
+        "      displacement: 3.19 in ± 0.5%\n      target_velocity: 1.818 m/s\n"
+    )
     result = cli("check", path)
     assert result.exit_code == 0, result.stdout
 
@@ -144,8 +149,12 @@ def test_several_files_show_progress_and_results(tmp_path, cli, case_file):
 def test_python_dash_m_entry_point(tmp_path):
     path = tmp_path / "s4.yaml"
     path.write_text(SECTION4)
-    proc = subprocess.run([sys.executable, "-m", "actions_cli", "impact", str(path), "--json", "--format", "none"],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "actions_cli", "impact", str(path), "--json", "--format", "none"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stderr
     assert json.loads(proc.stdout)["cases"][0]["results"]["reaction_force"]["unit"] == "kN"
 
@@ -153,17 +162,20 @@ def test_python_dash_m_entry_point(tmp_path):
 def test_console_script_exit_code_2_without_traceback(tmp_path):
     path = tmp_path / "bad.yaml"
     path.write_text("command: impact\ncases: {}\n")
-    proc = subprocess.run([sys.executable, "-m", "actions_cli", "impact", str(path)],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "actions_cli", "impact", str(path)], capture_output=True, text=True, timeout=120
+    )
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and "cases" in proc.stderr
 
 
 def test_help_imports_no_heavy_modules():
-    code = ("import sys\nfrom actions_cli.cli import app\n"
-            "try:\n    app(['--help'])\nexcept SystemExit:\n    pass\n"
-            "heavy = [m for m in ('matplotlib', 'numpy', 'pint', 'jinja2', 'pydantic') if m in sys.modules]\n"
-            "print('HEAVY:' + ','.join(heavy))")
+    code = (
+        "import sys\nfrom actions_cli.cli import app\n"
+        "try:\n    app(['--help'])\nexcept SystemExit:\n    pass\n"
+        "heavy = [m for m in ('matplotlib', 'numpy', 'pint', 'jinja2', 'pydantic') if m in sys.modules]\n"
+        "print('HEAVY:' + ','.join(heavy))"
+    )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip().splitlines()[-1] == "HEAVY:", proc.stdout

@@ -127,9 +127,7 @@ def test_en_vehicle_presets():
 def test_courtyard_car_preset_gives_worked_force():
     # 1500 kg at 20 km/h, 300 kN/m → 117.9 kN (provisions' worked example)
     v = vehicle_preset("en1991-1-7:courtyard-car")
-    assert en1991_1_7.annex_c_force(
-        v.speed, v.stiffness, v.mass
-    ) / 1e3 == pytest.approx(117.9, abs=0.05)
+    assert en1991_1_7.annex_c_force(v.speed, v.stiffness, v.mass) / 1e3 == pytest.approx(117.9, abs=0.05)
 
 
 def test_aashto_test_vehicle():

@@ -16,21 +16,61 @@ from actions_cli.units import registry
 
 CONTRACT_KEYS = {
     "impact": [
-        "impact_velocity", "target_velocity", "target_period", "projectile_period", "hard_acceleration",
-        "hard_displacement", "hard_force", "peak_force_cap", "acceleration", "displacement", "reaction_force",
-        "nonlinear_displacement", "nonlinear_force", "energy_displacement", "th_reaction_force",
-        "th_displacement", "th_contact_force", "th_time_of_peak_reaction",
+        "impact_velocity",
+        "target_velocity",
+        "target_period",
+        "projectile_period",
+        "hard_acceleration",
+        "hard_displacement",
+        "hard_force",
+        "peak_force_cap",
+        "acceleration",
+        "displacement",
+        "reaction_force",
+        "nonlinear_displacement",
+        "nonlinear_force",
+        "energy_displacement",
+        "th_reaction_force",
+        "th_displacement",
+        "th_contact_force",
+        "th_time_of_peak_reaction",
     ],
     "seismic": [
-        "probability_factor", "hazard_factor", "kpz", "period", "spectral_shape_factor",
-        "spectral_acceleration", "spectral_velocity", "spectral_displacement", "max_acceleration",
-        "max_velocity", "max_displacement", "corner_period_1", "corner_period_2", "c1", "c2", "c3",
-        "earthquake_design_category", "design_coefficient", "base_shear", "level_forces",
+        "probability_factor",
+        "hazard_factor",
+        "kpz",
+        "period",
+        "spectral_shape_factor",
+        "spectral_acceleration",
+        "spectral_velocity",
+        "spectral_displacement",
+        "max_acceleration",
+        "max_velocity",
+        "max_displacement",
+        "corner_period_1",
+        "corner_period_2",
+        "c1",
+        "c2",
+        "c3",
+        "earthquake_design_category",
+        "design_coefficient",
+        "base_shear",
+        "level_forces",
     ],
     "pier-collision": [
-        "impact_speed", "vehicle_period", "pier_period", "pier_mass", "pier_stiffness", "target_velocity",
-        "generalised_force", "en_annex_c_force", "en_annex_c_duration", "th_reaction_force",
-        "th_contact_force", "design_force", "governing_model",
+        "impact_speed",
+        "vehicle_period",
+        "pier_period",
+        "pier_mass",
+        "pier_stiffness",
+        "target_velocity",
+        "generalised_force",
+        "en_annex_c_force",
+        "en_annex_c_duration",
+        "th_reaction_force",
+        "th_contact_force",
+        "design_force",
+        "governing_model",
     ],
 }
 PREFIXES = {"pier-collision": ["code_load", "utilisation"]}
@@ -45,8 +85,9 @@ def test_every_contract_key_is_a_result_key(command):
         assert commands.is_result_key(module, f"{prefix}:some-id")
 
 
-@pytest.mark.parametrize("command, folder", [("impact", "impact"), ("seismic", "seismic"),
-                                             ("pier-collision", "pier-collision")])
+@pytest.mark.parametrize(
+    "command, folder", [("impact", "impact"), ("seismic", "seismic"), ("pier-collision", "pier-collision")]
+)
 def test_json_values_have_the_contract_form(cli, command, folder):
     """Every value is {value: float, unit: pint-parsable}, a string, or a list of quantities."""
     files = sorted((EXAMPLES / folder).glob("*.yaml"))
@@ -71,5 +112,6 @@ def test_json_values_have_the_contract_form(cli, command, folder):
             for n, step in enumerate(case["steps"], start=1):
                 assert step["number"] == n and step["reference"] and step["title"]
     # the examples exercise most of the contract
-    assert len(seen & set(CONTRACT_KEYS[command])) >= len(CONTRACT_KEYS[command]) - 2, \
-        sorted(set(CONTRACT_KEYS[command]) - seen)
+    assert len(seen & set(CONTRACT_KEYS[command])) >= len(CONTRACT_KEYS[command]) - 2, sorted(
+        set(CONTRACT_KEYS[command]) - seen
+    )

@@ -26,9 +26,7 @@ def test_annex_c_worked_lorry():
 
 def test_annex_c_worked_courtyard_car():
     # provisions/brief: 1500 kg at 20 km/h (5.5556 m/s), 300 kN/m → 5.5556·√(4.5e8) = 117.85 kN
-    assert en.annex_c_force(20 / 3.6, 300e3, 1500.0) / 1e3 == pytest.approx(
-        117.9, abs=0.05
-    )
+    assert en.annex_c_force(20 / 3.6, 300e3, 1500.0) / 1e3 == pytest.approx(117.9, abs=0.05)
 
 
 def test_annex_c_vectorised():
@@ -41,9 +39,7 @@ def test_formula_metadata():
     assert en.annex_c_force.result_unit == "N" and en.annex_c_force.display == "kN"
     assert en.annex_c_force.placeholders == ["vr", "k", "m"]
     assert en.annex_c_duration.result_unit == "s"
-    assert (
-        "Annex C" in en.approach_speed.ref and en.approach_speed.units["a"] == "m/s**2"
-    )
+    assert "Annex C" in en.approach_speed.ref and en.approach_speed.units["a"] == "m/s**2"
 
 
 def test_approach_speed():
@@ -60,9 +56,7 @@ def test_stopping_distance_and_stop_before_pier():
     assert en.approach_speed(25.0, 3.0, 625 / 6) == pytest.approx(0.0, abs=1e-6)
     assert bool(en.stops_before(25.0, 3.0, 150.0)) is True
     assert bool(en.stops_before(25.0, 3.0, 5.0)) is False
-    np.testing.assert_array_equal(
-        en.stops_before(25.0, 3.0, np.array([5.0, 200.0])), [False, True]
-    )
+    np.testing.assert_array_equal(en.stops_before(25.0, 3.0, np.array([5.0, 200.0])), [False, True])
 
 
 def test_approach_speed_rejects_negative_inputs():

@@ -53,7 +53,8 @@ def test_drop_velocity_closed_form():
 def test_eq_4b_is_eq_4a_for_light_projectile_without_rebound():
     m, M, v0 = 1.0, 1000.0, 20.0
     assert mech.target_velocity_light_projectile(m, M, v0) == pytest.approx(
-        mech.target_velocity(m, 0.0, v0, M), rel=2e-3)
+        mech.target_velocity(m, 0.0, v0, M), rel=2e-3
+    )
 
 
 def test_period_stiffness_round_trip():
@@ -134,6 +135,7 @@ def test_arrays_evaluate_elementwise():
 
 
 # --- non-linear backbone (Figure 8b) against an independent bisection ---------------------
+
 
 def _bisect(fn, lo, hi):
     for _ in range(200):

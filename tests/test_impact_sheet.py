@@ -36,9 +36,11 @@ def test_section5_time_history_on_the_sheet(cli):
 
 def test_unconservative_generalised_model_is_flagged(cli, case_file):
     # a heavy soft projectile on a stiff, light target: the cap falls below the 2DOF result
-    text = ("command: impact\ncases:\n  - name: heavy\n"
-            "    projectile: {mass: 30 t, velocity: 25 m/s, restitution: 0, stiffness: 300 kN/m}\n"
-            "    target: {mass: 20 t, stiffness: 100 MN/m, damping: 5 %}\n")
+    text = (
+        "command: impact\ncases:\n  - name: heavy\n"
+        "    projectile: {mass: 30 t, velocity: 25 m/s, restitution: 0, stiffness: 300 kN/m}\n"
+        "    target: {mass: 20 t, stiffness: 100 MN/m, damping: 5 %}\n"
+    )
     case = _results(cli, case_file(text))
     r = case["results"]
     # provisions.md: generalised 949 kN (ν = 0), 2DOF about 2.39 MN
@@ -51,17 +53,21 @@ def test_sheet_has_time_history_figure(tmp_path, cli):
     result = cli("impact", EXAMPLES / "impact" / "section5-two-dof.yaml", "-o", tmp_path)
     assert result.exit_code == 0
     names = sorted(p.name for p in (tmp_path / "section5-two-dof_figures").iterdir())
-    assert names == ["01-section-5-soft-projectile-k-25-kn-m-action-diagram.svg",
-                     "01-section-5-soft-projectile-k-25-kn-m-time-history.svg"]
+    assert names == [
+        "01-section-5-soft-projectile-k-25-kn-m-action-diagram.svg",
+        "01-section-5-soft-projectile-k-25-kn-m-time-history.svg",
+    ]
     html = (tmp_path / "section5-two-dof.html").read_text()
     assert html.count("<svg") == 2
 
 
 def test_duration_option(cli, case_file):
-    text = ("command: impact\ncases:\n  - name: c\n"
-            "    projectile: {mass: 10 kg, velocity: 10 m/s, restitution: 1, stiffness: 25 kN/m}\n"
-            "    target: {mass: 100 kg, period: 0.28 s, damping: 0.5 %}\n"
-            "    time_history: {duration: 40 ms}\n")
+    text = (
+        "command: impact\ncases:\n  - name: c\n"
+        "    projectile: {mass: 10 kg, velocity: 10 m/s, restitution: 1, stiffness: 25 kN/m}\n"
+        "    target: {mass: 100 kg, period: 0.28 s, damping: 0.5 %}\n"
+        "    time_history: {duration: 40 ms}\n"
+    )
     r = _results(cli, case_file(text))["results"]
     # stopped at 40 ms, before the reaction peaks (≈ 100 ms): the peak is at the end
     assert r["th_time_of_peak_reaction"]["value"] == pytest.approx(0.040, rel=1e-6)

@@ -64,18 +64,22 @@ def test_sweep_files(tmp_path, cli):
 
 
 def test_sweep_of_hard_projectile_needs_periods(tmp_path, cli, case_file):
-    path = case_file("command: impact\ncases:\n  - name: s\n"
-                     "    projectile: {mass: 10 kg, velocity: 10 m/s, restitution: 1}\n"
-                     "    target: {mass: 100 kg, period: 0.28 s}\n"
-                     "    sweep: {target_period: {from: 0.1 s, to: 1 s}}\n")
+    path = case_file(
+        "command: impact\ncases:\n  - name: s\n"
+        "    projectile: {mass: 10 kg, velocity: 10 m/s, restitution: 1}\n"
+        "    target: {mass: 100 kg, period: 0.28 s}\n"
+        "    sweep: {target_period: {from: 0.1 s, to: 1 s}}\n"
+    )
     result = cli("impact", path, "-o", tmp_path / "r")
     assert result.exit_code == 2 and "sweep.projectile_period" in result.stderr
 
 
 def test_sweep_range_must_increase(tmp_path, cli, case_file):
-    path = case_file("command: impact\ncases:\n  - name: s\n"
-                     "    projectile: {mass: 10 kg, velocity: 10 m/s, restitution: 1, stiffness: 25 kN/m}\n"
-                     "    target: {mass: 100 kg, period: 0.28 s}\n"
-                     "    sweep: {target_period: {from: 1 s, to: 0.1 s}}\n")
+    path = case_file(
+        "command: impact\ncases:\n  - name: s\n"
+        "    projectile: {mass: 10 kg, velocity: 10 m/s, restitution: 1, stiffness: 25 kN/m}\n"
+        "    target: {mass: 100 kg, period: 0.28 s}\n"
+        "    sweep: {target_period: {from: 1 s, to: 0.1 s}}\n"
+    )
     result = cli("impact", path, "-o", tmp_path / "r")
     assert result.exit_code == 2 and "cases[0].sweep.target_period" in result.stderr

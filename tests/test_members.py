@@ -41,9 +41,7 @@ def fe_solve(support, L, a, EI=1.0, n=12):
     Nodes include the load point, so the Hermite solution is exact (the exact solution is a
     cubic in each element).
     """
-    nodes = np.unique(
-        np.concatenate([np.linspace(0, a, n + 1), np.linspace(a, L, n + 1)])
-    )
+    nodes = np.unique(np.concatenate([np.linspace(0, a, n + 1), np.linspace(a, L, n + 1)]))
     ndof = 2 * len(nodes)
     Kg = np.zeros((ndof, ndof))
     for e in range(len(nodes) - 1):
@@ -140,45 +138,31 @@ EI = E * I
 
 def test_cantilever_stiffness_at_impact_point():
     # 3EI/a³ with a = 1.2 m: 3·3.2e9/1.728 = 5.5556e9 N/m
-    assert mb.point_stiffness("cantilever", E, I, L, 1.2) == pytest.approx(
-        3 * EI / 1.2**3, rel=1e-12
-    )
-    assert mb.point_stiffness("cantilever", E, I, L, 1.2) == pytest.approx(
-        5.555556e9, rel=1e-6
-    )
+    assert mb.point_stiffness("cantilever", E, I, L, 1.2) == pytest.approx(3 * EI / 1.2**3, rel=1e-12)
+    assert mb.point_stiffness("cantilever", E, I, L, 1.2) == pytest.approx(5.555556e9, rel=1e-6)
 
 
 def test_cantilever_stiffness_at_tip():
-    assert mb.point_stiffness("cantilever", E, I, L, L) == pytest.approx(
-        3 * EI / L**3, rel=1e-12
-    )
+    assert mb.point_stiffness("cantilever", E, I, L, L) == pytest.approx(3 * EI / L**3, rel=1e-12)
 
 
 def test_fixed_fixed_midspan_stiffness():
-    assert mb.point_stiffness("fixed-fixed", E, I, L, L / 2) == pytest.approx(
-        192 * EI / L**3, rel=1e-12
-    )
+    assert mb.point_stiffness("fixed-fixed", E, I, L, L / 2) == pytest.approx(192 * EI / L**3, rel=1e-12)
 
 
 def test_propped_midspan_stiffness():
-    assert mb.point_stiffness("propped", E, I, L, L / 2) == pytest.approx(
-        768 * EI / (7 * L**3), rel=1e-12
-    )
+    assert mb.point_stiffness("propped", E, I, L, L / 2) == pytest.approx(768 * EI / (7 * L**3), rel=1e-12)
 
 
 def test_pinned_midspan_stiffness():
-    assert mb.point_stiffness("pinned-pinned", E, I, L, L / 2) == pytest.approx(
-        48 * EI / L**3, rel=1e-12
-    )
+    assert mb.point_stiffness("pinned-pinned", E, I, L, L / 2) == pytest.approx(48 * EI / L**3, rel=1e-12)
 
 
 def test_propped_stiffness_off_centre_hand_value():
     # Fixed at z = 0, pinned at z = L, load at a (superposition of the cantilever under P and
     # the prop reaction R = Pa²(3L − a)/(2L³)): δ = a³b²(3L + b)/(12EIL³).
     # L = 1, a = 0.25, b = 0.75: δ·EI = 0.015625·0.5625·3.75/12 = 0.00274658203125
-    assert 1 / mb.point_stiffness("propped", 1.0, 1.0, 1.0, 0.25) == pytest.approx(
-        0.00274658203125, rel=1e-12
-    )
+    assert 1 / mb.point_stiffness("propped", 1.0, 1.0, 1.0, 0.25) == pytest.approx(0.00274658203125, rel=1e-12)
 
 
 @pytest.mark.parametrize("support", SUPPORTS)
@@ -187,9 +171,7 @@ def test_stiffness_matches_finite_elements(support, frac):
     Lm, a = 6.0, 6.0 * frac
     nodes, w, _ = fe_solve(support, Lm, a, EI=EI)
     delta_a = w[int(np.argmin(abs(nodes - a)))]
-    assert mb.point_stiffness(support, E, I, Lm, a) == pytest.approx(
-        1 / delta_a, rel=1e-8
-    )
+    assert mb.point_stiffness(support, E, I, Lm, a) == pytest.approx(1 / delta_a, rel=1e-8)
 
 
 @pytest.mark.parametrize("support", SUPPORTS)
@@ -200,17 +182,13 @@ def test_deflected_shape_matches_finite_elements(support, frac):
     z = np.linspace(0, Lm, 37)
     expected = np.array([fe_deflection(nodes, w, th, zi) for zi in z])
     got = mb.static_deflected_shape(support, Lm, a, z, EI=EI)
-    np.testing.assert_allclose(
-        got, expected, rtol=1e-9, atol=1e-9 * np.max(abs(expected))
-    )
+    np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9 * np.max(abs(expected)))
 
 
 def test_cantilever_tip_at_impact_full_load_point():
     # Cantilever with impact at the tip: deflected shape under a tip load z²(3L − z)/(6EI)
     z = np.array([0.0, 1.0, 2.0])
-    np.testing.assert_allclose(
-        mb.static_deflected_shape("cantilever", 2.0, 2.0, z), z**2 * (6 - z) / 6
-    )
+    np.testing.assert_allclose(mb.static_deflected_shape("cantilever", 2.0, 2.0, z), z**2 * (6 - z) / 6)
 
 
 def test_normalised_shape_is_one_at_impact():
@@ -223,23 +201,17 @@ def test_normalised_shape_is_one_at_impact():
 
 def test_effective_mass_simply_supported_midspan():
     # provisions.md: simply supported beam at midspan 17/35 = 0.486 of the mass
-    assert mb.effective_mass("pinned-pinned", 1000.0, 4.0, 2.0) == pytest.approx(
-        17 / 35 * 4000.0, rel=1e-12
-    )
+    assert mb.effective_mass("pinned-pinned", 1000.0, 4.0, 2.0) == pytest.approx(17 / 35 * 4000.0, rel=1e-12)
 
 
 def test_effective_mass_cantilever_tip():
     # provisions.md: cantilever at its tip 33/140 = 0.236
-    assert mb.effective_mass("cantilever", 1000.0, 4.0, 4.0) == pytest.approx(
-        33 / 140 * 4000.0, rel=1e-12
-    )
+    assert mb.effective_mass("cantilever", 1000.0, 4.0, 4.0) == pytest.approx(33 / 140 * 4000.0, rel=1e-12)
 
 
 def test_effective_mass_fixed_fixed_midspan():
     # provisions.md: fixed–fixed at midspan 13/35 = 0.371
-    assert mb.effective_mass("fixed-fixed", 1000.0, 4.0, 2.0) == pytest.approx(
-        13 / 35 * 4000.0, rel=1e-12
-    )
+    assert mb.effective_mass("fixed-fixed", 1000.0, 4.0, 2.0) == pytest.approx(13 / 35 * 4000.0, rel=1e-12)
 
 
 @pytest.mark.parametrize("support", SUPPORTS)
@@ -249,9 +221,7 @@ def test_effective_mass_ratio_matches_quad_of_fe_shape(support, frac):
     a = Lm * frac
     expected = fe_effective_mass_ratio(support, Lm, a)
     assert mb.mass_participation(support, Lm, a) == pytest.approx(expected, rel=1e-8)
-    assert mb.effective_mass(support, 2827.0, Lm, a) == pytest.approx(
-        expected * 2827.0 * Lm, rel=1e-8
-    )
+    assert mb.effective_mass(support, 2827.0, Lm, a) == pytest.approx(expected * 2827.0 * Lm, rel=1e-8)
 
 
 def test_cantilever_top_mass_contribution():
@@ -268,9 +238,7 @@ def test_cantilever_top_mass_contribution():
 @pytest.mark.parametrize("support", ["propped", "fixed-fixed", "pinned-pinned"])
 def test_top_mass_adds_nothing_when_top_is_held(support):
     assert mb.top_shape_value(support, 7.0, 2.0) == 0.0
-    assert mb.effective_mass(
-        support, 1000.0, 7.0, 2.0, top_mass=5e5
-    ) == mb.effective_mass(support, 1000.0, 7.0, 2.0)
+    assert mb.effective_mass(support, 1000.0, 7.0, 2.0, top_mass=5e5) == mb.effective_mass(support, 1000.0, 7.0, 2.0)
 
 
 def test_vectorised_over_impact_height():
@@ -306,17 +274,15 @@ BETA1_L = {
 def test_rayleigh_quotient_bounds_fundamental_frequency(support, frac, Lm, mu, EIv):
     # Rayleigh's principle: K/M_eff from any admissible shape ≥ ω₁² = (β₁L)⁴ EI/(μL⁴).
     a = frac * Lm
-    w2 = mb.point_stiffness(support, EIv, 1.0, Lm, a) / mb.effective_mass(
-        support, mu, Lm, a
-    )
+    w2 = mb.point_stiffness(support, EIv, 1.0, Lm, a) / mb.effective_mass(support, mu, Lm, a)
     assert w2 >= BETA1_L[support] ** 4 * EIv / (mu * Lm**4) * (1 - 1e-9)
 
 
 def test_rayleigh_cantilever_tip_value():
     # static tip shape: ω² = (3EI/L³)/(33/140 μL) = 420/33 EI/(μL⁴) = 12.7273 (exact 12.362)
-    assert mb.point_stiffness("cantilever", 1, 1, 1, 1) / mb.effective_mass(
-        "cantilever", 1, 1, 1
-    ) == pytest.approx(420 / 33)
+    assert mb.point_stiffness("cantilever", 1, 1, 1, 1) / mb.effective_mass("cantilever", 1, 1, 1) == pytest.approx(
+        420 / 33
+    )
 
 
 @settings(max_examples=80, deadline=None)
@@ -332,15 +298,9 @@ def test_stiffness_scales_with_EI(support, frac, Lm, Ev, Iv, c):
     a = frac * Lm
     k = mb.point_stiffness(support, Ev, Iv, Lm, a)
     assert k > 0
-    assert mb.point_stiffness(support, c * Ev, Iv, Lm, a) == pytest.approx(
-        c * k, rel=1e-9
-    )
-    assert mb.point_stiffness(support, Ev, c * Iv, Lm, a) == pytest.approx(
-        c * k, rel=1e-9
-    )
-    assert mb.point_stiffness(support, Ev * Iv, 1.0, Lm, a) == pytest.approx(
-        k, rel=1e-9
-    )
+    assert mb.point_stiffness(support, c * Ev, Iv, Lm, a) == pytest.approx(c * k, rel=1e-9)
+    assert mb.point_stiffness(support, Ev, c * Iv, Lm, a) == pytest.approx(c * k, rel=1e-9)
+    assert mb.point_stiffness(support, Ev * Iv, 1.0, Lm, a) == pytest.approx(k, rel=1e-9)
 
 
 @settings(max_examples=80, deadline=None)
@@ -368,15 +328,11 @@ def test_effective_mass_scales_with_mass_per_length(support, frac, Lm, mu, c, to
     mu=st.floats(1.0, 1e5),
     top=st.floats(0.0, 1e6),
 )
-def test_effective_mass_bounded_by_total_mass_times_peak_shape(
-    support, frac, Lm, mu, top
-):
+def test_effective_mass_bounded_by_total_mass_times_peak_shape(support, frac, Lm, mu, top):
     # 0 < M_eff ≤ (μL + m_top)·max ψ², with ψ sampled on a fine grid (ψ is normalised to 1
     # at the impact point, so max ψ ≥ 1; it is 1 only where the member deflects most).
     a = frac * Lm
-    peak = float(
-        np.max(np.abs(mb.normalised_shape(support, Lm, a, np.linspace(0, Lm, 4001))))
-    )
+    peak = float(np.max(np.abs(mb.normalised_shape(support, Lm, a, np.linspace(0, Lm, 4001)))))
     m = mb.effective_mass(support, mu, Lm, a, top_mass=top)
     assert 0 < m <= (mu * Lm + top) * peak**2 * (1 + 1e-9)
 
@@ -388,9 +344,7 @@ def test_effective_mass_bounded_by_total_mass_times_peak_shape(
     mu=st.floats(1.0, 1e5),
     top=st.floats(0.0, 1e6),
 )
-def test_effective_mass_at_most_total_when_struck_where_it_deflects_most(
-    support, Lm, mu, top
-):
+def test_effective_mass_at_most_total_when_struck_where_it_deflects_most(support, Lm, mu, top):
     # Cantilever tip, midspan of a symmetric member: 0 ≤ ψ ≤ 1, so 0 < M_eff ≤ μL + m_top.
     a = Lm if support == "cantilever" else Lm / 2
     m = mb.effective_mass(support, mu, Lm, a, top_mass=top)
@@ -404,12 +358,8 @@ def test_low_impact_on_cantilever_exceeds_member_mass():
     a, Lm = 1.2, 7.0
     expected = (33 * a / 140 + ((3 * Lm - a) ** 3 - 8 * a**3) / (36 * a**2)) / Lm
     assert expected == pytest.approx(21.393, abs=1e-3)
-    assert mb.mass_participation("cantilever", Lm, a) == pytest.approx(
-        expected, rel=1e-12
-    )
-    assert (
-        expected > 20
-    )  # an impact low on a cantilever engages a "mass" > 20× the column's
+    assert mb.mass_participation("cantilever", Lm, a) == pytest.approx(expected, rel=1e-12)
+    assert expected > 20  # an impact low on a cantilever engages a "mass" > 20× the column's
 
 
 # --------------------------------------------------------------------------- validation
@@ -440,9 +390,7 @@ def test_impact_height_error_in_array_names_bad_value():
 
 
 def test_unknown_support_lists_valid_supports():
-    with pytest.raises(
-        ValueError, match="cantilever, propped, fixed-fixed, pinned-pinned"
-    ):
+    with pytest.raises(ValueError, match="cantilever, propped, fixed-fixed, pinned-pinned"):
         mb.point_stiffness("clamped", E, I, 7.0, 1.0)
 
 

@@ -77,13 +77,16 @@ def test_en_annex_c_worked_lorry(tmp_path):
 
 def test_en_annex_c_worked_car_through_preset(tmp_path):
     # provisions: 1500 kg at 20 km/h, k = 300 kN/m → (20/3.6)·√(300e3·1500) = 117.85 kN
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         command: pier-collision
         cases:
           - name: courtyard car
             vehicle: {preset: "en1991-1-7:courtyard-car"}
             pier: {mass: 2 t, stiffness: 200 MN/m}
-        """)
+        """,
+    )
     (s,) = sheets(path)
     assert value(s, "en_annex_c_force", "kN") == pytest.approx(117.9, abs=0.05)
     sources = {row.symbol: row.source for row in s.inputs}
@@ -122,13 +125,16 @@ def test_soft_pier_branch_equals_hard_model(tmp_path):
     # car 1500 kg, k 300 kN/m → Tm = 2π√(0.005) = 0.4443 s; pier 20 t, 1 MN/m → T = 0.8886 s > Tm,
     # so the generalised model is the hard model: V = 1500·10/21500 = 0.6977 m/s,
     # F = M·2πV/T = 20e3·2π·0.6977/0.8886 = 98.66 kN
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         command: pier-collision
         cases:
           - name: soft pier
             vehicle: {mass: 1500 kg, speed: 10 m/s, stiffness: 300 kN/m}
             pier: {mass: 20 t, stiffness: 1 MN/m}
-        """)
+        """,
+    )
     (s,) = sheets(path)
     assert value(s, "generalised_force", "kN") == pytest.approx(98.66, rel=1e-3)
     assert any("T > T_m" in step.title for step in s.steps)
@@ -177,8 +183,10 @@ def test_no_low_impact_warning_at_the_tip(tmp_path):
 
 
 def test_preset_field_overridden(tmp_path):
-    text = LORRY_COLUMN.replace('vehicle: {preset: "en1991-1-7:motorway-lorry"}',
-                                'vehicle: {preset: "en1991-1-7:motorway-lorry", speed: 50 km/h}')
+    text = LORRY_COLUMN.replace(
+        'vehicle: {preset: "en1991-1-7:motorway-lorry"}',
+        'vehicle: {preset: "en1991-1-7:motorway-lorry", speed: 50 km/h}',
+    )
     (s,) = sheets(write(tmp_path, text))
     sources = {row.symbol: row.source for row in s.inputs}
     assert sources["v_0"] == "given" and sources["m"] == "preset en1991-1-7:motorway-lorry"
@@ -188,13 +196,16 @@ def test_preset_field_overridden(tmp_path):
 
 
 def test_preset_without_stiffness_given_one(tmp_path):
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         command: pier-collision
         cases:
           - name: aashto
             vehicle: {preset: "aashto:test-vehicle", stiffness: 300 kN/m}
             pier: {mass: 20 t, stiffness: 100 MN/m}
-        """)
+        """,
+    )
     (s,) = sheets(path)
     # 80 000 lb = 36 287 kg at 50 mph = 22.352 m/s: EN = 22.352·√(300e3·36287.4) = 2332.2 kN
     assert value(s, "en_annex_c_force", "kN") == pytest.approx(2332.2, rel=1e-4)
@@ -204,28 +215,34 @@ def test_preset_without_stiffness_given_one(tmp_path):
 
 
 def test_approach_speed(tmp_path):
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         command: pier-collision
         cases:
           - name: approach
             vehicle: {mass: 30 t, speed: 50 km/h, stiffness: 300 kN/m}
             approach: {distance: 10 m, deceleration: 3 m/s^2}
             pier: {mass: 20 t, stiffness: 100 MN/m}
-        """)
+        """,
+    )
     (s,) = sheets(path)
     # √(13.889² − 60) = 11.528 m/s
     assert value(s, "impact_speed", "m/s") == pytest.approx(11.528, abs=5e-4)
 
 
 def test_vehicle_stops_before_the_pier(tmp_path):
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         command: pier-collision
         cases:
           - name: stops
             vehicle: {preset: "en1991-1-7:parking-car"}
             approach: {distance: 2 m}
             pier: {mass: 1.3 t, stiffness: 420 MN/m}
-        """)
+        """,
+    )
     out = tmp_path / "out"
     result = invoke("pier-collision", path, "-o", out)
     assert result.exit_code == 0, result.output
@@ -250,8 +267,7 @@ def test_code_loads_default_set(tmp_path):
     assert value(s, "code_load:aashto-lrfd-3.6.5", "kN") == pytest.approx(2668.93, abs=0.01)
     assert value(s, "code_load:en1991-1-7-table-4.1:motorway", "kN") == pytest.approx(1000)
     assert value(s, "utilisation:aashto-lrfd-3.6.5", "") == pytest.approx(F_d / (600 * KIP / 1e3), rel=1e-9)
-    assert value(s, "covered_speed:en1991-1-7-table-4.1:motorway", "m/s") == pytest.approx(25 * 1000 / F_d,
-                                                                                            rel=1e-6)
+    assert value(s, "covered_speed:en1991-1-7-table-4.1:motorway", "m/s") == pytest.approx(25 * 1000 / F_d, rel=1e-6)
     assert any("default set" in n for n in s.notes)
 
 
@@ -264,11 +280,15 @@ def test_covered_speed_gives_the_code_load(tmp_path):
 
 
 def test_custom_and_overridden_code_loads(tmp_path):
-    path = write(tmp_path, APPLICABILITY + """\
+    path = write(
+        tmp_path,
+        APPLICABILITY
+        + """\
     code_loads:
       - {id: as5100.2-2004, height: 1.2 m}
       - {name: "Client brief, Cl. 4.2", force: 1500 kN, height: 1.0 m, reference: "Brief rev B"}
-""")
+""",
+    )
     (s,) = sheets(path)
     assert value(s, "code_load:as5100.2-2004", "kN") == pytest.approx(2000)
     assert value(s, "code_load:client-brief-cl.-4.2", "kN") == pytest.approx(1500)
@@ -332,9 +352,14 @@ cases:
 
 @settings(max_examples=12, deadline=None)
 @given(
-    m=st.floats(1000, 40000), v=st.floats(3, 35), k=st.floats(1e5, 1e6),
-    M=st.floats(500, 5e5), K=st.floats(1e6, 1e10),
-    D=st.floats(0.3, 1.5), L=st.floats(3, 10), frac=st.floats(0.1, 0.8),
+    m=st.floats(1000, 40000),
+    v=st.floats(3, 35),
+    k=st.floats(1e5, 1e6),
+    M=st.floats(500, 5e5),
+    K=st.floats(1e6, 1e10),
+    D=st.floats(0.3, 1.5),
+    L=st.floats(3, 10),
+    frac=st.floats(0.1, 0.8),
 )
 def test_unit_invariance(tmp_path_factory, m, v, k, M, K, D, L, frac):
     tmp = tmp_path_factory.mktemp("units")
@@ -356,52 +381,95 @@ def test_unit_invariance(tmp_path_factory, m, v, k, M, K, D, L, frac):
 
 GOOD_VEHICLE = "{mass: 30 t, speed: 25 m/s, stiffness: 300 kN/m}"
 GOOD_PIER = "{mass: 20 t, stiffness: 100 MN/m}"
-COLUMN = ("{column: {section: {shape: circular, diameter: 1.2 m}, height: 7 m, impact_height: 1.2 m, "
-          "elastic_modulus: 32 GPa, density: 2500 kg/m^3, support: cantilever}}")
+COLUMN = (
+    "{column: {section: {shape: circular, diameter: 1.2 m}, height: 7 m, impact_height: 1.2 m, "
+    "elastic_modulus: 32 GPa, density: 2500 kg/m^3, support: cantilever}}"
+)
 
 
 def bad(vehicle=GOOD_VEHICLE, pier=GOOD_PIER, extra=""):
-    return (f"command: pier-collision\ncases:\n  - name: c\n    vehicle: {vehicle}\n"
-            f"    pier: {pier}\n{extra}")
+    return f"command: pier-collision\ncases:\n  - name: c\n    vehicle: {vehicle}\n    pier: {pier}\n{extra}"
 
 
 BAD = [
-    ("impact-height-above-column", bad(pier=COLUMN.replace("impact_height: 1.2 m", "impact_height: 8 m")),
-     ["cases[0].pier.column.impact_height", "impact height a = 8 m", "L = 7 m"]),
-    ("impact-height-at-held-top",
-     bad(pier=COLUMN.replace("impact_height: 1.2 m", "impact_height: 7 m").replace("cantilever", "propped")),
-     ["cases[0].pier.column.impact_height", "propped"]),
-    ("negative-distance", bad(extra="    approach: {distance: -5 m, deceleration: 3 m/s^2}\n"),
-     ["cases[0].approach.distance", "at least 0"]),
-    ("unknown-preset", bad(vehicle="{preset: lorry-xl}"),
-     ["cases[0].vehicle.preset", "lorry-xl", "en1991-1-7:motorway-lorry"]),
-    ("unknown-code-load", bad(extra="    code_loads: [aashto-lrfd-3.6.5, en1991-1-7-table-4.1:autobahn]\n"),
-     ["cases[0].code_loads[1]", "en1991-1-7-table-4.1:autobahn", "valid ids"]),
-    ("preset-without-stiffness", bad(vehicle="{preset: 'aashto:test-vehicle'}"),
-     ["cases[0].vehicle", "'stiffness'", "aashto:test-vehicle"]),
-    ("column-and-mass", bad(pier=COLUMN[:-1] + ", mass: 20 t}"),
-     ["cases[0].pier", "'column'", "'mass'", "not both"]),
-    ("no-vehicle-mass", bad(vehicle="{speed: 25 m/s, stiffness: 300 kN/m}"),
-     ["cases[0].vehicle", "'mass'"]),
+    (
+        "impact-height-above-column",
+        bad(pier=COLUMN.replace("impact_height: 1.2 m", "impact_height: 8 m")),
+        ["cases[0].pier.column.impact_height", "impact height a = 8 m", "L = 7 m"],
+    ),
+    (
+        "impact-height-at-held-top",
+        bad(pier=COLUMN.replace("impact_height: 1.2 m", "impact_height: 7 m").replace("cantilever", "propped")),
+        ["cases[0].pier.column.impact_height", "propped"],
+    ),
+    (
+        "negative-distance",
+        bad(extra="    approach: {distance: -5 m, deceleration: 3 m/s^2}\n"),
+        ["cases[0].approach.distance", "at least 0"],
+    ),
+    (
+        "unknown-preset",
+        bad(vehicle="{preset: lorry-xl}"),
+        ["cases[0].vehicle.preset", "lorry-xl", "en1991-1-7:motorway-lorry"],
+    ),
+    (
+        "unknown-code-load",
+        bad(extra="    code_loads: [aashto-lrfd-3.6.5, en1991-1-7-table-4.1:autobahn]\n"),
+        ["cases[0].code_loads[1]", "en1991-1-7-table-4.1:autobahn", "valid ids"],
+    ),
+    (
+        "preset-without-stiffness",
+        bad(vehicle="{preset: 'aashto:test-vehicle'}"),
+        ["cases[0].vehicle", "'stiffness'", "aashto:test-vehicle"],
+    ),
+    ("column-and-mass", bad(pier=COLUMN[:-1] + ", mass: 20 t}"), ["cases[0].pier", "'column'", "'mass'", "not both"]),
+    ("no-vehicle-mass", bad(vehicle="{speed: 25 m/s, stiffness: 300 kN/m}"), ["cases[0].vehicle", "'mass'"]),
     ("pier-mass-without-stiffness", bad(pier="{mass: 20 t}"), ["cases[0].pier", "'stiffness' or 'period'"]),
-    ("approach-without-deceleration", bad(extra="    approach: {distance: 5 m}\n"),
-     ["cases[0].approach", "'deceleration'"]),
-    ("custom-code-load-without-force", bad(extra="    code_loads: [{name: Brief, reference: B}]\n"),
-     ["cases[0].code_loads[0]", "'force'"]),
-    ("duplicate-code-load", bad(extra="    code_loads: [aashto-lrfd-3.6.5, aashto-lrfd-3.6.5]\n"),
-     ["cases[0].code_loads", "twice"]),
-    ("circle-with-width", bad(pier=COLUMN.replace("diameter: 1.2 m", "width: 1.2 m")),
-     ["cases[0].pier.column.section", "'diameter'"]),
-    ("unknown-support", bad(pier=COLUMN.replace("cantilever", "clamped")),
-     ["cases[0].pier.column.support", "cantilever"]),
-    ("speed-as-mass", bad(vehicle="{mass: 30 t, speed: 25 kg, stiffness: 300 kN/m}"),
-     ["cases[0].vehicle.speed", "expected a velocity"]),
-    ("restitution-above-one", bad(vehicle="{mass: 30 t, speed: 25 m/s, stiffness: 300 kN/m, restitution: 2}"),
-     ["cases[0].vehicle.restitution", "at most 1"]),
-    ("misspelt-key", bad(vehicle="{mass: 30 t, sped: 25 m/s, stiffness: 300 kN/m}"),
-     ["cases[0].vehicle.sped", "did you mean 'speed'"]),
-    ("unknown-expect-key", bad(extra="    expect: {design_forse: 1 kN}\n"),
-     ["cases[0].expect.design_forse", "did you mean 'design_force'"]),
+    (
+        "approach-without-deceleration",
+        bad(extra="    approach: {distance: 5 m}\n"),
+        ["cases[0].approach", "'deceleration'"],
+    ),
+    (
+        "custom-code-load-without-force",
+        bad(extra="    code_loads: [{name: Brief, reference: B}]\n"),
+        ["cases[0].code_loads[0]", "'force'"],
+    ),
+    (
+        "duplicate-code-load",
+        bad(extra="    code_loads: [aashto-lrfd-3.6.5, aashto-lrfd-3.6.5]\n"),
+        ["cases[0].code_loads", "twice"],
+    ),
+    (
+        "circle-with-width",
+        bad(pier=COLUMN.replace("diameter: 1.2 m", "width: 1.2 m")),
+        ["cases[0].pier.column.section", "'diameter'"],
+    ),
+    (
+        "unknown-support",
+        bad(pier=COLUMN.replace("cantilever", "clamped")),
+        ["cases[0].pier.column.support", "cantilever"],
+    ),
+    (
+        "speed-as-mass",
+        bad(vehicle="{mass: 30 t, speed: 25 kg, stiffness: 300 kN/m}"),
+        ["cases[0].vehicle.speed", "expected a velocity"],
+    ),
+    (
+        "restitution-above-one",
+        bad(vehicle="{mass: 30 t, speed: 25 m/s, stiffness: 300 kN/m, restitution: 2}"),
+        ["cases[0].vehicle.restitution", "at most 1"],
+    ),
+    (
+        "misspelt-key",
+        bad(vehicle="{mass: 30 t, sped: 25 m/s, stiffness: 300 kN/m}"),
+        ["cases[0].vehicle.sped", "did you mean 'speed'"],
+    ),
+    (
+        "unknown-expect-key",
+        bad(extra="    expect: {design_forse: 1 kN}\n"),
+        ["cases[0].expect.design_forse", "did you mean 'design_force'"],
+    ),
 ]
 
 
@@ -430,8 +498,10 @@ def test_three_figures_for_an_impact(tmp_path):
     path = EXAMPLES / "motorway-lorry-cantilever-pier.yaml"
     out = tmp_path / "out"
     assert invoke("pier-collision", path, "-o", out).exit_code == 0
-    names = sorted(p.name.rsplit("-", 2)[-2] + "-" + p.name.rsplit("-", 2)[-1]
-                   for p in (out / f"{path.stem}_figures").glob("*.svg"))
+    names = sorted(
+        p.name.rsplit("-", 2)[-2] + "-" + p.name.rsplit("-", 2)[-1]
+        for p in (out / f"{path.stem}_figures").glob("*.svg")
+    )
     assert names == ["action-diagram.svg", "design-chart.svg", "time-history.svg"]
 
 
@@ -484,13 +554,16 @@ def test_design_chart_uses_500_runs_in_one_call():
 
 
 def test_pier_from_period_and_restitution(tmp_path):
-    path = write(tmp_path, """\
+    path = write(
+        tmp_path,
+        """\
         command: pier-collision
         cases:
           - name: period
             vehicle: {mass: 30 t, speed: 25 m/s, stiffness: 300 kN/m, restitution: 0.5}
             pier: {mass: 20 t, period: 0.08886 s, damping: 2 %}
-        """)
+        """,
+    )
     (s,) = sheets(path)
     # K = 20e3·(2π/0.08886)² = 100.0 MN/m; V = 30·1.5·25/50 = 22.5 m/s;
     # cap = 20e3·22.5·2π/1.98692 = 1423.0 kN
@@ -536,5 +609,4 @@ def test_impact_height_belongs_to_the_column(tmp_path):
         """)
     path = write(tmp_path, text, "both.yaml")
     out = tmp_path / "r"
-    assert_rejected(invoke("pier-collision", path, "-o", out), path, out,
-                    ["cases[0].pier", "column.impact_height"])
+    assert_rejected(invoke("pier-collision", path, "-o", out), path, out, ["cases[0].pier", "column.impact_height"])

@@ -16,8 +16,11 @@ def _run(cli, path, out):
 
 
 def test_script_in_project_title_is_escaped(tmp_path, cli, case_file):
-    path = case_file(SECTION4.replace("project: {title: Section 4}",
-                                      'project: {title: "<script>alert(1)</script>", client: "A & B <Pty>"}'))
+    path = case_file(
+        SECTION4.replace(
+            "project: {title: Section 4}", 'project: {title: "<script>alert(1)</script>", client: "A & B <Pty>"}'
+        )
+    )
     out = _run(cli, path, tmp_path / "r")
     html = (out / "case.html").read_text()
     assert "<script>" not in html and "&lt;script&gt;alert(1)&lt;/script&gt;" in html
@@ -43,8 +46,10 @@ def test_html_is_self_contained(tmp_path, cli):
 
 
 def test_inline_svg_ids_are_unique(tmp_path, cli, case_file):
-    two = SECTION4 + "  - name: second\n    projectile: {mass: 5 kg, velocity: 10 m/s, restitution: 0}\n" \
-                     "    target: {mass: 100 kg, period: 0.28 s}\n"
+    two = (
+        SECTION4 + "  - name: second\n    projectile: {mass: 5 kg, velocity: 10 m/s, restitution: 0}\n"
+        "    target: {mass: 100 kg, period: 0.28 s}\n"
+    )
     html = (_run(cli, case_file(two), tmp_path / "r") / "case.html").read_text()
     ids = re.findall(r'\bid="([^"]+)"', html)
     assert len(ids) == len(set(ids))

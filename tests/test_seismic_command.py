@@ -19,9 +19,14 @@ from conftest import EXAMPLES, assert_rejected
 G = 9.80665
 
 
-def seismic(*, site="{location: Melbourne, subsoil_class: Be}", top="importance_level: 2",
-            structure: str | None = "{height: 18 m, system: concrete_moment_frame, seismic_weight: 10000 kN}",
-            extra: str = "", name: str = "c") -> str:
+def seismic(
+    *,
+    site="{location: Melbourne, subsoil_class: Be}",
+    top="importance_level: 2",
+    structure: str | None = "{height: 18 m, system: concrete_moment_frame, seismic_weight: 10000 kN}",
+    extra: str = "",
+    name: str = "c",
+) -> str:
     """A one-case seismic file; ``top`` and ``extra`` are YAML lines at the case's level."""
     lines = ["command: seismic", "cases:", f"  - name: {name}", f"    site: {site}"]
     lines += [f"    {line}" for line in textwrap.dedent(top).strip().splitlines()]
@@ -64,13 +69,19 @@ def q(value: dict, unit: str | None = None) -> float:
 # ---------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(("cls", "fa", "fv", "printed"), [
-    ("Be", 1.0, 1.0, (0.24, 0.069, 0.104)),   # paper Table 1, class B
-    ("De", 1.25, 3.5, (0.30, 0.242, 0.363)),  # paper Table 1, class D
-])
+@pytest.mark.parametrize(
+    ("cls", "fa", "fv", "printed"),
+    [
+        ("Be", 1.0, 1.0, (0.24, 0.069, 0.104)),  # paper Table 1, class B
+        ("De", 1.25, 3.5, (0.30, 0.242, 0.363)),  # paper Table 1, class D
+    ],
+)
 def test_paper_table_1_through_the_command(run, cls, fa, fv, printed):
-    text = seismic(site=f"{{hazard_factor: 0.08, subsoil_class: {cls}}}", structure=None,
-                   extra=f"spectrum: {{model: trilinear, fa: {fa}, fv: {fv}}}")
+    text = seismic(
+        site=f"{{hazard_factor: 0.08, subsoil_class: {cls}}}",
+        structure=None,
+        extra=f"spectrum: {{model: trilinear, fa: {fa}, fv: {fv}}}",
+    )
     code, cases, result = run(text)
     assert code == 0, result.stderr
     r = cases[0]["results"]
@@ -87,8 +98,11 @@ def test_paper_table_1_through_the_command(run, cls, fa, fv, printed):
 
 
 def test_paper_d_is_stated_to_match_ee_not_de(cli, case_file, tmp_path):
-    text = seismic(site="{hazard_factor: 0.08, subsoil_class: De}", structure=None,
-                   extra="spectrum: {model: trilinear, fa: 1.25, fv: 3.5}")
+    text = seismic(
+        site="{hazard_factor: 0.08, subsoil_class: De}",
+        structure=None,
+        extra="spectrum: {model: trilinear, fa: 1.25, fv: 3.5}",
+    )
     out = tmp_path / "r"
     result = cli("seismic", case_file(text, "d.yaml"), "-o", out, "--format", "md")
     assert result.exit_code == 0, result.stderr
@@ -133,17 +147,22 @@ def test_melbourne_office_by_hand(run):
 # ---------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("levels", [
-    [(3.0, 1000)],
-    [(3.0, 1000), (6.0, 1000)],
-    [(4.0, 6000), (7.5, 6000), (11.0, 6000), (14.5, 6000), (18.0, 4500)],
-    [(3.5 * (i + 1), 2000 + 100 * i) for i in range(30)],
-])
+@pytest.mark.parametrize(
+    "levels",
+    [
+        [(3.0, 1000)],
+        [(3.0, 1000), (6.0, 1000)],
+        [(4.0, 6000), (7.5, 6000), (11.0, 6000), (14.5, 6000), (18.0, 4500)],
+        [(3.5 * (i + 1), 2000 + 100 * i) for i in range(30)],
+    ],
+)
 @pytest.mark.parametrize("period", ["0.3 s", "1.2 s", "3 s"])
 def test_storey_forces_sum_to_base_shear(run, levels, period):
     lv = ", ".join(f"{{height: {h} m, weight: {w} kN}}" for h, w in levels)
-    text = seismic(structure=f"{{period: {period}, ductility: 2, performance_factor: 0.77, levels: [{lv}]}}",
-                   top="importance_level: 2\nearthquake_design_category: II")
+    text = seismic(
+        structure=f"{{period: {period}, ductility: 2, performance_factor: 0.77, levels: [{lv}]}}",
+        top="importance_level: 2\nearthquake_design_category: II",
+    )
     r = results(run, text)
     forces = [q(f, "kN") for f in r["level_forces"]]
     assert len(forces) == len(levels)
@@ -158,9 +177,10 @@ def test_storey_forces_sum_to_base_shear(run, levels, period):
 
 def test_storey_table_on_the_sheet(cli, case_file, tmp_path):
     # V = 100 kN-scale check of the statics: W = 1000 kN at 3 m and 6 m, T = 0.3 s (k = 1)
-    text = seismic(structure="{period: 0.3 s, levels: [{height: 3 m, weight: 1000 kN}, "
-                             "{height: 6 m, weight: 1000 kN}]}",
-                   top="importance_level: 2\nearthquake_design_category: II")
+    text = seismic(
+        structure="{period: 0.3 s, levels: [{height: 3 m, weight: 1000 kN}, {height: 6 m, weight: 1000 kN}]}",
+        top="importance_level: 2\nearthquake_design_category: II",
+    )
     out = tmp_path / "r"
     assert cli("seismic", case_file(text, "t.yaml"), "-o", out, "--format", "md").exit_code == 0
     md = (out / "t.md").read_text()
@@ -170,8 +190,9 @@ def test_storey_table_on_the_sheet(cli, case_file, tmp_path):
 
 def test_edc_i_uses_the_simplified_method(run):
     # Melbourne Be IL2, hn = 6 m ≤ 12 m → EDC I: Fi = 0.1 Wi = 50 kN, 30 kN; V = 80 kN
-    text = seismic(structure="{period: 0.3 s, height: 6 m, levels: [{height: 3 m, weight: 500 kN}, "
-                             "{height: 6 m, weight: 300 kN}]}")
+    text = seismic(
+        structure="{period: 0.3 s, height: 6 m, levels: [{height: 3 m, weight: 500 kN}, {height: 6 m, weight: 300 kN}]}"
+    )
     r = results(run, text)
     assert r["earthquake_design_category"] == "I"
     assert [q(f, "kN") for f in r["level_forces"]] == pytest.approx([50.0, 30.0])
@@ -183,19 +204,32 @@ def test_edc_i_uses_the_simplified_method(run):
 # ---------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(("z", "il", "hn", "edc"), [
-    # IL2, Be, kpZ = 0.08 ≤ 0.11: ≤ 12 m → I, 12–50 m → II, ≥ 50 m → III
-    (0.08, 2, "12 m", "I"), (0.08, 2, "12.01 m", "II"), (0.08, 2, "49.9 m", "II"), (0.08, 2, "50 m", "III"),
-    # IL2, Be, 0.11 < kpZ = 0.12 ≤ 0.17: < 50 m → II, ≥ 50 m → III (never I)
-    (0.12, 2, "5 m", "II"), (0.12, 2, "49.9 m", "II"), (0.12, 2, "50 m", "III"),
-    # IL2, Be, kpZ = 0.18 > 0.17: < 25 m → II, ≥ 25 m → III
-    (0.18, 2, "24.9 m", "II"), (0.18, 2, "25 m", "III"),
-    # IL3, P = 1/1000 → kp 1.3: kpZ = 0.104 ≤ 0.17 → < 50 m II
-    (0.08, 3, "5 m", "II"), (0.08, 3, "50 m", "III"),
-])
+@pytest.mark.parametrize(
+    ("z", "il", "hn", "edc"),
+    [
+        # IL2, Be, kpZ = 0.08 ≤ 0.11: ≤ 12 m → I, 12–50 m → II, ≥ 50 m → III
+        (0.08, 2, "12 m", "I"),
+        (0.08, 2, "12.01 m", "II"),
+        (0.08, 2, "49.9 m", "II"),
+        (0.08, 2, "50 m", "III"),
+        # IL2, Be, 0.11 < kpZ = 0.12 ≤ 0.17: < 50 m → II, ≥ 50 m → III (never I)
+        (0.12, 2, "5 m", "II"),
+        (0.12, 2, "49.9 m", "II"),
+        (0.12, 2, "50 m", "III"),
+        # IL2, Be, kpZ = 0.18 > 0.17: < 25 m → II, ≥ 25 m → III
+        (0.18, 2, "24.9 m", "II"),
+        (0.18, 2, "25 m", "III"),
+        # IL3, P = 1/1000 → kp 1.3: kpZ = 0.104 ≤ 0.17 → < 50 m II
+        (0.08, 3, "5 m", "II"),
+        (0.08, 3, "50 m", "III"),
+    ],
+)
 def test_edc_boundaries(run, z, il, hn, edc):
-    text = seismic(site=f"{{hazard_factor: {z}, subsoil_class: Be}}", top=f"importance_level: {il}",
-                   structure=f"{{height: {hn}, system: other}}")
+    text = seismic(
+        site=f"{{hazard_factor: {z}, subsoil_class: Be}}",
+        top=f"importance_level: {il}",
+        structure=f"{{height: {hn}, system: other}}",
+    )
     assert results(run, text)["earthquake_design_category"] == edc
 
 
@@ -255,8 +289,13 @@ def test_amendment_2_minimum_z_applied_and_stated(run):
 
 
 def test_amendment_2_minimum_can_be_switched_off_with_a_warning(run):
-    code, cases, _ = run(seismic(site="{location: Brisbane, subsoil_class: De, minimum_hazard_factor: false}",
-                                 structure="{period: 1.2 s}", top="importance_level: 2\nannual_probability: 1/1000"))
+    code, cases, _ = run(
+        seismic(
+            site="{location: Brisbane, subsoil_class: De, minimum_hazard_factor: false}",
+            structure="{period: 1.2 s}",
+            top="importance_level: 2\nannual_probability: 1/1000",
+        )
+    )
     assert code == 0
     r = cases[0]["results"]
     assert q(r["hazard_factor"]) == pytest.approx(0.05)
@@ -266,8 +305,7 @@ def test_amendment_2_minimum_can_be_switched_off_with_a_warning(run):
 
 
 def test_probability_factor_given_skips_table_3_1(run):
-    code, cases, _ = run(seismic(top="probability_factor: 1.1\nannual_probability: 1/700",
-                                 structure="{period: 0.5 s}"))
+    code, cases, _ = run(seismic(top="probability_factor: 1.1\nannual_probability: 1/700", structure="{period: 0.5 s}"))
     assert code == 0
     case = cases[0]
     assert q(case["results"]["probability_factor"]) == pytest.approx(1.1)
@@ -300,14 +338,15 @@ def test_spectrum_ordinates_table(cli, case_file, tmp_path):
 # Unified view (paper Table 2)
 # ---------------------------------------------------------------------------------------
 
-SHED = ("{period: 0.4 s, height: 6 m, ductility: 2, performance_factor: 0.77, seismic_weight: 300 kN}")
+SHED = "{period: 0.4 s, height: 6 m, ductility: 2, performance_factor: 0.77, seismic_weight: 300 kN}"
 
 
 def test_unified_view_impact_governs(run):
     # 4 t at 10 km/h, hard, on M = 300 kN/g = 30 591.5 kg, T = 0.4 s:
     # V = 4000 × 2.7778/34 591.5 = 0.32121 m/s; F = M × 2π × V/T = 154.35 kN > V = 0.1 × 300 = 30 kN
-    r = results(run, seismic(structure=SHED, extra="impact: {projectile: {mass: 4000 kg, velocity: 10 km/h, "
-                                                   "restitution: 0}}"))
+    r = results(
+        run, seismic(structure=SHED, extra="impact: {projectile: {mass: 4000 kg, velocity: 10 km/h, restitution: 0}}")
+    )
     assert q(r["base_shear"], "kN") == pytest.approx(30.0)
     assert q(r["impact_reaction_force"], "kN") == pytest.approx(154.35, rel=1e-4)
     assert q(r["impact_displacement"], "mm") == pytest.approx(20.449, rel=1e-4)
@@ -316,15 +355,24 @@ def test_unified_view_impact_governs(run):
 
 def test_unified_view_earthquake_governs(run):
     # 1 t at 1 m/s on M = 10 t: V = 0.090909 m/s; F = 10 000 × 2π × 0.090909/0.4 = 14.280 kN < 30 kN
-    r = results(run, seismic(structure=SHED, extra="impact: {projectile: {mass: 1000 kg, velocity: 1 m/s, "
-                                                   "restitution: 0}, target_mass: 10 t}"))
+    r = results(
+        run,
+        seismic(
+            structure=SHED,
+            extra="impact: {projectile: {mass: 1000 kg, velocity: 1 m/s, restitution: 0}, target_mass: 10 t}",
+        ),
+    )
     assert q(r["impact_reaction_force"], "kN") == pytest.approx(14.280, rel=1e-4)
     assert r["governing_action"] == "earthquake"
 
 
 def test_unified_view_soft_projectile_takes_the_larger_impact_force(run):
-    code, cases, _ = run(seismic(structure=SHED, extra="impact: {projectile: {mass: 4000 kg, velocity: 10 km/h, "
-                                                       "restitution: 0, stiffness: 500 kN/m}}"))
+    code, cases, _ = run(
+        seismic(
+            structure=SHED,
+            extra="impact: {projectile: {mass: 4000 kg, velocity: 10 km/h, restitution: 0, stiffness: 500 kN/m}}",
+        )
+    )
     assert code == 0
     r = cases[0]["results"]
     # generalised model: Tm = 0.56199 s ≥ T, cap F = M × 2π/Tm × V = 109.86 kN
@@ -350,10 +398,26 @@ def test_unified_view_writes_the_combined_figure(cli, case_file, tmp_path):
 # ---------------------------------------------------------------------------------------
 
 CONTRACT_KEYS = {
-    "probability_factor", "hazard_factor", "kpz", "period", "spectral_shape_factor",
-    "spectral_acceleration", "spectral_velocity", "spectral_displacement", "max_acceleration",
-    "max_velocity", "max_displacement", "corner_period_1", "corner_period_2", "c1", "c2", "c3",
-    "earthquake_design_category", "design_coefficient", "base_shear", "level_forces",
+    "probability_factor",
+    "hazard_factor",
+    "kpz",
+    "period",
+    "spectral_shape_factor",
+    "spectral_acceleration",
+    "spectral_velocity",
+    "spectral_displacement",
+    "max_acceleration",
+    "max_velocity",
+    "max_displacement",
+    "corner_period_1",
+    "corner_period_2",
+    "c1",
+    "c2",
+    "c3",
+    "earthquake_design_category",
+    "design_coefficient",
+    "base_shear",
+    "level_forces",
 }
 
 
@@ -383,8 +447,7 @@ def test_result_keys_are_declared():
     from actions_cli.commands import seismic as cmd
 
     assert CONTRACT_KEYS <= set(cmd.RESULT_KEYS)
-    assert set(cmd.RESULT_KEYS) - CONTRACT_KEYS == {"impact_reaction_force", "impact_displacement",
-                                                     "governing_action"}
+    assert set(cmd.RESULT_KEYS) - CONTRACT_KEYS == {"impact_reaction_force", "impact_displacement", "governing_action"}
 
 
 def test_four_figures_and_deterministic_output(cli, tmp_path):
@@ -424,54 +487,104 @@ def test_check_examples_seismic_pass(cli):
 # ---------------------------------------------------------------------------------------
 
 BAD = [
-    ("unknown-class", seismic(site="{location: Melbourne, subsoil_class: Fe}"),
-     ["cases[0].site.subsoil_class", "unknown site sub-soil class 'Fe'", "Ae, Be, Ce, De, Ee"]),
-    ("unknown-location", seismic(site="{location: Melborne, subsoil_class: Be}"),
-     ["cases[0].site.location", "'Melborne' is not listed", "Melbourne"]),
-    ("probability-not-in-table-3-1", seismic(top="annual_probability: 1/700"),
-     ["cases[0].annual_probability", "Table 3.1", "1/500"]),
-    ("il4-without-probability", seismic(top="importance_level: 4"),
-     ["cases[0].importance_level", "importance level 4", "annual_probability"]),
-    ("negative-height", seismic(structure="{height: -18 m, system: other}"),
-     ["cases[0].structure.height", "greater than 0"]),
-    ("levels-without-weights", seismic(structure="{period: 0.5 s, levels: [{height: 3 m}]}"),
-     ["cases[0].structure.levels[0].weight", "required"]),
-    ("weights-disagree", seismic(structure="{period: 0.5 s, seismic_weight: 2000 kN, "
-                                           "levels: [{height: 3 m, weight: 1000 kN}, {height: 6 m, weight: 1021 kN}]}"),
-     ["cases[0].structure", "seismic_weight", "levels", "1.05%", "within 1%"]),
-    ("levels-not-ascending", seismic(structure="{period: 0.5 s, levels: [{height: 6 m, weight: 1 kN}, "
-                                               "{height: 3 m, weight: 1 kN}]}"),
-     ["cases[0].structure.levels", "must increase"]),
-    ("location-and-hazard-factor", seismic(site="{location: Melbourne, hazard_factor: 0.08, subsoil_class: Be}"),
-     ["cases[0].site", "not both"]),
+    (
+        "unknown-class",
+        seismic(site="{location: Melbourne, subsoil_class: Fe}"),
+        ["cases[0].site.subsoil_class", "unknown site sub-soil class 'Fe'", "Ae, Be, Ce, De, Ee"],
+    ),
+    (
+        "unknown-location",
+        seismic(site="{location: Melborne, subsoil_class: Be}"),
+        ["cases[0].site.location", "'Melborne' is not listed", "Melbourne"],
+    ),
+    (
+        "probability-not-in-table-3-1",
+        seismic(top="annual_probability: 1/700"),
+        ["cases[0].annual_probability", "Table 3.1", "1/500"],
+    ),
+    (
+        "il4-without-probability",
+        seismic(top="importance_level: 4"),
+        ["cases[0].importance_level", "importance level 4", "annual_probability"],
+    ),
+    (
+        "negative-height",
+        seismic(structure="{height: -18 m, system: other}"),
+        ["cases[0].structure.height", "greater than 0"],
+    ),
+    (
+        "levels-without-weights",
+        seismic(structure="{period: 0.5 s, levels: [{height: 3 m}]}"),
+        ["cases[0].structure.levels[0].weight", "required"],
+    ),
+    (
+        "weights-disagree",
+        seismic(
+            structure="{period: 0.5 s, seismic_weight: 2000 kN, "
+            "levels: [{height: 3 m, weight: 1000 kN}, {height: 6 m, weight: 1021 kN}]}"
+        ),
+        ["cases[0].structure", "seismic_weight", "levels", "1.05%", "within 1%"],
+    ),
+    (
+        "levels-not-ascending",
+        seismic(structure="{period: 0.5 s, levels: [{height: 6 m, weight: 1 kN}, {height: 3 m, weight: 1 kN}]}"),
+        ["cases[0].structure.levels", "must increase"],
+    ),
+    (
+        "location-and-hazard-factor",
+        seismic(site="{location: Melbourne, hazard_factor: 0.08, subsoil_class: Be}"),
+        ["cases[0].site", "not both"],
+    ),
     ("no-hazard", seismic(site="{subsoil_class: Be}"), ["cases[0].site", "location"]),
     ("height-without-system", seismic(structure="{height: 10 m}"), ["cases[0].structure", "'system'"]),
-    ("unknown-system", seismic(structure="{height: 10 m, system: steel_moment_fram}"),
-     ["cases[0].structure.system", "steel_moment_frame"]),
+    (
+        "unknown-system",
+        seismic(structure="{height: 10 m, system: steel_moment_fram}"),
+        ["cases[0].structure.system", "steel_moment_frame"],
+    ),
     ("no-period-source", seismic(structure="{ductility: 2}"), ["cases[0].structure", "'period'"]),
-    ("no-probability-source", seismic(top="earthquake_design_category: II"),
-     ["cases[0]", "importance_level"]),
-    ("working-life-not-built-in", seismic(top="importance_level: 2\ndesign_working_life: 100 years"),
-     ["cases[0].design_working_life", "50-year", "annual_probability"]),
-    ("working-life-without-unit", seismic(top="importance_level: 2\ndesign_working_life: 50"),
-     ["cases[0].design_working_life", "50 years"]),
-    ("trilinear-without-fv", seismic(extra="spectrum: {model: trilinear, fa: 1}"),
-     ["cases[0].spectrum", "fv"]),
+    ("no-probability-source", seismic(top="earthquake_design_category: II"), ["cases[0]", "importance_level"]),
+    (
+        "working-life-not-built-in",
+        seismic(top="importance_level: 2\ndesign_working_life: 100 years"),
+        ["cases[0].design_working_life", "50-year", "annual_probability"],
+    ),
+    (
+        "working-life-without-unit",
+        seismic(top="importance_level: 2\ndesign_working_life: 50"),
+        ["cases[0].design_working_life", "50 years"],
+    ),
+    ("trilinear-without-fv", seismic(extra="spectrum: {model: trilinear, fa: 1}"), ["cases[0].spectrum", "fv"]),
     ("fa-with-as1170-4", seismic(extra="spectrum: {fa: 1.25}"), ["cases[0].spectrum", "trilinear"]),
-    ("trilinear-t1-beyond-t2", seismic(extra="spectrum: {model: trilinear, fa: 1, fv: 8}"),
-     ["cases[0].spectrum", "exceeds T2"]),
+    (
+        "trilinear-t1-beyond-t2",
+        seismic(extra="spectrum: {model: trilinear, fa: 1, fv: 8}"),
+        ["cases[0].spectrum", "exceeds T2"],
+    ),
     ("unknown-model", seismic(extra="spectrum: {model: nzs1170.5}"), ["cases[0].spectrum.model", "trilinear"]),
     ("importance-level-5", seismic(top="importance_level: 5"), ["cases[0].importance_level"]),
-    ("ductility-below-1", seismic(structure="{period: 0.5 s, ductility: 0.5}"),
-     ["cases[0].structure.ductility", "at least 1"]),
-    ("impact-without-weight", seismic(structure="{period: 0.5 s}",
-                                      extra="impact: {projectile: {mass: 1 t, velocity: 1 m/s, restitution: 0}}"),
-     ["cases[0]", "seismic_weight"]),
-    ("impact-without-structure", seismic(structure=None,
-                                         extra="impact: {projectile: {mass: 1 t, velocity: 1 m/s, restitution: 0}}"),
-     ["cases[0]", "'structure'"]),
-    ("impact-bad-projectile", seismic(extra="impact: {projectile: {mass: 1 t, restitution: 0}}"),
-     ["cases[0].impact.projectile", "velocity"]),
+    (
+        "ductility-below-1",
+        seismic(structure="{period: 0.5 s, ductility: 0.5}"),
+        ["cases[0].structure.ductility", "at least 1"],
+    ),
+    (
+        "impact-without-weight",
+        seismic(
+            structure="{period: 0.5 s}", extra="impact: {projectile: {mass: 1 t, velocity: 1 m/s, restitution: 0}}"
+        ),
+        ["cases[0]", "seismic_weight"],
+    ),
+    (
+        "impact-without-structure",
+        seismic(structure=None, extra="impact: {projectile: {mass: 1 t, velocity: 1 m/s, restitution: 0}}"),
+        ["cases[0]", "'structure'"],
+    ),
+    (
+        "impact-bad-projectile",
+        seismic(extra="impact: {projectile: {mass: 1 t, restitution: 0}}"),
+        ["cases[0].impact.projectile", "velocity"],
+    ),
     ("misspelt-key", seismic(top="importance_levle: 2"), ["importance_levle", "did you mean 'importance_level'"]),
     ("unknown-expect-key", seismic(extra="expect: {base_sheer: 1 kN}"), ["base_sheer", "did you mean 'base_shear'"]),
 ]
@@ -487,7 +600,9 @@ def test_bad_seismic_input_exits_2_cleanly(tmp_path, cli, name, text, fragments)
 
 def test_bad_input_message_has_the_line(tmp_path, cli):
     path = tmp_path / "bad.yaml"
-    path.write_text("command: seismic\ncases:\n  - name: c\n    site:\n      location: Melborne\n"
-                    "      subsoil_class: Be\n    importance_level: 2\n")
+    path.write_text(
+        "command: seismic\ncases:\n  - name: c\n    site:\n      location: Melborne\n"
+        "      subsoil_class: Be\n    importance_level: 2\n"
+    )
     result = cli("seismic", path, "-o", tmp_path / "r")
     assert f"{path}:5: cases[0].site.location" in result.stderr

@@ -65,8 +65,16 @@ def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
     out = {"x": 0.0, "t_x": 0.0, "gap": 0.0, "t_gap": 0.0, "t_sep": math.nan, "contacts": 1, "nfev": 0}
     while t < t_end:
         gap.direction = -1.0 if contact else 1.0
-        sol = solve_ivp(rhs(contact), (t, t_end), y, method=method, rtol=rtol, atol=atol,
-                        events=[gap, target_velocity, gap_rate], first_step=first_step)
+        sol = solve_ivp(
+            rhs(contact),
+            (t, t_end),
+            y,
+            method=method,
+            rtol=rtol,
+            atol=atol,
+            events=[gap, target_velocity, gap_rate],
+            first_step=first_step,
+        )
         out["nfev"] += sol.nfev
         xs = np.concatenate([sol.y[1], sol.y_events[1][:, 1] if sol.y_events[1].size else []])
         ts = np.concatenate([sol.t, sol.t_events[1]])
@@ -158,8 +166,12 @@ def test_reference_cases_cover_the_required_ranges():
 
 def _energy(case, h):
     m, k, M, K, _, _ = case
-    return (0.5 * m * h["v_projectile"] ** 2 + 0.5 * M * h["v_target"] ** 2
-            + 0.5 * K * h["x_target"] ** 2 + 0.5 * h["contact_force"] ** 2 / k)
+    return (
+        0.5 * m * h["v_projectile"] ** 2
+        + 0.5 * M * h["v_target"] ** 2
+        + 0.5 * K * h["x_target"] ** 2
+        + 0.5 * h["contact_force"] ** 2 / k
+    )
 
 
 period_ratios = st.floats(0.05, 20.0).map(float)
@@ -325,9 +337,18 @@ def test_lorry_on_a_pier():
 # ---------------------------------------------------------------------------------------
 
 
-FIELDS = ("reaction_force", "time_of_peak_reaction", "contact_force", "time_of_peak_contact",
-          "displacement", "separation_time", "contacts", "end_time", "projectile_velocity",
-          "target_velocity")
+FIELDS = (
+    "reaction_force",
+    "time_of_peak_reaction",
+    "contact_force",
+    "time_of_peak_contact",
+    "displacement",
+    "separation_time",
+    "contacts",
+    "end_time",
+    "projectile_velocity",
+    "target_velocity",
+)
 
 
 def test_vectorised_call_equals_scalar_calls():
@@ -430,8 +451,14 @@ def test_time_history_at_start():
 
 @pytest.mark.parametrize(
     "args",
-    [(0.0, 1e4, 100.0, 1e5, 0.0, 10.0), (10.0, -1.0, 100.0, 1e5, 0.0, 10.0), (10.0, 1e4, 100.0, -1.0, 0.0, 10.0),
-     (10.0, 1e4, 100.0, 1e5, -0.1, 10.0), (10.0, 1e4, 100.0, 1e5, 0.0, 0.0), (10.0, 1e4, np.nan, 1e5, 0.0, 10.0)],
+    [
+        (0.0, 1e4, 100.0, 1e5, 0.0, 10.0),
+        (10.0, -1.0, 100.0, 1e5, 0.0, 10.0),
+        (10.0, 1e4, 100.0, -1.0, 0.0, 10.0),
+        (10.0, 1e4, 100.0, 1e5, -0.1, 10.0),
+        (10.0, 1e4, 100.0, 1e5, 0.0, 0.0),
+        (10.0, 1e4, np.nan, 1e5, 0.0, 10.0),
+    ],
 )
 def test_invalid_inputs_are_rejected(args):
     with pytest.raises(ValueError):

@@ -22,19 +22,21 @@ def _json(cli, path):
 
 def _case(m, v, k, M, T, h=None):
     speed = f"drop_height: {h}" if h else f"velocity: {v}"
-    return (f"command: impact\ncases:\n  - name: c\n    projectile: {{mass: {m}, {speed}, restitution: 0.3,"
-            f" stiffness: {k}}}\n    target: {{mass: {M}, period: {T}}}\n")
+    return (
+        f"command: impact\ncases:\n  - name: c\n    projectile: {{mass: {m}, {speed}, restitution: 0.3,"
+        f" stiffness: {k}}}\n    target: {{mass: {M}, period: {T}}}\n"
+    )
 
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(m=st.floats(1, 1000), v=st.floats(1, 40), k=st.floats(1e3, 1e7), M=st.floats(10, 1e5),
-       T=st.floats(0.02, 3))
+@given(m=st.floats(1, 1000), v=st.floats(1, 40), k=st.floats(1e3, 1e7), M=st.floats(10, 1e5), T=st.floats(0.02, 3))
 def test_customary_units_give_the_same_si_answer(tmp_path, cli, m, v, k, M, T):
     si = tmp_path / "si.yaml"
     us = tmp_path / "us.yaml"
     si.write_text(_case(f"{m!r} kg", f"{v!r} m/s", f"{k!r} N/m", f"{M!r} kg", f"{T!r} s"))
-    us.write_text(_case(f"{m / LB!r} lb", f"{v / MPH!r} mph", f"{k / LBF_PER_FT!r} lbf/ft", f"{M / LB!r} lb",
-                        f"{T * 1000!r} ms"))
+    us.write_text(
+        _case(f"{m / LB!r} lb", f"{v / MPH!r} mph", f"{k / LBF_PER_FT!r} lbf/ft", f"{M / LB!r} lb", f"{T * 1000!r} ms")
+    )
     a, b = _json(cli, si), _json(cli, us)
     assert a.keys() == b.keys()
     for key in a:

@@ -50,8 +50,15 @@ def _bounds_message(kind: str, value: float, given: Any, gt, ge, lt, le) -> str 
     return None
 
 
-def quantity(kind: str, *, gt: float | None = None, ge: float | None = None,
-             lt: float | None = None, le: float | None = None, optional: bool = False):
+def quantity(
+    kind: str,
+    *,
+    gt: float | None = None,
+    ge: float | None = None,
+    lt: float | None = None,
+    le: float | None = None,
+    optional: bool = False,
+):
     """An annotated float field holding a quantity of ``kind`` in SI, with range checks."""
 
     def parse(value: Any) -> float | None:
@@ -185,8 +192,7 @@ def _message(model: type[BaseModel], err: dict, loc: tuple) -> tuple[tuple, str]
         parent = _model_at(model, loc[:-1])
         allowed = sorted(parent.model_fields) if parent else []
         close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
-        hint = f" (did you mean '{close[0]}'?)" if close else (
-            f" (allowed: {', '.join(allowed)})" if allowed else "")
+        hint = f" (did you mean '{close[0]}'?)" if close else (f" (allowed: {', '.join(allowed)})" if allowed else "")
         return loc, f"unknown key '{key}'{hint}"
     if kind == "missing":
         return loc, "required key is missing"
@@ -203,8 +209,7 @@ def _message(model: type[BaseModel], err: dict, loc: tuple) -> tuple[tuple, str]
     return loc, msg
 
 
-def problems_from(error: ValidationError, model: type[BaseModel], file: str,
-                  lines: dict[tuple, int]) -> list[Problem]:
+def problems_from(error: ValidationError, model: type[BaseModel], file: str, lines: dict[tuple, int]) -> list[Problem]:
     """Turn a pydantic ValidationError into located, deduplicated problems."""
     seen: set[tuple[tuple, str]] = set()
     out: list[Problem] = []
@@ -222,16 +227,24 @@ def problems_from(error: ValidationError, model: type[BaseModel], file: str,
     return out
 
 
-def validate_file(data: dict, lines: dict[tuple, int], file: str, case_model: type[CaseT],
-                  command: str | None) -> CaseFile[CaseT]:
+def validate_file(
+    data: dict, lines: dict[tuple, int], file: str, case_model: type[CaseT], command: str | None
+) -> CaseFile[CaseT]:
     """Validate loaded YAML as a case file of ``case_model`` (raises InputError)."""
     given = data.get("command")
     if command is not None and given is not None and given != command:
-        raise InputError([Problem(file, lines.get(("command",)), "command",
-                                  f"this file is for 'actions {given}', not 'actions {command}'")])
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    lines.get(("command",)),
+                    "command",
+                    f"this file is for 'actions {given}', not 'actions {command}'",
+                )
+            ]
+        )
     model = CaseFile[case_model]  # type: ignore[valid-type]
     try:
         return model.model_validate(data)
     except ValidationError as exc:
         raise InputError(problems_from(exc, model, file, lines)) from None
-

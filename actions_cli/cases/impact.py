@@ -103,9 +103,11 @@ class Sweep(Strict):
 
     target_period: PeriodRange
     projectile_period: list[quantity("period", gt=0)] | None = Field(  # type: ignore[valid-type]
-        default=None, min_length=1, max_length=12)
+        default=None, min_length=1, max_length=12
+    )
     projectile_stiffness: list[quantity("stiffness", gt=0)] | None = Field(  # type: ignore[valid-type]
-        default=None, min_length=1, max_length=12)
+        default=None, min_length=1, max_length=12
+    )
 
     @model_validator(mode="after")
     def _one_list(self):
@@ -124,8 +126,14 @@ class ImpactCase(CaseBase):
     @model_validator(mode="after")
     def _sweep_needs_softness(self):
         s = self.sweep
-        if s is not None and s.projectile_period is None and s.projectile_stiffness is None \
-                and not self.projectile.is_soft:
-            raise ValueError("a sweep needs projectile periods or stiffnesses: give "
-                             "'sweep.projectile_period' or a soft projectile (stiffness or period)")
+        if (
+            s is not None
+            and s.projectile_period is None
+            and s.projectile_stiffness is None
+            and not self.projectile.is_soft
+        ):
+            raise ValueError(
+                "a sweep needs projectile periods or stiffnesses: give "
+                "'sweep.projectile_period' or a soft projectile (stiffness or period)"
+            )
         return self

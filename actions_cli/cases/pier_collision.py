@@ -77,8 +77,11 @@ class Vehicle(Strict):
     def _complete(self):
         preset = self.preset_data
         missing = []
-        for name, what, example in (("mass", "vehicle mass m", "30 t"), ("speed", "speed v0", "90 km/h"),
-                                    ("stiffness", "equivalent crushing stiffness k", "300 kN/m")):
+        for name, what, example in (
+            ("mass", "vehicle mass m", "30 t"),
+            ("speed", "speed v0", "90 km/h"),
+            ("stiffness", "equivalent crushing stiffness k", "300 kN/m"),
+        ):
             if getattr(self, name) is None and (preset is None or getattr(preset, name) is None):
                 missing.append((name, what, example))
         if missing:
@@ -87,8 +90,9 @@ class Vehicle(Strict):
             if preset is None:
                 raise ValueError(f"give {names} (or a 'preset'), e.g. {examples}")
             name, what, example = missing[0]
-            raise ValueError(f"give '{name}' ({what}), e.g. '{name}: {example}': preset '{preset.id}' "
-                             "has none built in")
+            raise ValueError(
+                f"give '{name}' ({what}), e.g. '{name}: {example}': preset '{preset.id}' has none built in"
+            )
         return self
 
     @property
@@ -125,8 +129,10 @@ class Section(Strict):
         needs = {"circular": ("diameter",), "rectangular": ("width", "depth")}[self.shape]
         extra = [n for n in ("diameter", "width", "depth") if n not in needs and getattr(self, n) is not None]
         if extra:
-            raise ValueError(f"a {self.shape} section takes {' and '.join(repr(n) for n in needs)}, "
-                             f"not {', '.join(repr(n) for n in extra)}")
+            raise ValueError(
+                f"a {self.shape} section takes {' and '.join(repr(n) for n in needs)}, "
+                f"not {', '.join(repr(n) for n in extra)}"
+            )
         missing = [n for n in needs if getattr(self, n) is None]
         if missing:
             raise ValueError(f"a {self.shape} section needs {' and '.join(repr(n) for n in missing)}")
@@ -173,8 +179,10 @@ class Pier(Strict):
             if self.impact_height is not None:
                 raise ValueError("with a 'column', give the impact height as 'column.impact_height'")
             if lumped:
-                raise ValueError(f"give either 'column' or 'mass' with 'stiffness' (or 'period'), not both "
-                                 f"(got 'column' and {', '.join(repr(n) for n in lumped)})")
+                raise ValueError(
+                    f"give either 'column' or 'mass' with 'stiffness' (or 'period'), not both "
+                    f"(got 'column' and {', '.join(repr(n) for n in lumped)})"
+                )
             return self
         if self.mass is None:
             raise ValueError("give 'mass' with 'stiffness' (or 'period'), or a 'column'")
@@ -211,8 +219,9 @@ class CodeLoadEntry(Strict):
         if self.id is None:
             missing = [n for n in ("name", "force", "reference") if getattr(self, n) is None]
             if missing:
-                raise ValueError(f"a custom code load needs {', '.join(repr(n) for n in missing)} "
-                                 "(or give a built-in 'id')")
+                raise ValueError(
+                    f"a custom code load needs {', '.join(repr(n) for n in missing)} (or give a built-in 'id')"
+                )
         return self
 
     @property
@@ -240,8 +249,10 @@ class PierCollisionCase(CaseBase):
         if value is not None and value.deceleration is None and vehicle is not None:
             preset = vehicle.preset_data
             if preset is None or preset.deceleration is None:
-                raise ValueError("give 'deceleration' (e.g. 'deceleration: 3 m/s^2', the EN 1991-1-7 "
-                                 "Table C.1 value): the vehicle has no preset deceleration")
+                raise ValueError(
+                    "give 'deceleration' (e.g. 'deceleration: 3 m/s^2', the EN 1991-1-7 "
+                    "Table C.1 value): the vehicle has no preset deceleration"
+                )
         return value
 
     @field_validator("code_loads")

@@ -130,7 +130,8 @@ class Structure(Strict):
                 if not b.height > a.height:
                     raise ValueError(
                         f"level heights must increase from the bottom level up: levels[{i + 1}] at "
-                        f"{b.height:g} m is not above levels[{i}] at {a.height:g} m")
+                        f"{b.height:g} m is not above levels[{i}] at {a.height:g} m"
+                    )
         return v
 
     @model_validator(mode="after")
@@ -143,7 +144,8 @@ class Structure(Strict):
             if self.system is None:
                 raise ValueError(
                     "'height' without 'period' needs 'system' for kt (Cl 6.2.3): one of "
-                    + ", ".join(as1170_4.PERIOD_COEFFICIENTS))
+                    + ", ".join(as1170_4.PERIOD_COEFFICIENTS)
+                )
         if self.seismic_weight is not None and self.levels is not None:
             total = sum(lv.weight for lv in self.levels)
             diff = abs(total - self.seismic_weight) / self.seismic_weight
@@ -151,7 +153,8 @@ class Structure(Strict):
                 raise ValueError(
                     f"'seismic_weight' ({self.seismic_weight / 1e3:g} kN) and the sum of the 'levels' "
                     f"weights ({total / 1e3:g} kN) differ by {diff:.2%}; they must agree within "
-                    f"{WEIGHT_AGREEMENT:.0%} (give one, or correct them)")
+                    f"{WEIGHT_AGREEMENT:.0%} (give one, or correct them)"
+                )
         return self
 
     @property
@@ -180,7 +183,8 @@ class Spectrum(Strict):
                 raise ValueError(
                     "the trilinear model (Unified model, Sec. 2) needs the site factors 'fa' and 'fv' "
                     f"(missing: {', '.join(missing)}); the paper uses Fa = 1, Fv = 1 for rock (B) and "
-                    "Fa = 1.25, Fv = 3.5 for its class D")
+                    "Fa = 1.25, Fv = 3.5 for its class D"
+                )
             from actions_cli.mechanics import spectrum as avd
 
             try:  # T1/T2 depends on Fv/Fa only (Z cancels), so any Z checks it
@@ -192,7 +196,8 @@ class Spectrum(Strict):
             if given:
                 raise ValueError(
                     f"{', '.join(given)}: site factors belong to 'model: trilinear'; the as1170.4 "
-                    "model takes its shape from Table 6.4 for the site's subsoil_class")
+                    "model takes its shape from Table 6.4 for the site's subsoil_class"
+                )
         return self
 
 
@@ -231,28 +236,38 @@ class SeismicCase(CaseBase):
             raise ValueError(
                 "importance level 4: the annual probability of exceedance is not built in (sources "
                 "give 1/1500 or 1/2500); read AS/NZS 1170.0 Table 3.3 and the building regulations "
-                "and state 'annual_probability' (for example 1/2500)")
+                "and state 'annual_probability' (for example 1/2500)"
+            )
         return v
 
     @field_validator("design_working_life")
     @classmethod
     def _life_built_in(cls, v: float, info: ValidationInfo) -> float:
         il = info.data.get("importance_level")
-        if il is not None and il != 4 and info.data.get("annual_probability") is None \
-                and "annual_probability" in info.data:
+        if (
+            il is not None
+            and il != 4
+            and info.data.get("annual_probability") is None
+            and "annual_probability" in info.data
+        ):
             lookup(as1170_0.earthquake_annual_probability, il, v)
         return v
 
     @model_validator(mode="after")
     def _probability_source_and_impact(self):
         if self.importance_level is None and self.annual_probability is None and self.probability_factor is None:
-            raise ValueError("give 'importance_level' (with 'design_working_life', default 50 years), "
-                             "'annual_probability' or 'probability_factor'")
+            raise ValueError(
+                "give 'importance_level' (with 'design_working_life', default 50 years), "
+                "'annual_probability' or 'probability_factor'"
+            )
         if self.impact is not None:
             if self.structure is None:
-                raise ValueError("'impact' strikes the seismic structure: give 'structure' (its period "
-                                 "is the target's period)")
+                raise ValueError(
+                    "'impact' strikes the seismic structure: give 'structure' (its period is the target's period)"
+                )
             if self.structure.total_weight is None:
-                raise ValueError("'impact': the unified view compares the base shear with the impact "
-                                 "reaction: give 'structure.seismic_weight' or 'structure.levels'")
+                raise ValueError(
+                    "'impact': the unified view compares the base shear with the impact "
+                    "reaction: give 'structure.seismic_weight' or 'structure.levels'"
+                )
         return self

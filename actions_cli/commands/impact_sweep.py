@@ -74,24 +74,48 @@ def compute(case: ImpactCase, v0: float) -> SweepData:
     peaks = twodof.peaks(p.mass, k[:, None], t.mass, K, t.damping, v0)
     V = float(mech.target_velocity(p.mass, p.restitution, v0, t.mass))
     A, D = mech.generalised_response(V, T[None, :], Tm[:, None])
-    return SweepData(p.mass, t.mass, v0, V, t.damping, T, Tm, k,
-                     np.asarray(peaks.reaction_force), np.asarray(peaks.contact_force),
-                     np.asarray(peaks.displacement), np.asarray(peaks.time_of_peak_reaction),
-                     t.mass * A, D)
+    return SweepData(
+        p.mass,
+        t.mass,
+        v0,
+        V,
+        t.damping,
+        T,
+        Tm,
+        k,
+        np.asarray(peaks.reaction_force),
+        np.asarray(peaks.contact_force),
+        np.asarray(peaks.displacement),
+        np.asarray(peaks.time_of_peak_reaction),
+        t.mass * A,
+        D,
+    )
 
 
 def to_csv(data: SweepData) -> str:
     """One row per analysis, SI units named in the header."""
     out = io.StringIO()
-    out.write("projectile_period_s,contact_stiffness_N_per_m,target_period_s,target_stiffness_N_per_m,"
-              "th_reaction_force_N,th_contact_force_N,th_displacement_m,th_time_of_peak_reaction_s,"
-              "generalised_force_N,generalised_displacement_m,force_ratio_reaction_to_contact\n")
+    out.write(
+        "projectile_period_s,contact_stiffness_N_per_m,target_period_s,target_stiffness_N_per_m,"
+        "th_reaction_force_N,th_contact_force_N,th_displacement_m,th_time_of_peak_reaction_s,"
+        "generalised_force_N,generalised_displacement_m,force_ratio_reaction_to_contact\n"
+    )
     K = mech.stiffness_from_period(data.M, data.T)
     for i, (tm, k) in enumerate(zip(data.Tm, data.k, strict=True)):
         for j, T in enumerate(data.T):
-            row = (tm, k, T, K[j], data.reaction[i, j], data.contact[i, j], data.displacement[i, j],
-                   data.time_of_peak[i, j], data.generalised_force[i, j], data.generalised_displacement[i, j],
-                   data.reaction[i, j] / data.contact[i, j])
+            row = (
+                tm,
+                k,
+                T,
+                K[j],
+                data.reaction[i, j],
+                data.contact[i, j],
+                data.displacement[i, j],
+                data.time_of_peak[i, j],
+                data.generalised_force[i, j],
+                data.generalised_displacement[i, j],
+                data.reaction[i, j] / data.contact[i, j],
+            )
             out.write(",".join(f"{x:.10g}" for x in row) + "\n")
     return out.getvalue()
 
@@ -107,33 +131,70 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
         r"K_j = M\left(\frac{2\pi}{T_j}\right)^2,\; k_i = m\left(\frac{2\pi}{T_{m,i}}\right)^2",
         f"{n} analyses",
         note=f"{len(data.Tm)} projectile periods × {len(data.T)} target periods from {r.start:g} s to "
-             f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %",
+        f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %",
     )
     rows = []
     for i, tm in enumerate(data.Tm):
         j = int(np.argmax(data.reaction[i]))
         ratio = data.generalised_force[i] / data.reaction[i]
-        rows.append([f"{tm:.4g}", f"{data.k[i] / 1e3:.4g}", f"{data.reaction[i, j] / 1e3:.4g}",
-                     f"{data.T[j]:.4g}", f"{data.displacement[i].max() * 1e3:.4g}",
-                     f"{ratio.min():.3g}", f"{ratio.max():.3g}"])
+        rows.append(
+            [
+                f"{tm:.4g}",
+                f"{data.k[i] / 1e3:.4g}",
+                f"{data.reaction[i, j] / 1e3:.4g}",
+                f"{data.T[j]:.4g}",
+                f"{data.displacement[i].max() * 1e3:.4g}",
+                f"{ratio.min():.3g}",
+                f"{ratio.max():.3g}",
+            ]
+        )
         if ratio.min() < 1.0:
-            sheet.warn(f"Sweep, Tm = {tm:.4g} s: the generalised model is below the 2DOF reaction for some "
-                       f"target periods (smallest ratio {ratio.min():.3g}).")
-    sheet.tables.append(Table(
-        "Sweep summary (2DOF model)", "Unified model, Section 5, Figures 12–15",
-        ["Tm (s)", "k (kN/m)", "max reaction (kN)", "at T (s)", "max Δ (mm)",
-         "min F_gen/F_2DOF", "max F_gen/F_2DOF"], rows))
-    sheet.figures.extend([
-        FigureSpec("sweep-action-diagram", "Sweep: 2DOF peak reactions against the generalised model on the "
-                   "action diagram (cf. paper Figure 12)", lambda: _fig("action_diagram", data)),
-        FigureSpec("sweep-acceleration", "Sweep: acceleration demand (peak reaction / M) against the target "
-                   "period for each Tm (cf. Figure 14a)", lambda: _fig("acceleration_spectrum", data)),
-        FigureSpec("sweep-force-ratio", "Sweep: force ratio (peak reaction / peak contact force) against T/Tm "
-                   "(cf. Figure 14b)", lambda: _fig("force_ratio", data)),
-        FigureSpec("sweep-displacement", "Sweep: displacement demand against the target period for each Tm, "
-                   "with the hard benchmark Δ = V·T/2π (cf. Figure 15)", lambda: _fig("displacement_spectrum", data)),
-        FigureSpec("sweep-data", "every analysis of the sweep (SI units)", lambda: to_csv(data), kind="csv"),
-    ])
+            sheet.warn(
+                f"Sweep, Tm = {tm:.4g} s: the generalised model is below the 2DOF reaction for some "
+                f"target periods (smallest ratio {ratio.min():.3g})."
+            )
+    sheet.tables.append(
+        Table(
+            "Sweep summary (2DOF model)",
+            "Unified model, Section 5, Figures 12–15",
+            [
+                "Tm (s)",
+                "k (kN/m)",
+                "max reaction (kN)",
+                "at T (s)",
+                "max Δ (mm)",
+                "min F_gen/F_2DOF",
+                "max F_gen/F_2DOF",
+            ],
+            rows,
+        )
+    )
+    sheet.figures.extend(
+        [
+            FigureSpec(
+                "sweep-action-diagram",
+                "Sweep: 2DOF peak reactions against the generalised model on the action diagram (cf. paper Figure 12)",
+                lambda: _fig("action_diagram", data),
+            ),
+            FigureSpec(
+                "sweep-acceleration",
+                "Sweep: acceleration demand (peak reaction / M) against the target period for each Tm (cf. Figure 14a)",
+                lambda: _fig("acceleration_spectrum", data),
+            ),
+            FigureSpec(
+                "sweep-force-ratio",
+                "Sweep: force ratio (peak reaction / peak contact force) against T/Tm (cf. Figure 14b)",
+                lambda: _fig("force_ratio", data),
+            ),
+            FigureSpec(
+                "sweep-displacement",
+                "Sweep: displacement demand against the target period for each Tm, "
+                "with the hard benchmark Δ = V·T/2π (cf. Figure 15)",
+                lambda: _fig("displacement_spectrum", data),
+            ),
+            FigureSpec("sweep-data", "every analysis of the sweep (SI units)", lambda: to_csv(data), kind="csv"),
+        ]
+    )
     return data
 
 

@@ -211,8 +211,7 @@ def backbone_demand_intersection(displacements, forces, M, V):
     s = np.diff(f) / np.diff(d)
     # On segment i, F = f_i + s·x with x = Δ − d_i:  F·Δ = s x² + (f_i + s d_i) x + f_i d_i
     knots = f * d
-    delta = _solve_on_segments(d, f, knots, M * np.asarray(V, float) ** 2,
-                               s, f[:-1] + s * d[:-1], f[:-1] * d[:-1])
+    delta = _solve_on_segments(d, f, knots, M * np.asarray(V, float) ** 2, s, f[:-1] + s * d[:-1], f[:-1] * d[:-1])
     return delta, np.interp(delta, d, f, right=np.nan)
 
 
@@ -225,5 +224,4 @@ def backbone_energy_displacement(displacements, forces, M, V):
     d, f = _backbone_arrays(displacements, forces)
     s = np.diff(f) / np.diff(d)
     work = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(d))])
-    return _solve_on_segments(d, f, work, 0.5 * M * np.asarray(V, float) ** 2,
-                              0.5 * s, f[:-1], work[:-1])
+    return _solve_on_segments(d, f, work, 0.5 * M * np.asarray(V, float) ** 2, 0.5 * s, f[:-1], work[:-1])

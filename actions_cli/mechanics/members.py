@@ -171,9 +171,7 @@ def rectangular_section(width, depth) -> Section:
     _positive("depth", depth)
     b = np.asarray(width, dtype=float)
     d = np.asarray(depth, dtype=float)
-    return Section(
-        area=_scalar(rectangular_area(b, d)), second_moment=_scalar(rectangular_second_moment(b, d))
-    )
+    return Section(area=_scalar(rectangular_area(b, d)), second_moment=_scalar(rectangular_second_moment(b, d)))
 
 
 def _scalar(x):
@@ -187,9 +185,7 @@ def _scalar(x):
 
 def _check_support(support: str) -> None:
     if support not in SUPPORTS:
-        raise ValueError(
-            f"unknown support {support!r}; valid supports: {', '.join(SUPPORTS)}"
-        )
+        raise ValueError(f"unknown support {support!r}; valid supports: {', '.join(SUPPORTS)}")
 
 
 def check_impact_height(support: str, L, a) -> None:
@@ -273,10 +269,7 @@ def static_deflected_shape(support: str, L, a, z, EI=1.0):
 
 def normalised_shape(support: str, L, a, z):
     """Static deflected shape ψ(z) = δ(z)/δ(a), equal to 1 at the impact point (dimensionless)."""
-    return _scalar(
-        static_deflected_shape(support, L, a, z)
-        / static_deflected_shape(support, L, a, a)
-    )
+    return _scalar(static_deflected_shape(support, L, a, z) / static_deflected_shape(support, L, a, a))
 
 
 # --------------------------------------------------------------------------- stiffness
@@ -419,9 +412,7 @@ def effective_mass(support: str, mass_per_length, L, a, top_mass=0.0):
     ``mass_per_length`` μ in kg/m, ``L`` and ``a`` in m, ``top_mass`` in kg (lumped at the
     top; contributes nothing for a laterally held top, where ψ(L) = 0).
     """
-    if np.any(np.asarray(mass_per_length, dtype=float) < 0) or np.any(
-        np.asarray(top_mass, dtype=float) < 0
-    ):
+    if np.any(np.asarray(mass_per_length, dtype=float) < 0) or np.any(np.asarray(top_mass, dtype=float) < 0):
         raise ValueError("mass per length and top mass must not be negative")
     alpha = mass_participation(support, L, a)
     psi_L = top_shape_value(support, L, a)

@@ -43,6 +43,4 @@ TEST_VEHICLE_SPEED = 50.0 * MPH
 """Background test vehicle speed: 50 mph (22.352 m/s), in m/s."""
 TEST_VEHICLE_STIFFNESS = None
 """Crushing stiffness of the test vehicle: not given in the provisions; the user states it."""
-TEST_VEHICLE_REFERENCE = (
-    "AASHTO LRFD 3.6.5 (2012) background: 80 000 lb tractor-trailer at 50 mph"
-)
+TEST_VEHICLE_REFERENCE = "AASHTO LRFD 3.6.5 (2012) background: 80 000 lb tractor-trailer at 50 mph"

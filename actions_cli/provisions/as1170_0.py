@@ -30,9 +30,7 @@ _STATE_IT = (
 )
 
 
-def earthquake_annual_probability(
-    importance_level: int, design_working_life: float = 50.0
-) -> float:
+def earthquake_annual_probability(importance_level: int, design_working_life: float = 50.0) -> float:
     """Annual probability of exceedance P for the earthquake ultimate limit state.
 
     AS/NZS 1170.0 Table 3.3 (Appendix F, Table F2), Australia, 50-year design working
@@ -45,8 +43,7 @@ def earthquake_annual_probability(
     """
     if importance_level not in (1, 2, 3, 4) or isinstance(importance_level, bool):
         raise ProvisionLookupError(
-            f"{STANDARD} Table 3.3: importance level must be 1, 2, 3 or 4, "
-            f"got {importance_level!r}"
+            f"{STANDARD} Table 3.3: importance level must be 1, 2, 3 or 4, got {importance_level!r}"
         )
     life = float(design_working_life)
     if not math.isclose(life, DESIGN_WORKING_LIFE, rel_tol=1e-9):

@@ -93,8 +93,7 @@ def _return_period(annual_probability: float, where: str) -> float:
         p = float(annual_probability)
     except (TypeError, ValueError):
         raise ProvisionLookupError(
-            f"{STANDARD} {where}: annual probability of exceedance must be a number, "
-            f"got {annual_probability!r}"
+            f"{STANDARD} {where}: annual probability of exceedance must be a number, got {annual_probability!r}"
         ) from None
     if not (math.isfinite(p) and 0.0 < p < 1.0):
         raise ProvisionLookupError(
@@ -154,9 +153,7 @@ def kpz_product(kp, z):
     return kp * z
 
 
-def kpz_with_minimum(
-    kpz: float, annual_probability: float | None
-) -> tuple[float, float | None, bool]:
+def kpz_with_minimum(kpz: float, annual_probability: float | None) -> tuple[float, float | None, bool]:
     """kpZ with the Amendment 2 floor applied: ``(kpz_used, floor_or_None, raised)``.
 
     AS 1170.4–2007 Amendment 2, Cl 3.1 / Table 3.3: kpZ is not taken less than (kpZ)min for
@@ -544,9 +541,7 @@ def base_shear(coefficient, wt):
 
 @formula(
     ref="AS 1170.4–2007 Cl 6.3",
-    latex=(
-        r"k = \min\!\left(2,\ \max\!\left(1,\ 1 + \frac{T_1 - 0.5}{2}\right)\right)"
-    ),
+    latex=(r"k = \min\!\left(2,\ \max\!\left(1,\ 1 + \frac{T_1 - 0.5}{2}\right)\right)"),
     subst=r"\min\!\left(2,\ \max\!\left(1,\ 1 + \frac{<t1> - 0.5}{2}\right)\right)",
     units={"t1": "s"},
     result_unit="",
@@ -654,10 +649,7 @@ def is_listed_sp_mu(mu: float, sp: float) -> bool:
     Values match within 1e-6. An unlisted combination is not an error here: the command
     decides whether to warn.
     """
-    return any(
-        math.isclose(mu, m, abs_tol=1e-6) and math.isclose(sp, s, abs_tol=1e-6)
-        for m, s in SP_MU_STEEL_CONCRETE
-    )
+    return any(math.isclose(mu, m, abs_tol=1e-6) and math.isclose(sp, s, abs_tol=1e-6) for m, s in SP_MU_STEEL_CONCRETE)
 
 
 # ---------------------------------------------------------------------------------------
@@ -713,17 +705,13 @@ def earthquake_design_category(
     kpz = float(kpz)
     hn = float(height)
     if not (math.isfinite(hn) and hn >= 0.0):
-        raise ValueError(
-            f"{STANDARD} Table 2.1: structure height hn must be >= 0 m, got {height!r}"
-        )
+        raise ValueError(f"{STANDARD} Table 2.1: structure height hn must be >= 0 m, got {height!r}")
     if not (math.isfinite(kpz) and kpz >= 0.0):
         raise ValueError(f"{STANDARD} Table 2.1: kpZ must be >= 0, got {kpz!r}")
 
     head = f"{STANDARD} Table 2.1 (2007 form): IL{il}"
     if il == 1:
-        return None, (
-            f"{head}: importance level 1 structures are not designed for earthquake actions"
-        )
+        return None, (f"{head}: importance level 1 structures are not designed for earthquake actions")
     if il == 4:
         cat = "II" if not _ge(hn, 12.0) else "III"
         rel = "<" if cat == "II" else "≥"

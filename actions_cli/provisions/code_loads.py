@@ -117,6 +117,4 @@ def code_load(id: str) -> CodeLoad:
     try:
         return CODE_LOADS[id]
     except KeyError:
-        raise ProvisionLookupError(
-            f"no built-in code load {id!r}; valid ids: {', '.join(CODE_LOADS)}"
-        ) from None
+        raise ProvisionLookupError(f"no built-in code load {id!r}; valid ids: {', '.join(CODE_LOADS)}") from None

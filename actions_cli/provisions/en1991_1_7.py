@@ -90,9 +90,7 @@ def approach_speed(v0, a, s):
 
 def stops_before(v0, a, s):
     """True where a vehicle at v0 decelerating at a stops within the distance s (vr = 0)."""
-    return np.asarray(v0, dtype=float) ** 2 <= 2.0 * np.asarray(
-        a, dtype=float
-    ) * np.asarray(s, dtype=float)
+    return np.asarray(v0, dtype=float) ** 2 <= 2.0 * np.asarray(a, dtype=float) * np.asarray(s, dtype=float)
 
 
 LORRY_STIFFNESS = 300e3
@@ -175,7 +173,6 @@ LORRY_IMPACT_HEIGHT_RANGE = (0.5, 1.5)
 """Lorries: collision force between 0.5 m and 1.5 m above the carriageway (Cl 4.3.1). Medium."""
 
 
-
 @dataclass(frozen=True)
 class Table41Row:
     """EN 1991-1-7 Table 4.1: Fdx, Fdy (N) for a category of traffic; ``vehicle`` 'lorry' or 'car'."""
@@ -196,9 +193,7 @@ TABLE_4_1: dict[str, Table41Row] = {
         Table41Row("country", "Country roads", 750e3, 375e3, "lorry"),
         Table41Row("urban", "Urban roads", 500e3, 250e3, "lorry"),
         Table41Row("courtyard-cars", "Courtyards and garages, cars", 50e3, 25e3, "car"),
-        Table41Row(
-            "courtyard-lorries", "Courtyards and garages, lorries", 150e3, 75e3, "lorry"
-        ),
+        Table41Row("courtyard-lorries", "Courtyards and garages, lorries", 150e3, 75e3, "lorry"),
     )
 }
 """EN 1991-1-7 Table 4.1 indicative equivalent static design forces (Medium)."""

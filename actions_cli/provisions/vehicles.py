@@ -70,6 +70,4 @@ def vehicle_preset(id: str) -> Vehicle:
     try:
         return VEHICLES[id]
     except KeyError:
-        raise ProvisionLookupError(
-            f"no built-in design vehicle {id!r}; valid ids: {', '.join(VEHICLES)}"
-        ) from None
+        raise ProvisionLookupError(f"no built-in design vehicle {id!r}; valid ids: {', '.join(VEHICLES)}") from None

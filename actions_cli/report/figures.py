@@ -27,8 +27,7 @@ STYLE = {
     "grid.linewidth": 0.6,
     "axes.spines.top": False,
     "axes.spines.right": False,
-    "axes.prop_cycle": cycler(
-        color=["#1f4e79", "#c0392b", "#27864a", "#8e44ad", "#d68910", "#5d6d7e"]),
+    "axes.prop_cycle": cycler(color=["#1f4e79", "#c0392b", "#27864a", "#8e44ad", "#d68910", "#5d6d7e"]),
     "legend.frameon": False,
     "legend.fontsize": 7.5,
     "path.simplify": False,
@@ -67,38 +66,62 @@ def add_g_axis(ax) -> None:
     sec.set_ylabel("acceleration (g)")
 
 
-def label_point(ax, x: float, y: float, text: str, color: str, dx: int = 8, dy: int = 8,
-                ha: str = "left") -> None:
+def label_point(ax, x: float, y: float, text: str, color: str, dx: int = 8, dy: int = 8, ha: str = "left") -> None:
     """Mark a point and label it (offset in points)."""
     ax.plot([x], [y], "o", color=color, ms=5, zorder=5)
-    ax.annotate(text, (x, y), xytext=(dx, dy), textcoords="offset points", fontsize=7.5, color=color, ha=ha,
-                bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.85})
+    ax.annotate(
+        text,
+        (x, y),
+        xytext=(dx, dy),
+        textcoords="offset points",
+        fontsize=7.5,
+        color=color,
+        ha=ha,
+        bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.85},
+    )
 
 
-def demand_curve(ax, V: float, dmax_mm: float, Tm: float | None, label: str | None = None,
-                 color: str = DEMAND) -> None:
+def demand_curve(ax, V: float, dmax_mm: float, Tm: float | None, label: str | None = None, color: str = DEMAND) -> None:
     """The demand hyperbola A·Δ = V² (Eq. 3), capped flat at 2πV/Tm for a soft projectile."""
     d = np.linspace(dmax_mm / 400, dmax_mm, 400) / 1e3
     a = V**2 / d
     if Tm is not None:
         a_cap = 2 * np.pi * V / Tm
         ax.plot(d * 1e3, a, ls=":", lw=1.0, color=color, alpha=0.6)
-        ax.plot(d * 1e3, np.minimum(a, a_cap), color=color, lw=1.8,
-                label=label or rf"demand, capped at $2\pi V/T_m$ = {a_cap:.3g} m/s²")
+        ax.plot(
+            d * 1e3,
+            np.minimum(a, a_cap),
+            color=color,
+            lw=1.8,
+            label=label or rf"demand, capped at $2\pi V/T_m$ = {a_cap:.3g} m/s²",
+        )
         dm = V * Tm / (2 * np.pi)
         rad = np.array([0, min(dm * 1.6, dmax_mm / 1e3)])
-        ax.plot(rad * 1e3, (2 * np.pi / Tm) ** 2 * rad, ls="--", lw=1.0, color=SOFT,
-                label=rf"radial line for $T_m$ = {Tm:.3g} s")
+        ax.plot(
+            rad * 1e3,
+            (2 * np.pi / Tm) ** 2 * rad,
+            ls="--",
+            lw=1.0,
+            color=SOFT,
+            label=rf"radial line for $T_m$ = {Tm:.3g} s",
+        )
     else:
         ax.plot(d * 1e3, a, color=color, lw=1.8, label=label or rf"demand $A\Delta = V^2$, V = {V:.3g} m/s")
 
 
-def impact_action_diagram(*, V: float, T: float, Tm: float | None, M: float,
-                          design: tuple[float, float], hard: tuple[float, float],
-                          capacity: list[tuple[float, float]] | None = None,
-                          nonlinear: tuple[float, float] | None = None,
-                          energy_displacement: float | None = None,
-                          extra_points: list[tuple[float, float, str]] | None = None) -> str:
+def impact_action_diagram(
+    *,
+    V: float,
+    T: float,
+    Tm: float | None,
+    M: float,
+    design: tuple[float, float],
+    hard: tuple[float, float],
+    capacity: list[tuple[float, float]] | None = None,
+    nonlinear: tuple[float, float] | None = None,
+    energy_displacement: float | None = None,
+    extra_points: list[tuple[float, float, str]] | None = None,
+) -> str:
     """Action diagram of an impact case (paper Figures 8 and 13), as SVG text.
 
     ``design`` and ``hard`` are (Δ [m], A [m/s²]); ``capacity`` is (Δ [m], A = F/M [m/s²]);
@@ -117,22 +140,32 @@ def impact_action_diagram(*, V: float, T: float, Tm: float | None, M: float,
         amax = 1.5 * max(ys)
         demand_curve(ax, V, dmax, Tm)
         d = np.array([0.0, dmax / 1e3])
-        ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4,
-                label=rf"capacity line, T = {T:.3g} s")
+        ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4, label=rf"capacity line, T = {T:.3g} s")
         if capacity:
             cd, ca = zip(*capacity, strict=True)
-            ax.plot(np.array(cd) * 1e3, ca, color=CAPACITY, lw=1.6, ls="-.", marker=".",
-                    label="capacity backbone F/M")
+            ax.plot(np.array(cd) * 1e3, ca, color=CAPACITY, lw=1.6, ls="-.", marker=".", label="capacity backbone F/M")
         F = M * design[1]
         label_point(ax, design[0] * 1e3, design[1], f"F = {F / 1e3:.3g} kN\nΔ = {design[0] * 1e3:.3g} mm", DEMAND)
         if abs(hard[1] - design[1]) > 1e-9 * max(1.0, hard[1]):
             label_point(ax, hard[0] * 1e3, hard[1], f"hard model\nF = {M * hard[1] / 1e3:.3g} kN", GREY)
         if nonlinear:
-            label_point(ax, nonlinear[0] * 1e3, nonlinear[1],
-                        f"backbone ∩ demand\nΔ = {nonlinear[0] * 1e3:.3g} mm", CAPACITY, dx=8, dy=-22)
+            label_point(
+                ax,
+                nonlinear[0] * 1e3,
+                nonlinear[1],
+                f"backbone ∩ demand\nΔ = {nonlinear[0] * 1e3:.3g} mm",
+                CAPACITY,
+                dx=8,
+                dy=-22,
+            )
         if energy_displacement:
-            ax.axvline(energy_displacement * 1e3, color=CAPACITY, ls=":", lw=1.0,
-                       label=f"energy balance Δ = {energy_displacement * 1e3:.3g} mm")
+            ax.axvline(
+                energy_displacement * 1e3,
+                color=CAPACITY,
+                ls=":",
+                lw=1.0,
+                label=f"energy balance Δ = {energy_displacement * 1e3:.3g} mm",
+            )
         for x, y, text in extra_points or []:
             ax.plot([x * 1e3], [y], "D", color=SOFT, ms=5, zorder=6, label=text)
         ax.set_xlim(0, dmax)
@@ -144,9 +177,16 @@ def impact_action_diagram(*, V: float, T: float, Tm: float | None, M: float,
         return to_svg(fig)
 
 
-def time_history_figure(*, t, contact_force, reaction_force, displacement,
-                        peak_reaction: tuple[float, float], peak_contact: tuple[float, float] | None = None,
-                        body: str = "target") -> str:
+def time_history_figure(
+    *,
+    t,
+    contact_force,
+    reaction_force,
+    displacement,
+    peak_reaction: tuple[float, float],
+    peak_contact: tuple[float, float] | None = None,
+    body: str = "target",
+) -> str:
     """Contact and reaction force against time, the struck body's displacement on a second
     axis (paper Figures 10–11), as SVG text.
 
@@ -162,12 +202,21 @@ def time_history_figure(*, t, contact_force, reaction_force, displacement,
         ax.plot(t_ms, contact, color=DEMAND, lw=1.5, label="contact force k·(x_m − x)")
         ax.plot(t_ms, reaction, color=CAPACITY, lw=1.5, label="support reaction K·x")
         tr, fr = peak_reaction
-        label_point(ax, tr * 1e3, fr / 1e3, f"peak reaction\n{fr / 1e3:.4g} kN at {tr * 1e3:.4g} ms", CAPACITY,
-                    dx=-8, dy=-30, ha="right")
+        label_point(
+            ax,
+            tr * 1e3,
+            fr / 1e3,
+            f"peak reaction\n{fr / 1e3:.4g} kN at {tr * 1e3:.4g} ms",
+            CAPACITY,
+            dx=-8,
+            dy=-30,
+            ha="right",
+        )
         if peak_contact is not None:
             tc, fc = peak_contact
-            label_point(ax, tc * 1e3, fc / 1e3, f"peak contact\n{fc / 1e3:.4g} kN at {tc * 1e3:.4g} ms", DEMAND,
-                        dx=8, dy=6)
+            label_point(
+                ax, tc * 1e3, fc / 1e3, f"peak contact\n{fc / 1e3:.4g} kN at {tc * 1e3:.4g} ms", DEMAND, dx=8, dy=6
+            )
         lo = min(0.0, float(contact.min()), float(reaction.min()))
         hi = max(float(contact.max()), float(reaction.max()))
         ax.set_ylim(1.15 * lo, 1.25 * hi)

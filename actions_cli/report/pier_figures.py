@@ -31,8 +31,14 @@ from actions_cli.units import format_number
 
 EN_COLOR = "#8e44ad"
 CURVE_COLORS = ("#1f4e79", "#27864a", "#8e44ad", "#d68910", "#5d6d7e", "#17a2b8", "#6e2c00")
-CODE_STYLES = (("#000000", "--"), ("#7f8c8d", "-."), ("#000000", ":"), ("#7f8c8d", "--"), ("#000000", "-."),
-               ("#7f8c8d", ":"))
+CODE_STYLES = (
+    ("#000000", "--"),
+    ("#7f8c8d", "-."),
+    ("#000000", ":"),
+    ("#7f8c8d", "--"),
+    ("#000000", "-."),
+    ("#7f8c8d", ":"),
+)
 HARD_IN_VIEW = 3.0  # show the hard-model point only if it is within this multiple of the others
 
 
@@ -41,8 +47,19 @@ def kn(F: float) -> str:
     return f"{format_number(F / 1e3, 4)} kN"
 
 
-def pier_action_diagram(*, V: float, T: float, Tm: float, M: float, K: float, hard: float,
-                        generalised: float, en_annex_c: float, th_reaction: float, governing: str) -> str:
+def pier_action_diagram(
+    *,
+    V: float,
+    T: float,
+    Tm: float,
+    M: float,
+    K: float,
+    hard: float,
+    generalised: float,
+    en_annex_c: float,
+    th_reaction: float,
+    governing: str,
+) -> str:
     """Action diagram of a pier collision: demand (Eq. 3 capped at 2πV/Tm), capacity line
     A = (2π/T)²Δ, and each model's force F as the point (F/K, F/M) on the capacity line.
 
@@ -65,16 +82,21 @@ def pier_action_diagram(*, V: float, T: float, Tm: float, M: float, K: float, ha
         d = np.array([0.0, dmax / 1e3])
         ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.3g} s")
         for label, F, color, marker in points.values():
-            ax.plot([F / K * 1e3], [F / M], marker, color=color, ms=6, zorder=6,
-                    label=f"{label}: {kn(F)}")
+            ax.plot([F / K * 1e3], [F / M], marker, color=color, ms=6, zorder=6, label=f"{label}: {kn(F)}")
         label, F, color, _ = points[governing]
         label_point(ax, F / K * 1e3, F / M, f"design force\n{kn(F)}", color, dx=-80, dy=6)
         if show_hard:
-            ax.plot([hard / K * 1e3], [hard / M], "v", color=GREY, ms=6, zorder=5,
-                    label=f"hard model (reference only): {kn(hard)}")
+            ax.plot(
+                [hard / K * 1e3],
+                [hard / M],
+                "v",
+                color=GREY,
+                ms=6,
+                zorder=5,
+                label=f"hard model (reference only): {kn(hard)}",
+            )
         else:
-            ax.plot([], [], "v", color=GREY, ms=6,
-                    label=f"hard model (reference only, off scale): {kn(hard)}")
+            ax.plot([], [], "v", color=GREY, ms=6, label=f"hard model (reference only, off scale): {kn(hard)}")
         ax.set_xlim(0, dmax)
         ax.set_ylim(0, amax)
         ax.set_xlabel("pier displacement Δ (mm)")
@@ -84,8 +106,16 @@ def pier_action_diagram(*, V: float, T: float, Tm: float, M: float, K: float, ha
         return to_svg(fig)
 
 
-def design_chart(*, masses, speeds, forces, case_mass: float, case_point: tuple[float, float] | None,
-                 code_loads: list[tuple[str, float]], covered: list[tuple[float, float]]) -> str:
+def design_chart(
+    *,
+    masses,
+    speeds,
+    forces,
+    case_mass: float,
+    case_point: tuple[float, float] | None,
+    code_loads: list[tuple[str, float]],
+    covered: list[tuple[float, float]],
+) -> str:
     """Design force against impact speed, one curve per vehicle mass.
 
     ``masses`` (kg), ``speeds`` (m/s, ascending, > 0) and ``forces`` (N, masses × speeds);
@@ -103,9 +133,14 @@ def design_chart(*, masses, speeds, forces, case_mass: float, case_point: tuple[
             this = bool(np.isclose(mass, case_mass))
             color = DEMAND if this else CURVE_COLORS[others % len(CURVE_COLORS)]
             others += not this
-            ax.plot(speeds_kmh, np.concatenate([[0.0], row]) / 1e3, lw=2.2 if this else 1.2,
-                    color=color, zorder=4 if this else 3,
-                    label=f"m = {mass / 1e3:g} t" + (" (this vehicle)" if this else ""))
+            ax.plot(
+                speeds_kmh,
+                np.concatenate([[0.0], row]) / 1e3,
+                lw=2.2 if this else 1.2,
+                color=color,
+                zorder=4 if this else 3,
+                label=f"m = {mass / 1e3:g} t" + (" (this vehicle)" if this else ""),
+            )
         for i, (label, F) in enumerate(code_loads):
             color, ls = CODE_STYLES[i % len(CODE_STYLES)]
             ax.axhline(F / 1e3, color=color, ls=ls, lw=1.0, label=label)
@@ -113,9 +148,15 @@ def design_chart(*, masses, speeds, forces, case_mass: float, case_point: tuple[
         for v, F in covered:
             ax.plot([v * 3.6], [F / 1e3], "o", mfc="white", color=DEMAND, ms=5, zorder=5)
         if case_point is not None:
-            label_point(ax, case_point[0] * 3.6, case_point[1] / 1e3,
-                        f"this case\n{case_point[0] * 3.6:.3g} km/h, {kn(case_point[1])}", DEMAND,
-                        dx=10, dy=-28)
+            label_point(
+                ax,
+                case_point[0] * 3.6,
+                case_point[1] / 1e3,
+                f"this case\n{case_point[0] * 3.6:.3g} km/h, {kn(case_point[1])}",
+                DEMAND,
+                dx=10,
+                dy=-28,
+            )
         ax.set_xlim(0, speeds_kmh[-1])
         ax.set_ylim(0, 1.1 * top / 1e3)
         ax.set_xlabel("impact speed at the pier (km/h)")

@@ -79,8 +79,9 @@ def inline_svg(svg: str, prefix: str) -> Markup:
     body = svg[start:] if start >= 0 else svg
     ids = set(_SVG_ID.findall(body))
     if ids:
-        pattern = re.compile(r'(id="|#)(' + "|".join(re.escape(i) for i in sorted(ids, key=len, reverse=True))
-                             + r')(?=["\)])')
+        pattern = re.compile(
+            r'(id="|#)(' + "|".join(re.escape(i) for i in sorted(ids, key=len, reverse=True)) + r')(?=["\)])'
+        )
         body = pattern.sub(lambda m: f"{m.group(1)}{prefix}-{m.group(2)}", body)
     return Markup(body)
 

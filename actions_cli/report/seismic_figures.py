@@ -19,7 +19,16 @@ import numpy as np
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.report.figures import (
-    CAPACITY, DEMAND, G, GREY, add_g_axis, demand_curve, label_point, new_figure, styled, to_svg,
+    CAPACITY,
+    DEMAND,
+    G,
+    GREY,
+    add_g_axis,
+    demand_curve,
+    label_point,
+    new_figure,
+    styled,
+    to_svg,
 )
 
 IMPACT = "#8e44ad"
@@ -34,8 +43,17 @@ def _label(c: dict) -> str:
 def _corners(ax, c: dict) -> None:
     for name, t in (("T₁", c["t1"]), ("T₂", c["t2"])):
         ax.axvline(t, color=GREY, ls=":", lw=1.0)
-        ax.annotate(f"{name} = {t:.4g} s", (t, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
-                    textcoords="offset points", fontsize=7, color=GREY, rotation=90, va="top")
+        ax.annotate(
+            f"{name} = {t:.4g} s",
+            (t, 1.0),
+            xycoords=("data", "axes fraction"),
+            xytext=(3, -10),
+            textcoords="offset points",
+            fontsize=7,
+            color=GREY,
+            rotation=90,
+            va="top",
+        )
 
 
 def _compare(ax, c: dict, key: str, x, scale: float = 1.0) -> None:
@@ -53,8 +71,9 @@ def rsa_figure(c: dict) -> str:
         ax.plot(t, c["rsa"], color=DEMAND, lw=1.8, label=_label(c))
         if c["rsa_esa"] is not None:
             mask = t <= 0.15
-            ax.plot(t[mask], c["rsa_esa"][mask], color=DEMAND, ls="--", lw=1.0,
-                    label="equivalent static: plateau to T = 0")
+            ax.plot(
+                t[mask], c["rsa_esa"][mask], color=DEMAND, ls="--", lw=1.0, label="equivalent static: plateau to T = 0"
+            )
         _compare(ax, c, "rsa", t)
         _corners(ax, c)
         if "point" in c:
@@ -177,26 +196,58 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
         y_max = 1.5 * max(a_seis, a_imp, a_base, th[1] if th else 0.0)
         d, a = c["adrs"]
         ax.plot(d * 1e3, a * G, color=DEMAND, lw=1.8, label="seismic demand (elastic spectrum)")
-        demand_curve(ax, unified["V"], x_max * 1e3, unified["Tm"], color=IMPACT,
-                     label=(rf"impact demand $A\Delta = V^2$, V = {unified['V']:.4g} m/s"
-                            + (" (capped)" if unified["Tm"] is not None else "")))
+        demand_curve(
+            ax,
+            unified["V"],
+            x_max * 1e3,
+            unified["Tm"],
+            color=IMPACT,
+            label=(
+                rf"impact demand $A\Delta = V^2$, V = {unified['V']:.4g} m/s"
+                + (" (capped)" if unified["Tm"] is not None else "")
+            ),
+        )
         x = np.array([0.0, x_max])
-        ax.plot(x * 1e3, (2 * np.pi / T) ** 2 * x, color=CAPACITY, lw=1.4,
-                label=f"capacity line, T = {T:.4g} s")
-        ax.axhline(a_base, color=DEMAND, ls="--", lw=1.0,
-                   label=f"design base shear V/M (Sp/μ = {performance:g}/{ductility:g})")
+        ax.plot(x * 1e3, (2 * np.pi / T) ** 2 * x, color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.4g} s")
+        ax.axhline(
+            a_base, color=DEMAND, ls="--", lw=1.0, label=f"design base shear V/M (Sp/μ = {performance:g}/{ductility:g})"
+        )
         label_point(ax, disp * 1e3, a_seis, f"earthquake (elastic)\nΔ = {disp * 1e3:.4g} mm", DEMAND)
-        ax.annotate(f"design base shear V = {unified['base_shear'] / 1e3:.4g} kN", (0.0, a_base),
-                    xytext=(4, 3), textcoords="offset points", fontsize=7.5, color=DEMAND)
+        ax.annotate(
+            f"design base shear V = {unified['base_shear'] / 1e3:.4g} kN",
+            (0.0, a_base),
+            xytext=(4, 3),
+            textcoords="offset points",
+            fontsize=7.5,
+            color=DEMAND,
+        )
         if not np.isclose(mass, unified["seismic_mass"], rtol=1e-9):
-            ax.plot([], [], " ", label=f"A = F/M with M = {unified['seismic_mass'] / 1e3:.4g} t (earthquake), "
-                                       f"{mass / 1e3:.4g} t (impact): compare the forces")
-        label_point(ax, d_imp * 1e3, a_imp,
-                    f"impact F = {unified['force'] / 1e3:.4g} kN\nΔ = {d_imp * 1e3:.4g} mm", IMPACT, dy=-26)
+            ax.plot(
+                [],
+                [],
+                " ",
+                label=f"A = F/M with M = {unified['seismic_mass'] / 1e3:.4g} t (earthquake), "
+                f"{mass / 1e3:.4g} t (impact): compare the forces",
+            )
+        label_point(
+            ax,
+            d_imp * 1e3,
+            a_imp,
+            f"impact F = {unified['force'] / 1e3:.4g} kN\nΔ = {d_imp * 1e3:.4g} mm",
+            IMPACT,
+            dy=-26,
+        )
         th = unified.get("th")
         if th is not None:
-            ax.plot([th[0] * 1e3], [th[1]], "D", color=IMPACT, ms=5, zorder=6,
-                    label=f"impact, 2DOF peak reaction {th[2] / 1e3:.4g} kN")
+            ax.plot(
+                [th[0] * 1e3],
+                [th[1]],
+                "D",
+                color=IMPACT,
+                ms=5,
+                zorder=6,
+                label=f"impact, 2DOF peak reaction {th[2] / 1e3:.4g} kN",
+            )
         ax.plot([], [], " ", label=f"governing: {unified['governing']}")
         ax.set_xlim(0, x_max * 1e3)
         ax.set_ylim(0, y_max)

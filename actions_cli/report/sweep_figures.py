@@ -33,8 +33,15 @@ def action_diagram(data) -> str:
         d = np.linspace(dmax / 300, dmax, 300)
         ax.plot(d * 1e3, data.V**2 / d, color=DEMAND, lw=1.2, ls=":", label=r"hard demand $A\Delta = V^2$")
         amax = 0.0
-        for colour, tm, dd, rr, gd, gf in zip(_colours(len(data.Tm)), data.Tm, data.displacement, data.reaction,
-                                              data.generalised_displacement, data.generalised_force, strict=True):
+        for colour, tm, dd, rr, gd, gf in zip(
+            _colours(len(data.Tm)),
+            data.Tm,
+            data.displacement,
+            data.reaction,
+            data.generalised_displacement,
+            data.generalised_force,
+            strict=True,
+        ):
             ax.plot(gd * 1e3, gf / data.M, color=colour, lw=1.2)
             ax.plot(dd * 1e3, rr / data.M, "o", color=colour, ms=3.5, label=f"2DOF, Tm = {tm:.3g} s")
             dm = data.V * tm / TWO_PI
@@ -54,8 +61,9 @@ def acceleration_spectrum(data) -> str:
     with styled():
         fig = new_figure(6.3, 3.6)
         ax = fig.add_subplot()
-        for colour, tm, rr, gf in zip(_colours(len(data.Tm)), data.Tm, data.reaction, data.generalised_force,
-                                       strict=True):
+        for colour, tm, rr, gf in zip(
+            _colours(len(data.Tm)), data.Tm, data.reaction, data.generalised_force, strict=True
+        ):
             ax.plot(data.T, rr / data.M, color=colour, lw=1.6, label=f"2DOF, Tm = {tm:.3g} s")
             ax.plot(data.T, gf / data.M, color=colour, lw=0.9, ls="--")
         ax.plot(data.T, TWO_PI * data.V / data.T, color=GREY, lw=0.9, ls=":", label="hard model 2πV/T")
@@ -89,8 +97,9 @@ def displacement_spectrum(data) -> str:
         ax = fig.add_subplot()
         for colour, tm, dd in zip(_colours(len(data.Tm)), data.Tm, data.displacement, strict=True):
             ax.plot(data.T, dd * 1e3, color=colour, lw=1.6, label=f"2DOF, Tm = {tm:.3g} s")
-        ax.plot(data.T, data.V * data.T / TWO_PI * 1e3, color=CAPACITY, lw=1.0, ls="--",
-                label="hard benchmark Δ = V·T/2π")
+        ax.plot(
+            data.T, data.V * data.T / TWO_PI * 1e3, color=CAPACITY, lw=1.0, ls="--", label="hard benchmark Δ = V·T/2π"
+        )
         ax.set_xlabel("target natural period T (s)")
         ax.set_ylabel("displacement demand (mm)")
         ax.set_xlim(0, float(data.T.max()))

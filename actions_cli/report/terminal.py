@@ -19,8 +19,7 @@ def progress(total: int, hidden: bool, label: str = "computing") -> Iterator[Cal
     if hidden:
         yield lambda: None
         return
-    bar = Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(),
-                   console=Console(stderr=True), transient=True)
+    bar = Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(), console=Console(stderr=True), transient=True)
     with bar:
         task = bar.add_task(label, total=total)
         yield lambda: bar.advance(task)
@@ -66,5 +65,8 @@ def check_table(report, quiet: bool) -> None:
             err.print(f"note: no expect: block in {c}", markup=False)
     passed = sum(o.ok for o in report.outcomes)
     failed = len(report.outcomes) - passed + len(report.failures)
-    out.print(f"checked {report.files} files: {passed} expectations met, {failed} not met"
-              + (f", {len(report.problems)} input problems" if report.problems else ""), markup=False)
+    out.print(
+        f"checked {report.files} files: {passed} expectations met, {failed} not met"
+        + (f", {len(report.problems)} input problems" if report.problems else ""),
+        markup=False,
+    )

@@ -47,10 +47,11 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory() as out:
         case = wall([py, "-m", "actions_cli", "impact", str(EXAMPLE), "-o", out, "--quiet"], max(3, runs // 2))
-        jsont = wall([py, "-m", "actions_cli", "impact", str(EXAMPLE), "--json", "--format", "none"],
-                     max(3, runs // 2))
-    print(f"one impact case to MD+HTML+SVG  median {case * 1e3:7.1f} ms   ratio to import typer {case / base:4.1f}x "
-          "(target < 1.5 s)")
+        jsont = wall([py, "-m", "actions_cli", "impact", str(EXAMPLE), "--json", "--format", "none"], max(3, runs // 2))
+    print(
+        f"one impact case to MD+HTML+SVG  median {case * 1e3:7.1f} ms   ratio to import typer {case / base:4.1f}x "
+        "(target < 1.5 s)"
+    )
     print(f"same case, --json only          median {jsont * 1e3:7.1f} ms   (no figures, no templates)")
     for mod in ("typer", "numpy", "pint", "pydantic", "jinja2", "matplotlib.figure", "latex2mathml.converter"):
         print(f"  import {mod:24s} {import_cost(mod) * 1e3:7.1f} ms")

@@ -66,10 +66,14 @@ def chart_one(label: str, M: float, K: float, repeat: int) -> None:
 
     loop = best(scalar_loop, 1)
     flag = "ok" if vec < CHART_TARGET_S else "OVER TARGET"
-    print(f"design chart, {label}: {runs} 2DOF runs in one call  best {vec * 1e3:7.1f} ms "
-          f"({flag}, target < {CHART_TARGET_S * 1e3:.0f} ms)")
-    print(f"   baseline: the same {runs} runs, one scalar call each   {loop * 1e3:7.1f} ms   "
-          f"ratio {loop / vec:5.1f}x faster vectorised")
+    print(
+        f"design chart, {label}: {runs} 2DOF runs in one call  best {vec * 1e3:7.1f} ms "
+        f"({flag}, target < {CHART_TARGET_S * 1e3:.0f} ms)"
+    )
+    print(
+        f"   baseline: the same {runs} runs, one scalar call each   {loop * 1e3:7.1f} ms   "
+        f"ratio {loop / vec:5.1f}x faster vectorised"
+    )
 
 
 def chart_benchmark(repeat: int) -> None:
@@ -83,16 +87,23 @@ def case_benchmark(runs: int) -> None:
     py = sys.executable
     with tempfile.TemporaryDirectory() as out:
         full = wall([py, "-m", "actions_cli", "pier-collision", str(EXAMPLE), "-o", out, "--quiet"], runs)
-        bare = wall([py, "-m", "actions_cli", "pier-collision", str(EXAMPLE), "-o", out, "--quiet",
-                     "--format", "none"], runs)
+        bare = wall(
+            [py, "-m", "actions_cli", "pier-collision", str(EXAMPLE), "-o", out, "--quiet", "--format", "none"], runs
+        )
     helpt = wall([py, "-m", "actions_cli", "--help"], runs)
     flag = "ok" if full < CASE_TARGET_S else "OVER TARGET"
-    print(f"actions pier-collision {EXAMPLE.name} -o DIR (MD+HTML, 3 figures)  median {full:6.3f} s "
-          f"({flag}, target < {CASE_TARGET_S:.0f} s)")
-    print(f"   same case, --format none (no figures)                            median {bare:6.3f} s   "
-          f"ratio {full / bare:4.2f}x")
-    print(f"   actions --help (start-up baseline)                               median {helpt:6.3f} s   "
-          f"ratio {full / helpt:4.2f}x")
+    print(
+        f"actions pier-collision {EXAMPLE.name} -o DIR (MD+HTML, 3 figures)  median {full:6.3f} s "
+        f"({flag}, target < {CASE_TARGET_S:.0f} s)"
+    )
+    print(
+        f"   same case, --format none (no figures)                            median {bare:6.3f} s   "
+        f"ratio {full / bare:4.2f}x"
+    )
+    print(
+        f"   actions --help (start-up baseline)                               median {helpt:6.3f} s   "
+        f"ratio {full / helpt:4.2f}x"
+    )
 
 
 def in_process_benchmark(repeat: int) -> None:
@@ -104,8 +115,10 @@ def in_process_benchmark(repeat: int) -> None:
     compute = best(lambda: runner.compute(runner.load_file(EXAMPLE, None)), repeat)
     full = best(lambda: runner.render(loaded, runner.compute(loaded), ("md", "html")), repeat)
     print(f"in process: load + compute (2DOF run)         best {compute * 1e3:7.1f} ms")
-    print(f"in process: compute + 3 figures + MD + HTML   best {full * 1e3:7.1f} ms   "
-          f"ratio {full / compute:5.1f}x the computation")
+    print(
+        f"in process: compute + 3 figures + MD + HTML   best {full * 1e3:7.1f} ms   "
+        f"ratio {full / compute:5.1f}x the computation"
+    )
 
 
 def main() -> None:

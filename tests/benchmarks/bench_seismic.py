@@ -54,8 +54,7 @@ def bench_cli() -> None:
     try:
         baseline = wall_s([sys.executable, "-c", "import actions_cli.cli"])
         full = wall_s([sys.executable, "-m", "actions_cli", "seismic", str(EXAMPLE), "-o", str(out), "--quiet"])
-        json_only = wall_s([sys.executable, "-m", "actions_cli", "seismic", str(EXAMPLE), "--json",
-                            "--format", "none"])
+        json_only = wall_s([sys.executable, "-m", "actions_cli", "seismic", str(EXAMPLE), "--json", "--format", "none"])
         svgs = len(list(out.rglob("*.svg")))
     finally:
         shutil.rmtree(out, ignore_errors=True)
@@ -63,8 +62,10 @@ def bench_cli() -> None:
     print(f"fresh process, best of 5 ({EXAMPLE.name})")
     print(f"{'baseline: import actions_cli.cli':44s} {baseline:7.3f} s   ratio  1.0")
     print(f"{'actions seismic --json --format none':44s} {json_only:7.3f} s   ratio {json_only / baseline:5.1f}")
-    print(f"{'actions seismic -o DIR (md+html, ' + str(svgs) + ' svg)':44s} {full:7.3f} s   ratio "
-          f"{full / baseline:5.1f}  (< {CLI_TARGET_S:g} s target: {flag})")
+    print(
+        f"{'actions seismic -o DIR (md+html, ' + str(svgs) + ' svg)':44s} {full:7.3f} s   ratio "
+        f"{full / baseline:5.1f}  (< {CLI_TARGET_S:g} s target: {flag})"
+    )
 
     # in process: where the time goes
     from actions_cli import runner

@@ -36,9 +36,7 @@ def main() -> None:
     baseline = best_ms(lambda: np.sqrt(periods))
     cases = {
         "Ch(T) Be, ramp (modal)": lambda: as1170_4.spectral_shape_factor(periods, "Be"),
-        "Ch(T) De, no ramp (ESA)": lambda: as1170_4.spectral_shape_factor(
-            periods, "De", ramp=False
-        ),
+        "Ch(T) De, no ramp (ESA)": lambda: as1170_4.spectral_shape_factor(periods, "De", ramp=False),
         "tri-linear RSA (Eq. 1a-1c)": lambda: tri.rsa(periods),
         "tri-linear RSD (Eq. 1 + 2c)": lambda: tri.rsd(periods),
     }

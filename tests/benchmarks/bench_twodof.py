@@ -59,17 +59,21 @@ def main():
 
     single = best_time(lambda: twodof.peaks(*PAPER), repeat=7, number=50)
     ivp_single = best_time(lambda: reference_peaks(*PAPER, 0.0999137, method="RK45", rtol=1e-8), repeat=3)
-    print(f"one analysis (paper Section 5 case): {single * 1e3:.3f} ms  (target < 1 ms)"
-          f"  = {single / numpy_op:.0f} small numpy calls;"
-          f"  solve_ivp RK45 rtol 1e-8: {ivp_single * 1e3:.2f} ms, ratio {ivp_single / single:.0f}×")
+    print(
+        f"one analysis (paper Section 5 case): {single * 1e3:.3f} ms  (target < 1 ms)"
+        f"  = {single / numpy_op:.0f} small numpy calls;"
+        f"  solve_ivp RK45 rtol 1e-8: {ivp_single * 1e3:.2f} ms, ratio {ivp_single / single:.0f}×"
+    )
 
     cases, columns = sweep(args.cases)
     result = twodof.peaks(*columns)
     batch = best_time(lambda: twodof.peaks(*columns), repeat=3)
     per_case = batch / args.cases
-    print(f"{args.cases} analyses in one vectorised call: {batch:.3f} s  (target < 1 s), "
-          f"{per_case * 1e6:.1f} µs per case, {single / per_case:.0f}× faster per case than one call;"
-          f" contact phases per case: {np.bincount(result.contacts)[1:].tolist()}")
+    print(
+        f"{args.cases} analyses in one vectorised call: {batch:.3f} s  (target < 1 s), "
+        f"{per_case * 1e6:.1f} µs per case, {single / per_case:.0f}× faster per case than one call;"
+        f" contact phases per case: {np.bincount(result.contacts)[1:].tolist()}"
+    )
 
     picks = np.linspace(0, args.cases - 1, min(args.ivp_cases, args.cases)).astype(int)
     start = time.perf_counter()
@@ -79,13 +83,20 @@ def main():
         t_end = float(result.end_time[i]) + 2.0 * 2.0 * math.pi * math.sqrt(M / K)
         ref = reference_peaks(*cases[i], t_end, method="RK45", rtol=1e-8)
         nfev += ref["nfev"]
-        worst = max(worst, abs(ref["reaction"] / result.reaction_force[i] - 1.0),
-                    abs(ref["contact"] / result.contact_force[i] - 1.0))
+        worst = max(
+            worst,
+            abs(ref["reaction"] / result.reaction_force[i] - 1.0),
+            abs(ref["contact"] / result.contact_force[i] - 1.0),
+        )
     ivp_per_case = (time.perf_counter() - start) / picks.size
-    print(f"solve_ivp RK45 rtol 1e-8 with events, {picks.size} of the cases: {ivp_per_case * 1e3:.2f} ms per case "
-          f"({nfev / picks.size:.0f} rhs evaluations), largest peak difference from the exact engine {worst:.1e}")
-    print(f"speed ratio solve_ivp / exact engine (vectorised): {ivp_per_case / per_case:.0f}×  (target ≥ 100×); "
-          f"estimated solve_ivp time for all {args.cases}: {ivp_per_case * args.cases:.0f} s")
+    print(
+        f"solve_ivp RK45 rtol 1e-8 with events, {picks.size} of the cases: {ivp_per_case * 1e3:.2f} ms per case "
+        f"({nfev / picks.size:.0f} rhs evaluations), largest peak difference from the exact engine {worst:.1e}"
+    )
+    print(
+        f"speed ratio solve_ivp / exact engine (vectorised): {ivp_per_case / per_case:.0f}×  (target ≥ 100×); "
+        f"estimated solve_ivp time for all {args.cases}: {ivp_per_case * args.cases:.0f} s"
+    )
 
 
 if __name__ == "__main__":

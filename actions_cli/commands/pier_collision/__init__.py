@@ -96,15 +96,31 @@ __all__ = [
 COMMAND = "pier-collision"
 
 RESULT_KEYS = (
-    "impact_speed", "vehicle_period", "pier_period", "pier_mass", "pier_stiffness",
-    "target_velocity", "generalised_force", "en_annex_c_force", "en_annex_c_duration",
-    "th_reaction_force", "th_contact_force", "design_force", "governing_model",
+    "impact_speed",
+    "vehicle_period",
+    "pier_period",
+    "pier_mass",
+    "pier_stiffness",
+    "target_velocity",
+    "generalised_force",
+    "en_annex_c_force",
+    "en_annex_c_duration",
+    "th_reaction_force",
+    "th_contact_force",
+    "design_force",
+    "governing_model",
 )
 
 RESULT_KEY_PREFIXES = ("code_load", "utilisation", "covered_speed")
 
-SUMMARY_KEYS = ("impact_speed", "generalised_force", "en_annex_c_force", "th_reaction_force",
-                "design_force", "governing_model")
+SUMMARY_KEYS = (
+    "impact_speed",
+    "generalised_force",
+    "en_annex_c_force",
+    "th_reaction_force",
+    "design_force",
+    "governing_model",
+)
 
 CASE_MODEL = PierCollisionCase
 
@@ -127,7 +143,8 @@ def build(case: PierCollisionCase) -> CaseSheet:
     d = demand_models(sheet, m=m, k=k, nu=nu, vr=vr, pier=pier)
     models_table(sheet, d, pier)
     model_warnings(sheet, d, pier, m=m, nu=nu, damping_given=case.pier.given("damping"))
-    speeds = compare_code_loads(sheet, loads, F_d=d.F_d, vr=vr, a=a, s=s, m=m, k=k, nu=nu, pier=pier,
-                                default=default_loads)
+    speeds = compare_code_loads(
+        sheet, loads, F_d=d.F_d, vr=vr, a=a, s=s, m=m, k=k, nu=nu, pier=pier, default=default_loads
+    )
     add_figures(sheet, d, m=m, k=k, nu=nu, vr=vr, pier=pier, loads=loads, speeds=speeds)
     return sheet

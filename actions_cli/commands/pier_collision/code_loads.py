@@ -106,8 +106,9 @@ def code_load_rows(sheet: CaseSheet, case: PierCollisionCase) -> tuple[list[Code
         if r.height is not None:
             sheet.given(r"h_{code}", f"height of application: {r.name}", r.height, "m", r.height_source)
     if default:
-        sheet.notes.append("Code loads: no `code_loads` given, so the default set is compared: "
-                           + ", ".join(r.key for r in rows) + ".")
+        sheet.notes.append(
+            "Code loads: no `code_loads` given, so the default set is compared: " + ", ".join(r.key for r in rows) + "."
+        )
     return rows, default
 
 
@@ -115,8 +116,15 @@ def _code_load_row(e: CodeLoadEntry) -> CodeLoadRow:
     b = e.builtin
     user = "value given by user"
     if b is None:
-        return CodeLoadRow(e.key, e.name, e.force, e.height, e.reference,  # type: ignore[arg-type]
-                           f"given ({e.reference})", f"given ({e.reference})")
+        return CodeLoadRow(
+            e.key,
+            e.name,
+            e.force,
+            e.height,
+            e.reference,  # type: ignore[arg-type]
+            f"given ({e.reference})",
+            f"given ({e.reference})",
+        )
     ref = e.reference or b.reference
     force_src = user if e.force is not None else f"{b.reference} ({b.confidence})"
     if e.height is not None:
@@ -126,13 +134,21 @@ def _code_load_row(e: CodeLoadEntry) -> CodeLoadRow:
         if b.height_range is not None:
             lo, hi = b.height_range
             height_src += f"; range {lo:g}–{hi:g} m"
-    return CodeLoadRow(b.id, e.name or b.name, e.force if e.force is not None else b.force,
-                       e.height if e.height is not None else b.height, ref, force_src, height_src,
-                       None if e.height is not None else b.height_range)
+    return CodeLoadRow(
+        b.id,
+        e.name or b.name,
+        e.force if e.force is not None else b.force,
+        e.height if e.height is not None else b.height,
+        ref,
+        force_src,
+        height_src,
+        None if e.height is not None else b.height_range,
+    )
 
 
-def compare_code_loads(sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr, a, s, m, k, nu, pier: PierModel,
-                       default: bool) -> list[float]:
+def compare_code_loads(
+    sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr, a, s, m, k, nu, pier: PierModel, default: bool
+) -> list[float]:
     """Each code load against the design force; returns the impact speed each covers."""
     if not loads:
         sheet.notes.append("No code loads compared (`code_loads: []`).")
@@ -142,8 +158,11 @@ def compare_code_loads(sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr, a
     before = []
     if a is not None and s is not None:
         for r, vc in zip(loads, speeds, strict=True):
-            before.append(sheet.step(f"Speed on leaving the carriageway that {r.key} covers",
-                                     speed_leaving_carriageway, vc=vc, a=a, s=s))
+            before.append(
+                sheet.step(
+                    f"Speed on leaving the carriageway that {r.key} covers", speed_leaving_carriageway, vc=vc, a=a, s=s
+                )
+            )
     _table(sheet, loads, speeds, before, F_d=F_d, pier=pier, default=default)
     _height_notes(sheet, loads, pier)
     return [float(v) for v in speeds]
@@ -154,36 +173,44 @@ def _utilisations(sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr) -> lis
     speeds_ratio = []
     for r in loads:
         u = sheet.step(f"Utilisation of {r.key}", utilisation, Fd=F_d, Fc=r.force)
-        vc = sheet.step(f"Impact speed at which the design force equals {r.key}", covered_speed,
-                        vr=vr, Fc=r.force, Fd=F_d)
+        vc = sheet.step(
+            f"Impact speed at which the design force equals {r.key}", covered_speed, vr=vr, Fc=r.force, Fd=F_d
+        )
         speeds_ratio.append(vc)
         sheet.result(f"code_load:{r.key}", f"Code load: {r.name}", r.force, "N")
         sheet.result(f"utilisation:{r.key}", f"Utilisation F_d / F_code of {r.key}", u, "")
         if u > 1.0:
-            sheet.warn(f"The design force {q(F_d, 'N')} exceeds the code load {r.key} ({q(r.force, 'N')}), "
-                       f"utilisation {u:.3g}: the code load covers this vehicle only up to an impact speed of "
-                       f"{q(vc, 'm/s', 'km/h')}.")
+            sheet.warn(
+                f"The design force {q(F_d, 'N')} exceeds the code load {r.key} ({q(r.force, 'N')}), "
+                f"utilisation {u:.3g}: the code load covers this vehicle only up to an impact speed of "
+                f"{q(vc, 'm/s', 'km/h')}."
+            )
     return speeds_ratio
 
 
-def _covered_speeds(sheet: CaseSheet, loads: list[CodeLoadRow], speeds_ratio: list[float], *, F_d, vr, m, k, nu,
-                    pier: PierModel):
+def _covered_speeds(
+    sheet: CaseSheet, loads: list[CodeLoadRow], speeds_ratio: list[float], *, F_d, vr, m, k, nu, pier: PierModel
+):
     """The covered speeds solved and checked by re-running every model, as results."""
     speeds, miss = solve_covered_speeds(m, k, nu, pier.M, pier.K, pier.zeta, vr, F_d, [r.force for r in loads])
     if not miss <= 1e-6:
         raise CalculationError(f"could not solve for the speeds covered by the code loads (miss {miss:.3g})")
     drift = float(np.max(np.abs(np.asarray(speeds) / np.asarray(speeds_ratio) - 1.0)))
-    sheet.record("Check: every model re-run at each covered speed (2DOF included) gives F_d(v_c) = F_code",
-                 "Numerical check of the linearity in speed (one vectorised 2DOF run)",
-                 r"\max_i \left|F_d(v_{c,i})/F_{code,i} - 1\right|", Quantity(miss, ""),
-                 note=f"the solved speeds differ from v_r·F_code/F_d by at most {drift:.1e} (relative)")
+    sheet.record(
+        "Check: every model re-run at each covered speed (2DOF included) gives F_d(v_c) = F_code",
+        "Numerical check of the linearity in speed (one vectorised 2DOF run)",
+        r"\max_i \left|F_d(v_{c,i})/F_{code,i} - 1\right|",
+        Quantity(miss, ""),
+        note=f"the solved speeds differ from v_r·F_code/F_d by at most {drift:.1e} (relative)",
+    )
     for r, vc in zip(loads, speeds, strict=True):
         sheet.result(f"covered_speed:{r.key}", f"Impact speed covered by {r.key}", vc, "m/s", "km/h")
     return speeds
 
 
-def _table(sheet: CaseSheet, loads: list[CodeLoadRow], speeds, before: list[float], *, F_d, pier: PierModel,
-           default: bool) -> None:
+def _table(
+    sheet: CaseSheet, loads: list[CodeLoadRow], speeds, before: list[float], *, F_d, pier: PierModel, default: bool
+) -> None:
     """The table of the code loads compared with the design force."""
     header = ["Code load", "Force", "Applied at", "Impact at", "F_d / F_code", "Impact speed covered"]
     if before:
@@ -191,33 +218,50 @@ def _table(sheet: CaseSheet, loads: list[CodeLoadRow], speeds, before: list[floa
     rows = []
     impact = q(pier.impact_height, "m") if pier.impact_height is not None else "not given (give pier.impact_height)"
     for i, r in enumerate(loads):
-        row = [f"{r.name} [{r.key}]", q(r.force, "N"),
-               r.height_text("not stated (give its height)"),
-               impact, f"{F_d / r.force:.3g}", q(speeds[i], "m/s", "km/h")]
+        row = [
+            f"{r.name} [{r.key}]",
+            q(r.force, "N"),
+            r.height_text("not stated (give its height)"),
+            impact,
+            f"{F_d / r.force:.3g}",
+            q(speeds[i], "m/s", "km/h"),
+        ]
         if before:
             row.append(q(before[i], "m/s", "km/h"))
         rows.append(row)
-    sheet.tables.append(Table(
-        "Code loads compared with the design force" + (" (default set)" if default else ""),
-        "sources in the inputs table; speeds from the steps above", header, rows))
+    sheet.tables.append(
+        Table(
+            "Code loads compared with the design force" + (" (default set)" if default else ""),
+            "sources in the inputs table; speeds from the steps above",
+            header,
+            rows,
+        )
+    )
 
 
 def _height_notes(sheet: CaseSheet, loads: list[CodeLoadRow], pier: PierModel) -> None:
     """Notes on code loads applied away from the impact height, or with no height built in."""
     if pier.impact_height is not None:
         h = pier.impact_height
-        differ = [r for r in loads if (r.height is not None and abs(r.height - h) > 0.05)
-                  or (r.height is None and r.height_range is not None
-                      and not r.height_range[0] <= h <= r.height_range[1])]
+        differ = [
+            r
+            for r in loads
+            if (r.height is not None and abs(r.height - h) > 0.05)
+            or (r.height is None and r.height_range is not None and not r.height_range[0] <= h <= r.height_range[1])
+        ]
         if differ:
             sheet.notes.append(
                 f"Code loads applied at heights other than the impact height ({q(pier.impact_height, 'm')}): "
                 + ", ".join(f"{r.key} at {r.height_text()}" for r in differ)
-                + ". Compare action effects (base shear, moment) as well as forces.")
+                + ". Compare action effects (base shear, moment) as well as forces."
+            )
     missing = [r.key for r in loads if r.height is None and r.height_range is None]
     if missing:
-        sheet.notes.append("No height of application built in for " + ", ".join(missing)
-                           + ": give it in the entry, e.g. `{id: ..., height: 1.2 m}`.")
+        sheet.notes.append(
+            "No height of application built in for "
+            + ", ".join(missing)
+            + ": give it in the entry, e.g. `{id: ..., height: 1.2 m}`."
+        )
 
 
 def no_impact_code_loads(sheet: CaseSheet, loads: list[CodeLoadRow]) -> None:
@@ -225,8 +269,11 @@ def no_impact_code_loads(sheet: CaseSheet, loads: list[CodeLoadRow]) -> None:
     for r in loads:
         sheet.result(f"code_load:{r.key}", f"Code load: {r.name}", r.force, "N")
         sheet.result(f"utilisation:{r.key}", f"Utilisation of {r.key}", 0.0, "")
-    sheet.tables.append(Table(
-        "Code loads (no impact)", "see the inputs for each load's source",
-        ["Code load", "Force", "Applied at", "F_d / F_code"],
-        [[r.name, q(r.force, "N"), r.height_text(), "0"]
-         for r in loads]))
+    sheet.tables.append(
+        Table(
+            "Code loads (no impact)",
+            "see the inputs for each load's source",
+            ["Code load", "Force", "Applied at", "F_d / F_code"],
+            [[r.name, q(r.force, "N"), r.height_text(), "0"] for r in loads],
+        )
+    )

@@ -43,8 +43,13 @@ def demand_curves(m, k, nu, M, K, zeta, v):
     en_force = en.annex_c_force(v, k, m)
     th = twodof.peaks(m, k, M, K, zeta, v)
     design = np.maximum(np.maximum(generalised, en_force), th.reaction_force)
-    return {"generalised": generalised, "en": en_force, "th": th.reaction_force,
-            "contact": th.contact_force, "design": design}
+    return {
+        "generalised": generalised,
+        "en": en_force,
+        "th": th.reaction_force,
+        "contact": th.contact_force,
+        "design": design,
+    }
 
 
 @dataclass(frozen=True)
@@ -69,46 +74,62 @@ def demand_models(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel) -> Demands
     Tm = sheet.step("Natural period of the vehicle on its crushing spring", mech.projectile_period, m=m, k=k)
     sheet.result("vehicle_period", "Vehicle period T_m", Tm, "s")
 
-    V = sheet.step("Velocity of the pier after impact (momentum transfer)", mech.target_velocity,
-                   m=m, nu=nu, v0=vr, M=M)
+    V = sheet.step(
+        "Velocity of the pier after impact (momentum transfer)", mech.target_velocity, m=m, nu=nu, v0=vr, M=M
+    )
     sheet.result("target_velocity", "Pier velocity V (Eq. 4a)", V, "m/s")
 
     # Section 4: hard vehicle, for reference only.
     A_h = sheet.step("Hard model acceleration (for reference only)", mech.hard_acceleration, V=V, T=T)
-    F_h = sheet.step("Hard model force (for reference only)", mech.inertia_force, M=M, A=A_h,
-                     note="treats the vehicle as rigid; not used for the design force")
+    F_h = sheet.step(
+        "Hard model force (for reference only)",
+        mech.inertia_force,
+        M=M,
+        A=A_h,
+        note="treats the vehicle as rigid; not used for the design force",
+    )
 
     F_gen = _generalised(sheet, M=M, V=V, T=T, Tm=Tm, F_h=F_h)
     F_en = _en_annex_c(sheet, m=m, k=k, vr=vr)
     th = _two_dof(sheet, m=m, k=k, vr=vr, pier=pier)
     F_th, F_c = float(th.reaction_force), float(th.contact_force)
     governing, F_d = _design_force(sheet, {"generalised": F_gen, "en": F_en, "th": F_th})
-    return Demands(Tm=Tm, V=V, F_h=F_h, F_gen=F_gen, F_en=F_en, F_th=F_th, F_c=F_c, th=th, F_d=F_d,
-                   governing=governing)
+    return Demands(Tm=Tm, V=V, F_h=F_h, F_gen=F_gen, F_en=F_en, F_th=F_th, F_c=F_c, th=th, F_d=F_d, governing=governing)
 
 
 def _generalised(sheet: CaseSheet, *, M, V, T, Tm, F_h) -> float:
     """Section 5: the generalised model's force."""
-    F_cap = sheet.step("Force cap of the soft vehicle (radial line for T_m meets the hyperbola)",
-                       mech.peak_force_cap, M=M, V=V, Tm=Tm)
+    F_cap = sheet.step(
+        "Force cap of the soft vehicle (radial line for T_m meets the hyperbola)", mech.peak_force_cap, M=M, V=V, Tm=Tm
+    )
     branch = f"T = {q(T, 's')}, T_m = {q(Tm, 's')}"
     if T <= Tm:
         F_gen = F_cap
-        sheet.record("Generalised model: T ≤ T_m, the force is capped", "Unified model, Section 5, Figure 13",
-                     r"T \leq T_m \;\Rightarrow\; F_{gen} = F_{peak}", Quantity.from_si(F_gen, "N"), note=branch)
+        sheet.record(
+            "Generalised model: T ≤ T_m, the force is capped",
+            "Unified model, Section 5, Figure 13",
+            r"T \leq T_m \;\Rightarrow\; F_{gen} = F_{peak}",
+            Quantity.from_si(F_gen, "N"),
+            note=branch,
+        )
     else:
         F_gen = F_h
-        sheet.record("Generalised model: T > T_m, the hard-model force governs", "Unified model, Section 5, Figure 13",
-                     r"T > T_m \;\Rightarrow\; F_{gen} = M \frac{2\pi}{T} V", Quantity.from_si(F_gen, "N"),
-                     note=branch)
+        sheet.record(
+            "Generalised model: T > T_m, the hard-model force governs",
+            "Unified model, Section 5, Figure 13",
+            r"T > T_m \;\Rightarrow\; F_{gen} = M \frac{2\pi}{T} V",
+            Quantity.from_si(F_gen, "N"),
+            note=branch,
+        )
     sheet.result("generalised_force", "Generalised force", F_gen, "N")
     return F_gen
 
 
 def _en_annex_c(sheet: CaseSheet, *, m, k, vr) -> float:
     """EN 1991-1-7 Annex C: the hard-impact force and its duration."""
-    F_en = sheet.step("EN 1991-1-7 Annex C hard-impact force (rigid, immobile structure)", en.annex_c_force,
-                      vr=vr, k=k, m=m)
+    F_en = sheet.step(
+        "EN 1991-1-7 Annex C hard-impact force (rigid, immobile structure)", en.annex_c_force, vr=vr, k=k, m=m
+    )
     dt_en = sheet.step("EN 1991-1-7 Annex C force duration", en.annex_c_duration, m=m, k=k)
     sheet.result("en_annex_c_force", "EN Annex C force", F_en, "N")
     sheet.result("en_annex_c_duration", "EN Annex C duration Δt", dt_en, "s")
@@ -123,17 +144,27 @@ def _two_dof(sheet: CaseSheet, *, m, k, vr, pier: PierModel):
     F_th, t_th = float(th.reaction_force), float(th.time_of_peak_reaction)
     F_c, t_c = float(th.contact_force), float(th.time_of_peak_contact)
     x_th = float(th.displacement)
-    ref_2dof = ("Unified model, Section 5, Figure 9: 2DOF, contact spring k in compression only, "
-                "support spring K with dashpot c; exact piecewise solution")
-    sheet.record("2DOF time history: peak support reaction", ref_2dof, r"F_R = \max_t K\,x_t(t)",
-                 Quantity.from_si(F_th, "N"),
-                 substituted=rf"{Quantity.from_si(K, 'N/m', 'MN/m').latex()} \times "
-                             rf"{Quantity.from_si(x_th, 'm', 'mm').latex()}",
-                 note=f"at t = {t_th:.4g} s; peak pier displacement {q(x_th, 'm', 'mm')}")
-    sheet.record("2DOF time history: peak contact force", ref_2dof, r"F_c = \max_t k\,(x_p - x_t)",
-                 Quantity.from_si(F_c, "N"),
-                 note=f"at t = {t_c:.4g} s; {int(th.contacts)} contact phase(s), first separation at "
-                      + (f"t = {float(th.separation_time):.4g} s" if np.isfinite(th.separation_time) else "—"))
+    ref_2dof = (
+        "Unified model, Section 5, Figure 9: 2DOF, contact spring k in compression only, "
+        "support spring K with dashpot c; exact piecewise solution"
+    )
+    sheet.record(
+        "2DOF time history: peak support reaction",
+        ref_2dof,
+        r"F_R = \max_t K\,x_t(t)",
+        Quantity.from_si(F_th, "N"),
+        substituted=rf"{Quantity.from_si(K, 'N/m', 'MN/m').latex()} \times "
+        rf"{Quantity.from_si(x_th, 'm', 'mm').latex()}",
+        note=f"at t = {t_th:.4g} s; peak pier displacement {q(x_th, 'm', 'mm')}",
+    )
+    sheet.record(
+        "2DOF time history: peak contact force",
+        ref_2dof,
+        r"F_c = \max_t k\,(x_p - x_t)",
+        Quantity.from_si(F_c, "N"),
+        note=f"at t = {t_c:.4g} s; {int(th.contacts)} contact phase(s), first separation at "
+        + (f"t = {float(th.separation_time):.4g} s" if np.isfinite(th.separation_time) else "—"),
+    )
     sheet.result("th_reaction_force", "2DOF reaction", F_th, "N")
     sheet.result("th_contact_force", "2DOF contact force", F_c, "N")
     return th
@@ -143,29 +174,40 @@ def _design_force(sheet: CaseSheet, candidates: dict[str, float]) -> tuple[str, 
     """The design force, the largest of the candidates; returns (governing model, F_d)."""
     governing = max(candidates, key=lambda name: candidates[name])
     F_d = candidates[governing]
-    sheet.record("Design force: the largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF reaction",
-                 "Design rule of this sheet (hard model for reference only: the vehicle is soft)",
-                 r"F_d = \max(F_{gen},\ F_{EN},\ F_R)", Quantity.from_si(F_d, "N"),
-                 substituted=r"\max(" + r",\ ".join(Quantity.from_si(x, "N").latex() for x in candidates.values())
-                 + ")",
-                 note=f"governed by the {GOVERNING[governing]}")
+    sheet.record(
+        "Design force: the largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF reaction",
+        "Design rule of this sheet (hard model for reference only: the vehicle is soft)",
+        r"F_d = \max(F_{gen},\ F_{EN},\ F_R)",
+        Quantity.from_si(F_d, "N"),
+        substituted=r"\max(" + r",\ ".join(Quantity.from_si(x, "N").latex() for x in candidates.values()) + ")",
+        note=f"governed by the {GOVERNING[governing]}",
+    )
     sheet.result("design_force", "Design force F_d", F_d, "N")
     sheet.result("governing_model", "Governing model", GOVERNING[governing])
-    sheet.model = (f"Vehicle collision on a pier: design force from the {GOVERNING[governing]} "
-                   "(largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF time history)")
+    sheet.model = (
+        f"Vehicle collision on a pier: design force from the {GOVERNING[governing]} "
+        "(largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF time history)"
+    )
     return governing, F_d
 
 
 def no_impact(sheet: CaseSheet, *, v0, a, s) -> None:
     """The vehicle stops before the pier (Annex C, C.3): a warning, and a design force of 0."""
     s_b = v0**2 / (2.0 * a)
-    message = (f"The vehicle stops before it reaches the pier: at {q(v0, 'm/s', 'km/h')} with a deceleration "
-               f"of {q(a, 'm/s^2')} it stops in {q(s_b, 'm')}, within the {q(s, 'm')} to the pier "
-               "(EN 1991-1-7 Annex C, C.3). No impact: impact speed and design force are 0.")
+    message = (
+        f"The vehicle stops before it reaches the pier: at {q(v0, 'm/s', 'km/h')} with a deceleration "
+        f"of {q(a, 'm/s^2')} it stops in {q(s_b, 'm')}, within the {q(s, 'm')} to the pier "
+        "(EN 1991-1-7 Annex C, C.3). No impact: impact speed and design force are 0."
+    )
     sheet.warn(message)
     sheet.model = "Vehicle collision on a pier: no impact (the vehicle stops before the pier)"
-    sheet.record("Design force: no impact", "EN 1991-1-7:2006 Annex C, C.3 (v_r = 0)", r"F_d = 0",
-                 Quantity.from_si(0.0, "N"), note="no demand model or 2DOF run is made")
+    sheet.record(
+        "Design force: no impact",
+        "EN 1991-1-7:2006 Annex C, C.3 (v_r = 0)",
+        r"F_d = 0",
+        Quantity.from_si(0.0, "N"),
+        note="no demand model or 2DOF run is made",
+    )
     sheet.result("design_force", "Design force F_d", 0.0, "N")
     sheet.result("governing_model", "Governing model", "none: the vehicle stops before the pier")
 
@@ -176,22 +218,33 @@ def models_table(sheet: CaseSheet, d: Demands, pier: PierModel) -> None:
     used = {"generalised": "yes", "en": "yes", "th": "yes"}
     used[d.governing] = "yes — governs"
     if T <= Tm:
-        hard_why = ("no, reference only: it treats the vehicle as rigid (instantaneous momentum transfer); the vehicle "
-                    f"crushes over T_m = {Tm:.3g} s ≥ T = {T:.3g} s, which delays the transfer (Section 5), so it "
-                    "overstates the force")
+        hard_why = (
+            "no, reference only: it treats the vehicle as rigid (instantaneous momentum transfer); the vehicle "
+            f"crushes over T_m = {Tm:.3g} s ≥ T = {T:.3g} s, which delays the transfer (Section 5), so it "
+            "overstates the force"
+        )
     else:
-        hard_why = (f"no, reference only: it treats the vehicle as rigid; with T = {T:.3g} s > T_m = {Tm:.3g} s "
-                    "the generalised model equals it")
+        hard_why = (
+            f"no, reference only: it treats the vehicle as rigid; with T = {T:.3g} s > T_m = {Tm:.3g} s "
+            "the generalised model equals it"
+        )
     rows = [
         ["Hard model (rigid vehicle)", "Unified model, Section 4", q(d.F_h, "N"), hard_why],
         ["Generalised model", "Unified model, Section 5", q(d.F_gen, "N"), used["generalised"]],
         ["EN 1991-1-7 Annex C", "EN 1991-1-7 Annex C, C.2.1", q(d.F_en, "N"), used["en"]],
         ["2DOF support reaction", "Unified model, Section 5 (2DOF)", q(d.F_th, "N"), used["th"]],
-        ["2DOF contact force", "Unified model, Section 5 (2DOF)", q(d.F_c, "N"),
-         "no: the force on the pier face, for local checks at the impact point"],
+        [
+            "2DOF contact force",
+            "Unified model, Section 5 (2DOF)",
+            q(d.F_c, "N"),
+            "no: the force on the pier face, for local checks at the impact point",
+        ],
     ]
-    sheet.tables.append(Table("Demand models side by side", "steps above",
-                              ["Model", "Reference", "Force", "In the design force?"], rows))
+    sheet.tables.append(
+        Table(
+            "Demand models side by side", "steps above", ["Model", "Reference", "Force", "In the design force?"], rows
+        )
+    )
 
 
 def model_warnings(sheet: CaseSheet, d: Demands, pier: PierModel, *, m, nu, damping_given: bool) -> None:
@@ -201,27 +254,36 @@ def model_warnings(sheet: CaseSheet, d: Demands, pier: PierModel, *, m, nu, damp
     if F_gen < F_th:
         if T <= Tm:
             heavy = "a heavy vehicle (m ≳ M) on a stiff pier" if m >= 0.5 * M else "a stiff pier"
-            why = (f"{heavy} (m/M = {m / M:.3g}, T = {T:.3g} s ≤ T_m = {Tm:.3g} s). Its cap (1+ν)·v·√(k·m)·M/(m+M) "
-                   "comes from 2DOF analyses of light projectiles and is unconservative here, where the vehicle "
-                   "crushes against an almost immobile pier as EN 1991-1-7 Annex C assumes (provisions: "
-                   "applicability of the generalised model).")
+            why = (
+                f"{heavy} (m/M = {m / M:.3g}, T = {T:.3g} s ≤ T_m = {Tm:.3g} s). Its cap (1+ν)·v·√(k·m)·M/(m+M) "
+                "comes from 2DOF analyses of light projectiles and is unconservative here, where the vehicle "
+                "crushes against an almost immobile pier as EN 1991-1-7 Annex C assumes (provisions: "
+                "applicability of the generalised model)."
+            )
         else:
-            why = (f"T = {T:.3g} s > T_m = {Tm:.3g} s, so the generalised model is the hard model with ν = {nu:g}, "
-                   "while the 2DOF contact spring rebounds elastically and delivers more momentum: review the "
-                   "coefficient of restitution.")
-        sheet.warn(f"The generalised model ({q(F_gen, 'N')}) is below the 2DOF time history ({q(F_th, 'N')}): "
-                   f"{why} It is not used alone for design: the design force is the largest of the three.")
+            why = (
+                f"T = {T:.3g} s > T_m = {Tm:.3g} s, so the generalised model is the hard model with ν = {nu:g}, "
+                "while the 2DOF contact spring rebounds elastically and delivers more momentum: review the "
+                "coefficient of restitution."
+            )
+        sheet.warn(
+            f"The generalised model ({q(F_gen, 'N')}) is below the 2DOF time history ({q(F_th, 'N')}): "
+            f"{why} It is not used alone for design: the design force is the largest of the three."
+        )
     if F_c > F_d:
         sheet.notes.append(
             f"The 2DOF peak contact force ({q(F_c, 'N')}) exceeds the design force ({q(F_d, 'N')}): use it for "
             "local checks at the impact point (shear, punching); the design force is the equivalent static force "
-            "on the idealised pier.")
+            "on the idealised pier."
+        )
     sheet.notes.append(
         "The design force is the equivalent static force at the impact point of the idealised pier (spring force "
-        "K·x); base shear and moments follow from applying it to the pier at the impact height.")
+        "K·x); base shear and moments follow from applying it to the pier at the impact height."
+    )
     sheet.notes.append(
         "The 2DOF contact spring unloads elastically, returning the crushing energy (about ν = 1 on a rigid "
         f"pier); the momentum models use ν = {nu:g} and EN Annex C has none. Where the peak reaction comes after "
-        "separation the 2DOF value is conservative for a vehicle that crushes plastically.")
+        "separation the 2DOF value is conservative for a vehicle that crushes plastically."
+    )
     if not damping_given:
         sheet.notes.append(f"Damping ζ = {pier.zeta * 100:g} % (the default) is used by the 2DOF dashpot only.")

@@ -37,44 +37,68 @@ def chart_data(*, m, k, nu, M, K, zeta, v_max, masses=CHART_MASSES, n_speeds=CHA
     return np.asarray(masses), speeds, forces
 
 
-def add_figures(sheet: CaseSheet, d: Demands, *, m, k, nu, vr, pier: PierModel, loads: list[CodeLoadRow],
-                speeds: list[float]) -> None:
+def add_figures(
+    sheet: CaseSheet, d: Demands, *, m, k, nu, vr, pier: PierModel, loads: list[CodeLoadRow], speeds: list[float]
+) -> None:
     """The three figures of a case with an impact."""
-    sheet.figures.append(FigureSpec(
-        "action-diagram",
-        "Acceleration–displacement action diagram of the pier: demand (hyperbola A·Δ = V² capped at "
-        "2πV/T_m), capacity line, and the models' forces on it",
-        lambda: _action_figure(d, pier)))
-    sheet.figures.append(FigureSpec(
-        "time-history",
-        "2DOF time history: contact force and support reaction K·x against time, pier displacement "
-        "on the right-hand axis",
-        lambda: _time_history_figure(d, m=m, k=k, vr=vr, pier=pier)))
-    sheet.figures.append(FigureSpec(
-        "design-chart",
-        f"Design force against impact speed for vehicles of several masses (k = {q(k, 'N/m')}, this pier, "
-        "design rule as above; each curve from the 2DOF model and the closed forms), code loads as "
-        "horizontal lines, this case marked",
-        lambda: _design_chart_figure(m=m, k=k, nu=nu, pier=pier, vr=vr, F_d=d.F_d, loads=loads, speeds=speeds,
-                                     v_ref=vr)))
+    sheet.figures.append(
+        FigureSpec(
+            "action-diagram",
+            "Acceleration–displacement action diagram of the pier: demand (hyperbola A·Δ = V² capped at "
+            "2πV/T_m), capacity line, and the models' forces on it",
+            lambda: _action_figure(d, pier),
+        )
+    )
+    sheet.figures.append(
+        FigureSpec(
+            "time-history",
+            "2DOF time history: contact force and support reaction K·x against time, pier displacement "
+            "on the right-hand axis",
+            lambda: _time_history_figure(d, m=m, k=k, vr=vr, pier=pier),
+        )
+    )
+    sheet.figures.append(
+        FigureSpec(
+            "design-chart",
+            f"Design force against impact speed for vehicles of several masses (k = {q(k, 'N/m')}, this pier, "
+            "design rule as above; each curve from the 2DOF model and the closed forms), code loads as "
+            "horizontal lines, this case marked",
+            lambda: _design_chart_figure(
+                m=m, k=k, nu=nu, pier=pier, vr=vr, F_d=d.F_d, loads=loads, speeds=speeds, v_ref=vr
+            ),
+        )
+    )
 
 
 def add_no_impact_figure(sheet: CaseSheet, *, m, k, nu, v0, pier: PierModel, loads: list[CodeLoadRow]) -> None:
     """The design chart of a case whose vehicle stops before the pier."""
-    sheet.figures.append(FigureSpec(
-        "design-chart",
-        f"Design force against impact speed for vehicles of several masses (k = {q(k, 'N/m')}, this pier); "
-        "code loads as horizontal lines. This vehicle stops before the pier.",
-        lambda: _design_chart_figure(m=m, k=k, nu=nu, pier=pier, vr=0.0, F_d=0.0, loads=loads,
-                                     speeds=None, v_ref=v0)))
+    sheet.figures.append(
+        FigureSpec(
+            "design-chart",
+            f"Design force against impact speed for vehicles of several masses (k = {q(k, 'N/m')}, this pier); "
+            "code loads as horizontal lines. This vehicle stops before the pier.",
+            lambda: _design_chart_figure(
+                m=m, k=k, nu=nu, pier=pier, vr=0.0, F_d=0.0, loads=loads, speeds=None, v_ref=v0
+            ),
+        )
+    )
 
 
 def _action_figure(d: Demands, pier: PierModel) -> str:
     from actions_cli.report import pier_figures
 
-    return pier_figures.pier_action_diagram(V=d.V, T=pier.T, Tm=d.Tm, M=pier.M, K=pier.K, hard=d.F_h,
-                                            generalised=d.F_gen, en_annex_c=d.F_en, th_reaction=d.F_th,
-                                            governing=d.governing)
+    return pier_figures.pier_action_diagram(
+        V=d.V,
+        T=pier.T,
+        Tm=d.Tm,
+        M=pier.M,
+        K=pier.K,
+        hard=d.F_h,
+        generalised=d.F_gen,
+        en_annex_c=d.F_en,
+        th_reaction=d.F_th,
+        governing=d.governing,
+    )
 
 
 def _time_history_figure(d: Demands, *, m, k, vr, pier: PierModel) -> str:
@@ -86,9 +110,14 @@ def _time_history_figure(d: Demands, *, m, k, vr, pier: PierModel) -> str:
     t = np.linspace(0.0, t_end, n)
     h = twodof.time_history(m, k, pier.M, pier.K, pier.zeta, vr, t)
     return figures.time_history_figure(
-        t=t, contact_force=h["contact_force"], reaction_force=h["reaction_force"], displacement=h["x_target"],
+        t=t,
+        contact_force=h["contact_force"],
+        reaction_force=h["reaction_force"],
+        displacement=h["x_target"],
         peak_reaction=(float(th.time_of_peak_reaction), float(th.reaction_force)),
-        peak_contact=(float(th.time_of_peak_contact), float(th.contact_force)), body="pier")
+        peak_contact=(float(th.time_of_peak_contact), float(th.contact_force)),
+        body="pier",
+    )
 
 
 def _design_chart_figure(*, m, k, nu, pier: PierModel, vr, F_d, loads, speeds, v_ref) -> str:
@@ -100,7 +129,11 @@ def _design_chart_figure(*, m, k, nu, pier: PierModel, vr, F_d, loads, speeds, v
     if speeds:
         covered = [(vc, r.force) for vc, r in zip(speeds, loads, strict=True) if vc <= v_max]
     return pier_figures.design_chart(
-        masses=masses, speeds=v, forces=forces, case_mass=m,
+        masses=masses,
+        speeds=v,
+        forces=forces,
+        case_mass=m,
         case_point=(vr, F_d) if vr > 0 else None,
         code_loads=[(f"{r.key}: {q(r.force, 'N')}", r.force) for r in loads],
-        covered=covered)
+        covered=covered,
+    )

@@ -32,8 +32,12 @@ def vehicle_inputs(sheet: CaseSheet, case: PierCollisionCase) -> tuple[float, fl
     v = case.vehicle
     preset = v.preset_data
     if preset is not None:
-        sheet.given_text(r"\text{vehicle}", "design vehicle preset", f"{preset.id}: {preset.name}",
-                         f"{preset.reference} ({preset.confidence})")
+        sheet.given_text(
+            r"\text{vehicle}",
+            "design vehicle preset",
+            f"{preset.id}: {preset.name}",
+            f"{preset.reference} ({preset.confidence})",
+        )
     m, src = v.value("mass")
     sheet.given("m", "vehicle mass", m, "kg", src, display="t")
     v0, src = v.value("speed")
@@ -49,22 +53,35 @@ def impact_speed(sheet: CaseSheet, case: PierCollisionCase, v0: float) -> tuple[
     """Speed at the pier (EN 1991-1-7 Annex C, C.3); returns (vr, a, s)."""
     ap = case.approach
     if ap is None:
-        sheet.record("Speed of the vehicle at the pier: no approach given", "EN 1991-1-7:2006 Annex C, C.3 with s = 0",
-                     r"v_r = v_0", Quantity.from_si(v0, "m/s", "km/h"))
+        sheet.record(
+            "Speed of the vehicle at the pier: no approach given",
+            "EN 1991-1-7:2006 Annex C, C.3 with s = 0",
+            r"v_r = v_0",
+            Quantity.from_si(v0, "m/s", "km/h"),
+        )
         return v0, None, None
     s = sheet.given("s", "distance travelled after leaving the carriageway", ap.distance, "m")
     if ap.deceleration is not None:
         a = sheet.given("a", "deceleration over the approach", ap.deceleration, "m/s^2")
     else:
         preset = case.vehicle.preset_data
-        a = sheet.given("a", "deceleration over the approach", preset.deceleration, "m/s^2",  # type: ignore[union-attr]
-                        f"preset {preset.id}")  # type: ignore[union-attr]
+        a = sheet.given(
+            "a",
+            "deceleration over the approach",
+            preset.deceleration,
+            "m/s^2",  # type: ignore[union-attr]
+            f"preset {preset.id}",
+        )  # type: ignore[union-attr]
     if a > 0:
         s_b = sheet.step("Stopping distance of the vehicle", shown(en.stopping_distance), v0=v0, a=a)
         if en.stops_before(v0, a, s):
-            sheet.record("The vehicle stops before it reaches the pier", "EN 1991-1-7:2006 Annex C, C.3",
-                         r"s \geq s_b \;\Rightarrow\; v_r = 0", Quantity.from_si(0.0, "m/s", "km/h"),
-                         note=f"s = {q(s, 'm')} ≥ s_b = {q(s_b, 'm')}: no impact")
+            sheet.record(
+                "The vehicle stops before it reaches the pier",
+                "EN 1991-1-7:2006 Annex C, C.3",
+                r"s \geq s_b \;\Rightarrow\; v_r = 0",
+                Quantity.from_si(0.0, "m/s", "km/h"),
+                note=f"s = {q(s, 'm')} ≥ s_b = {q(s_b, 'm')}: no impact",
+            )
             return 0.0, a, s
     vr = sheet.step("Speed of the vehicle at the pier", shown(en.approach_speed), v0=v0, a=a, s=s, display="km/h")
     return vr, a, s

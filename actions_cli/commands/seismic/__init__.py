@@ -43,17 +43,40 @@ from actions_cli.sheet import CaseSheet
 COMMAND = "seismic"
 
 RESULT_KEYS = (
-    "probability_factor", "hazard_factor", "kpz", "period", "spectral_shape_factor",
-    "spectral_acceleration", "spectral_velocity", "spectral_displacement",
-    "max_acceleration", "max_velocity", "max_displacement", "corner_period_1",
-    "corner_period_2", "c1", "c2", "c3", "earthquake_design_category", "design_coefficient",
-    "base_shear", "level_forces",
+    "probability_factor",
+    "hazard_factor",
+    "kpz",
+    "period",
+    "spectral_shape_factor",
+    "spectral_acceleration",
+    "spectral_velocity",
+    "spectral_displacement",
+    "max_acceleration",
+    "max_velocity",
+    "max_displacement",
+    "corner_period_1",
+    "corner_period_2",
+    "c1",
+    "c2",
+    "c3",
+    "earthquake_design_category",
+    "design_coefficient",
+    "base_shear",
+    "level_forces",
     # unified view (a case with `impact:`)
-    "impact_reaction_force", "impact_displacement", "governing_action",
+    "impact_reaction_force",
+    "impact_displacement",
+    "governing_action",
 )
 
-SUMMARY_KEYS = ("kpz", "period", "spectral_acceleration", "earthquake_design_category",
-                "design_coefficient", "base_shear")
+SUMMARY_KEYS = (
+    "kpz",
+    "period",
+    "spectral_acceleration",
+    "earthquake_design_category",
+    "design_coefficient",
+    "base_shear",
+)
 
 CASE_MODEL = SeismicCase
 
@@ -69,12 +92,16 @@ NOT_COVERED = (
 def _model_text(case: SeismicCase, edc: str | None) -> str:
     cls = case.site.subsoil_class
     if case.spectrum.model == "as1170.4":
-        text = (f"AS 1170.4–2007 Table 6.4 spectrum, site class {cls}, in the acceleration–velocity–"
-                "displacement form of the unified model (Sec. 2)")
+        text = (
+            f"AS 1170.4–2007 Table 6.4 spectrum, site class {cls}, in the acceleration–velocity–"
+            "displacement form of the unified model (Sec. 2)"
+        )
     else:
         f = case.spectrum
-        text = (f"The paper's tri-linear construct (Unified model, Sec. 2) with Fa = {f.fa:g}, Fv = {f.fv:g} "
-                f"— not AS 1170.4 Table 6.4 (stated class {cls} used for Table 2.1 and the comparison)")
+        text = (
+            f"The paper's tri-linear construct (Unified model, Sec. 2) with Fa = {f.fa:g}, Fv = {f.fv:g} "
+            f"— not AS 1170.4 Table 6.4 (stated class {cls} used for Table 2.1 and the comparison)"
+        )
     if case.structure is not None:
         if edc == "I":
             text += "; EDC I: simplified method Fi = 0.1 Wi (Cl 5.3) for the design forces"
@@ -105,8 +132,9 @@ def build(case: SeismicCase) -> CaseSheet:
         if case.impact is not None:
             unified = impact_view(sheet, case, t, v_base)
     else:
-        sheet.notes.append("No structure given: the sheet gives the site spectrum only (no period, design "
-                           "coefficient or base shear).")
+        sheet.notes.append(
+            "No structure given: the sheet gives the site spectrum only (no period, design coefficient or base shear)."
+        )
     sheet.notes.append(NOT_COVERED)
     sheet.model = _model_text(case, edc)
     add_figures(sheet, case, spec, kpz, t, unified)

@@ -26,8 +26,17 @@ def curves(case: SeismicCase, spec, kpz: float, t: float | None) -> dict:
     lin = np.linspace(0.0, t_max, CURVE_POINTS)
     log = np.geomspace(0.01, 10.0, CURVE_POINTS)
     standard = case.spectrum.model == "as1170.4"
-    out = {"standard": standard, "class": case.site.subsoil_class, "t1": spec.t1, "t2": spec.t2,
-           "lin": lin, "log": log, "dmax": spec.dmax, "vmax": spec.vmax, "amax": spec.amax}
+    out = {
+        "standard": standard,
+        "class": case.site.subsoil_class,
+        "t1": spec.t1,
+        "t2": spec.t2,
+        "lin": lin,
+        "log": log,
+        "dmax": spec.dmax,
+        "vmax": spec.vmax,
+        "amax": spec.amax,
+    }
     with np.errstate(divide="ignore", invalid="ignore"):
         out["rsa"] = spectral_rsa(case, spec, kpz, lin, ramp=True)
         out["rsa_esa"] = spectral_rsa(case, spec, kpz, lin, ramp=False) if standard else None
@@ -39,9 +48,13 @@ def curves(case: SeismicCase, spec, kpz: float, t: float | None) -> dict:
         out["adrs"] = (avd.rsd_from_rsa(a, adrs_t), a)
         if not standard:
             table = avd.standard_spectrum(kpz, case.site.subsoil_class)
-            out["compare"] = {"label": f"Table 6.4 class {case.site.subsoil_class} (same kpZ)",
-                              "rsa": table.rsa(lin), "rsv_log": table.rsv(log), "rsd": table.rsd(lin),
-                              "adrs": (table.rsd(adrs_t), table.rsa(adrs_t))}
+            out["compare"] = {
+                "label": f"Table 6.4 class {case.site.subsoil_class} (same kpZ)",
+                "rsa": table.rsa(lin),
+                "rsv_log": table.rsv(log),
+                "rsd": table.rsd(lin),
+                "adrs": (table.rsd(adrs_t), table.rsa(adrs_t)),
+            }
     if t is not None:
         a_t = float(spectral_rsa(case, spec, kpz, t, ramp=False))
         out["point"] = (t, a_t, float(avd.rsv_from_rsa(a_t, t)), float(avd.rsd_from_rsa(a_t, t)))
@@ -63,15 +76,29 @@ def add_figures(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t, unifie
         ("rsa", "rsa_figure", f"Acceleration response spectrum RSA(T) ({what}; paper Figure 1a)"),
         ("rsv", "rsv_figure", f"Velocity response spectrum RSV(T), log–log axes ({what}; paper Figure 1b)"),
         ("rsd", "rsd_figure", f"Displacement response spectrum RSD(T) ({what}; paper Figure 1c)"),
-        ("action-diagram", "action_diagram",
-         f"Acceleration–displacement action diagram, radial lines for the corner periods ({what}; paper Figure 1d)"),
+        (
+            "action-diagram",
+            "action_diagram",
+            f"Acceleration–displacement action diagram, radial lines for the corner periods ({what}; paper Figure 1d)",
+        ),
     ):
         sheet.figures.append(FigureSpec(name, caption, _renderer(func, case, spec, kpz, t)))
     if unified is not None:
         st = case.structure
-        sheet.figures.append(FigureSpec(
-            "unified-action-diagram",
-            "Unified action diagram (paper Table 2): the structure's capacity line against the seismic "
-            "demand and the impact demand (" + unified["governing"] + " governs)",
-            _renderer("unified_diagram", case, spec, kpz, t, unified=unified,
-                      ductility=st.ductility, performance=st.performance_factor)))
+        sheet.figures.append(
+            FigureSpec(
+                "unified-action-diagram",
+                "Unified action diagram (paper Table 2): the structure's capacity line against the seismic "
+                "demand and the impact demand (" + unified["governing"] + " governs)",
+                _renderer(
+                    "unified_diagram",
+                    case,
+                    spec,
+                    kpz,
+                    t,
+                    unified=unified,
+                    ductility=st.ductility,
+                    performance=st.performance_factor,
+                ),
+            )
+        )

@@ -20,28 +20,43 @@ def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
         name, z_table = as1170_4.hazard_factor_for(site.location)
         note = "" if name == site.location else f"'{site.location}' read as the Table 3.2 entry '{name}'"
         sheet.given("Z", f"hazard design factor, {name}", z_table, "", "AS 1170.4 Table 3.2")
-        sheet.record(f"Hazard design factor of the site ({name})", f"{STD} Cl 3.2, Table 3.2",
-                     rf"Z = Z_{{\text{{Table 3.2}}}}(\text{{{name}}})", dimless(z_table), note=note)
+        sheet.record(
+            f"Hazard design factor of the site ({name})",
+            f"{STD} Cl 3.2, Table 3.2",
+            rf"Z = Z_{{\text{{Table 3.2}}}}(\text{{{name}}})",
+            dimless(z_table),
+            note=note,
+        )
     else:
         z_table = site.hazard_factor
-        sheet.record("Hazard design factor: value given by user", f"{STD} Cl 3.2 (value given by user)",
-                     "Z", dimless(z_table))
+        sheet.record(
+            "Hazard design factor: value given by user", f"{STD} Cl 3.2 (value given by user)", "Z", dimless(z_table)
+        )
     if site.minimum_hazard_factor:
         z, raised = as1170_4.hazard_factor_with_minimum(z_table)
         zmin = as1170_4.MINIMUM_HAZARD_FACTOR
-        sheet.record("Amendment 2 minimum hazard design factor", f"{STD} Amendment 2 (2018), Cl 3.2",
-                     r"Z = \max(Z, Z_{min})", dimless(z),
-                     substituted=rf"\max({num(z_table, 3)}, {num(zmin, 3)})",
-                     note=("raised to the minimum" if raised else "not less than the minimum: unchanged"))
+        sheet.record(
+            "Amendment 2 minimum hazard design factor",
+            f"{STD} Amendment 2 (2018), Cl 3.2",
+            r"Z = \max(Z, Z_{min})",
+            dimless(z),
+            substituted=rf"\max({num(z_table, 3)}, {num(zmin, 3)})",
+            note=("raised to the minimum" if raised else "not less than the minimum: unchanged"),
+        )
         if raised:
             sheet.notes.append(f"Z = {z_table:g} raised to the Amendment 2 minimum Z = {zmin:g}.")
     else:
         z = z_table
-        sheet.record("Amendment 2 minimum hazard design factor: not applied (by user)",
-                     f"{STD} Amendment 2 (2018), Cl 3.2 (not applied: site.minimum_hazard_factor is false)",
-                     "Z", dimless(z))
-        sheet.warn("The Amendment 2 minimum Z = 0.08 was not applied (site.minimum_hazard_factor: false): "
-                   "confirm that the site lies where the amendment does not set it.")
+        sheet.record(
+            "Amendment 2 minimum hazard design factor: not applied (by user)",
+            f"{STD} Amendment 2 (2018), Cl 3.2 (not applied: site.minimum_hazard_factor is false)",
+            "Z",
+            dimless(z),
+        )
+        sheet.warn(
+            "The Amendment 2 minimum Z = 0.08 was not applied (site.minimum_hazard_factor: false): "
+            "confirm that the site lies where the amendment does not set it."
+        )
     sheet.result("hazard_factor", "Hazard design factor Z", dimless(z))
     return z
 
@@ -50,19 +65,26 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
     if case.annual_probability is not None:
         p = case.annual_probability
         note = "overrides the importance level" if case.importance_level is not None else ""
-        sheet.record("Annual probability of exceedance: value given by user",
-                     "AS/NZS 1170.0 Table 3.3 (value given by user)", "P",
-                     f"{probability_text(p)} ({p:.6g})", note=note)
+        sheet.record(
+            "Annual probability of exceedance: value given by user",
+            "AS/NZS 1170.0 Table 3.3 (value given by user)",
+            "P",
+            f"{probability_text(p)} ({p:.6g})",
+            note=note,
+        )
         return p
     if case.importance_level is not None:
         il, life = case.importance_level, case.design_working_life
         p = as1170_0.earthquake_annual_probability(il, life)
-        sheet.given_text("P", "annual probability of exceedance", f"{probability_text(p)} ({p:.6g})",
-                         "AS/NZS 1170.0 Table 3.3")
-        sheet.record(f"Annual probability of exceedance for importance level {il}",
-                     "AS/NZS 1170.0 Table 3.3 (Appendix F, Table F2), Australia",
-                     rf"P = P(\text{{IL}}\,{il},\ {life:g}\ \text{{years}})",
-                     f"{probability_text(p)} ({p:.6g})")
+        sheet.given_text(
+            "P", "annual probability of exceedance", f"{probability_text(p)} ({p:.6g})", "AS/NZS 1170.0 Table 3.3"
+        )
+        sheet.record(
+            f"Annual probability of exceedance for importance level {il}",
+            "AS/NZS 1170.0 Table 3.3 (Appendix F, Table F2), Australia",
+            rf"P = P(\text{{IL}}\,{il},\ {life:g}\ \text{{years}})",
+            f"{probability_text(p)} ({p:.6g})",
+        )
         return p
     return None
 
@@ -70,30 +92,46 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
 def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -> float:
     if case.probability_factor is not None:
         kp = case.probability_factor
-        sheet.record("Probability factor: value given by user",
-                     f"{STD} Cl 3.1 (value given by user; Table 3.1 not used)", "k_p", dimless(kp))
+        sheet.record(
+            "Probability factor: value given by user",
+            f"{STD} Cl 3.1 (value given by user; Table 3.1 not used)",
+            "k_p",
+            dimless(kp),
+        )
     else:
         kp = as1170_4.probability_factor(p)
         sheet.given("k_p", "probability factor", kp, "", "AS 1170.4 Table 3.1")
-        sheet.record("Probability factor", f"{STD} Cl 3.1, Table 3.1",
-                     rf"k_p = k_p(P = {probability_text(p)})", dimless(kp))
+        sheet.record(
+            "Probability factor", f"{STD} Cl 3.1, Table 3.1", rf"k_p = k_p(P = {probability_text(p)})", dimless(kp)
+        )
     sheet.result("probability_factor", "Probability factor kp", dimless(kp))
     kpz_raw = sheet.step("Hazard: kp times Z", as1170_4.kpz_product, kp=kp, z=z)
     kpz, floor, raised = as1170_4.kpz_with_minimum(kpz_raw, p)
     ref = f"{STD} Amendment 2 (2018), Cl 3.1, Table 3.3"
     if floor is None:
-        why = ("P is not known (kp given without annual_probability or importance_level)" if p is None
-               else f"Table 3.3 sets no minimum for P = {probability_text(p)}")
+        why = (
+            "P is not known (kp given without annual_probability or importance_level)"
+            if p is None
+            else f"Table 3.3 sets no minimum for P = {probability_text(p)}"
+        )
         sheet.record("Minimum kpZ: none applies", ref, r"k_pZ", dimless(kpz), note=why)
         if p is None:
-            sheet.warn("The Table 3.3 minimum kpZ was not checked: state annual_probability (or "
-                       "importance_level) with probability_factor.")
+            sheet.warn(
+                "The Table 3.3 minimum kpZ was not checked: state annual_probability (or "
+                "importance_level) with probability_factor."
+            )
     else:
-        sheet.record("Minimum kpZ", ref, r"k_pZ = \max(k_pZ, (k_pZ)_{min})", dimless(kpz),
-                     substituted=rf"\max({num(kpz_raw)}, {num(floor, 3)})",
-                     note=("raised to the minimum" if raised else "not less than the minimum: unchanged"))
+        sheet.record(
+            "Minimum kpZ",
+            ref,
+            r"k_pZ = \max(k_pZ, (k_pZ)_{min})",
+            dimless(kpz),
+            substituted=rf"\max({num(kpz_raw)}, {num(floor, 3)})",
+            note=("raised to the minimum" if raised else "not less than the minimum: unchanged"),
+        )
         if raised:
-            sheet.notes.append(f"kpZ = {kpz_raw:.4g} raised to the Table 3.3 minimum {floor:g} "
-                               f"for P = {probability_text(p)}.")
+            sheet.notes.append(
+                f"kpZ = {kpz_raw:.4g} raised to the Table 3.3 minimum {floor:g} for P = {probability_text(p)}."
+            )
     sheet.result("kpz", "kpZ", dimless(kpz))
     return kpz

@@ -20,17 +20,25 @@ def record_inputs(sheet: CaseSheet, case: SeismicCase) -> None:
     else:
         sheet.given("Z", "hazard design factor", site.hazard_factor, "")
     sheet.given_text(r"\text{class}", "site sub-soil class", site.subsoil_class)
-    sheet.given_text(r"Z_{min}", "Amendment 2 minimum Z = 0.08 applied",
-                     "yes" if site.minimum_hazard_factor else "no",
-                     "given" if site.given("minimum_hazard_factor") else "default")
+    sheet.given_text(
+        r"Z_{min}",
+        "Amendment 2 minimum Z = 0.08 applied",
+        "yes" if site.minimum_hazard_factor else "no",
+        "given" if site.given("minimum_hazard_factor") else "default",
+    )
     if case.importance_level is not None:
         sheet.given_text(r"\text{IL}", "importance level", str(case.importance_level))
     if case.annual_probability is None and case.importance_level is not None:
-        sheet.given_text(r"t_d", "design working life", f"{case.design_working_life:g} years",
-                         "given" if case.given("design_working_life") else "default")
+        sheet.given_text(
+            r"t_d",
+            "design working life",
+            f"{case.design_working_life:g} years",
+            "given" if case.given("design_working_life") else "default",
+        )
     if case.annual_probability is not None and case.given("design_working_life"):
-        sheet.given_text(r"t_d", "design working life (not used: annual_probability given)",
-                         f"{case.design_working_life:g} years")
+        sheet.given_text(
+            r"t_d", "design working life (not used: annual_probability given)", f"{case.design_working_life:g} years"
+        )
     if case.annual_probability is not None:
         p = case.annual_probability
         sheet.given_text("P", "annual probability of exceedance", f"{probability_text(p)} ({p:.6g})")
@@ -39,8 +47,7 @@ def record_inputs(sheet: CaseSheet, case: SeismicCase) -> None:
     if case.earthquake_design_category is not None:
         sheet.given_text(r"\text{EDC}", "earthquake design category", case.earthquake_design_category)
     spec = case.spectrum
-    sheet.given_text(r"\text{spectrum}", "spectrum model", spec.model,
-                     "given" if spec.given("model") else "default")
+    sheet.given_text(r"\text{spectrum}", "spectrum model", spec.model, "given" if spec.given("model") else "default")
     if spec.model == "trilinear":
         sheet.given("F_a", "site factor for acceleration (paper Sec. 2)", spec.fa, "")
         sheet.given("F_v", "site factor for velocity (paper Sec. 2)", spec.fv, "")
@@ -52,10 +59,16 @@ def record_inputs(sheet: CaseSheet, case: SeismicCase) -> None:
             sheet.given("h_n", "structure height above the base", st.height, "m")
         if st.system is not None:
             sheet.given_text(r"\text{system}", "structural system (for kt)", st.system)
-        sheet.given(r"\mu", "structural ductility factor", st.ductility, "",
-                    "given" if st.given("ductility") else "default")
-        sheet.given("S_p", "structural performance factor", st.performance_factor, "",
-                    "given" if st.given("performance_factor") else "default")
+        sheet.given(
+            r"\mu", "structural ductility factor", st.ductility, "", "given" if st.given("ductility") else "default"
+        )
+        sheet.given(
+            "S_p",
+            "structural performance factor",
+            st.performance_factor,
+            "",
+            "given" if st.given("performance_factor") else "default",
+        )
         if st.seismic_weight is not None:
             sheet.given("W_t", "seismic weight", st.seismic_weight, "N")
         if st.levels is not None:

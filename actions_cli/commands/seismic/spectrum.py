@@ -21,20 +21,25 @@ from actions_cli.units import format_number
 
 def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
     b = as1170_4.spectral_shape_coefficients(cls)
-    sheet.given_text(r"C_{h,max},\ c_2,\ c_3", f"Table 6.4 coefficients, class {cls}",
-                     f"{b.cap:g}; {b.c2:g} s; {b.c3:g} s²", "AS 1170.4 Table 6.4")
-    sheet.record(f"Spectral shape factor branches, site class {cls}", f"{STD} Cl 6.4, Table 6.4",
-                 r"C_h(T) = \min\!\left(C_{h,max},\ \frac{c_2}{T}\right)\ (T \le 1.5\,\mathrm{s});"
-                 r"\quad \frac{c_3}{T^2}\ (T > 1.5\,\mathrm{s})",
-                 f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
-                 f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)")
+    sheet.given_text(
+        r"C_{h,max},\ c_2,\ c_3",
+        f"Table 6.4 coefficients, class {cls}",
+        f"{b.cap:g}; {b.c2:g} s; {b.c3:g} s²",
+        "AS 1170.4 Table 6.4",
+    )
+    sheet.record(
+        f"Spectral shape factor branches, site class {cls}",
+        f"{STD} Cl 6.4, Table 6.4",
+        r"C_h(T) = \min\!\left(C_{h,max},\ \frac{c_2}{T}\right)\ (T \le 1.5\,\mathrm{s});"
+        r"\quad \frac{c_3}{T^2}\ (T > 1.5\,\mathrm{s})",
+        f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
+        f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
+    )
     t1 = sheet.step("First corner period (end of the plateau)", as1170_4.first_corner_period, c2=b.c2, cap=b.cap)
-    sheet.record("Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_2",
-                 Quantity(b.t2, "s"))
+    sheet.record("Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_2", Quantity(b.t2, "s"))
     amax = sheet.step("Maximum spectral acceleration (plateau)", avd.standard_max_acceleration, kpz=kpz, cap=b.cap)
     vmax = sheet.step("Maximum spectral velocity (c2/T branch)", avd.standard_max_velocity, kpz=kpz, c2=b.c2)
-    dmax = sheet.step("Maximum spectral displacement (c3/T² branch)", avd.standard_max_displacement,
-                      kpz=kpz, c3=b.c3)
+    dmax = sheet.step("Maximum spectral displacement (c3/T² branch)", avd.standard_max_displacement, kpz=kpz, c3=b.c3)
     sheet.record("Coefficient C1 of Eq. (1a)", "Unified model, Eq. (1a)", r"C_1 = A_{max}", Quantity(amax, "g0"))
     c2 = sheet.step("Coefficient C2 of Eq. (1b)", avd.coefficient_c2, c1=amax, t1=t1)
     c3 = sheet.step("Coefficient C3 of Eq. (1c)", avd.standard_coefficient_c3, kpz=kpz, c3=b.c3)
@@ -47,17 +52,28 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
 def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.TrilinearSpectrum:
     fa, fv = case.spectrum.fa, case.spectrum.fv
     znote = "Z of the paper's construct taken as kpZ (equal to Z for P = 1/500, kp = 1)"
-    amax = sheet.step("Maximum spectral acceleration (paper's construct)", avd.paper_max_acceleration,
-                      z=kpz, fa=fa, note=znote)
-    vmax = sheet.step("Maximum spectral velocity (paper's construct)", avd.paper_max_velocity, z=kpz, fv=fv,
-                      note="PGV on rock = 750·Z mm/s")
+    amax = sheet.step(
+        "Maximum spectral acceleration (paper's construct)", avd.paper_max_acceleration, z=kpz, fa=fa, note=znote
+    )
+    vmax = sheet.step(
+        "Maximum spectral velocity (paper's construct)",
+        avd.paper_max_velocity,
+        z=kpz,
+        fv=fv,
+        note="PGV on rock = 750·Z mm/s",
+    )
     t2 = avd.PAPER_T2
-    sheet.record("Second corner period (paper's construct)", "Unified model, Sec. 2 (iii)", r"T_2",
-                 Quantity(t2, "s"), note="1.5 s for all subsoil classes in Australia")
-    dmax = sheet.step("Maximum spectral displacement (paper's construct)", avd.paper_max_displacement,
-                      vmax=vmax, t2=t2)
-    t1 = sheet.step("First corner period (plateau meets the constant-velocity branch)", avd.corner_period_1,
-                    vmax=vmax, amax=amax)
+    sheet.record(
+        "Second corner period (paper's construct)",
+        "Unified model, Sec. 2 (iii)",
+        r"T_2",
+        Quantity(t2, "s"),
+        note="1.5 s for all subsoil classes in Australia",
+    )
+    dmax = sheet.step("Maximum spectral displacement (paper's construct)", avd.paper_max_displacement, vmax=vmax, t2=t2)
+    t1 = sheet.step(
+        "First corner period (plateau meets the constant-velocity branch)", avd.corner_period_1, vmax=vmax, amax=amax
+    )
     sheet.record("Coefficient C1 of Eq. (1a)", "Unified model, Eq. (1a)", r"C_1 = A_{max}", Quantity(amax, "g0"))
     c2 = sheet.step("Coefficient C2 of Eq. (1b)", avd.coefficient_c2, c1=amax, t1=t1)
     c3 = sheet.step("Coefficient C3 of Eq. (1c)", avd.coefficient_c3, c2=c2, t2=t2)
@@ -68,21 +84,31 @@ def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.TrilinearSpec
     return spec
 
 
-def _compare_with_table_6_4(sheet: CaseSheet, paper: avd.TrilinearSpectrum, kpz: float, cls: str,
-                            fa: float, fv: float) -> None:
+def _compare_with_table_6_4(
+    sheet: CaseSheet, paper: avd.TrilinearSpectrum, kpz: float, cls: str, fa: float, fv: float
+) -> None:
     """Table and notes: how the paper's construct differs from Table 6.4 for the stated class."""
     table = avd.standard_spectrum(kpz, cls)
     rows = []
     for label, attr, scale in (
-        ("Amax = C1 (g)", "amax", 1.0), ("Vmax (mm/s)", "vmax", 1e3), ("Dmax (mm)", "dmax", 1e3),
-        ("T1 (s)", "t1", 1.0), ("T2 (s)", "t2", 1.0), ("C2 (g·s)", "c2", 1.0), ("C3 (g·s²)", "c3", 1.0),
+        ("Amax = C1 (g)", "amax", 1.0),
+        ("Vmax (mm/s)", "vmax", 1e3),
+        ("Dmax (mm)", "dmax", 1e3),
+        ("T1 (s)", "t1", 1.0),
+        ("T2 (s)", "t2", 1.0),
+        ("C2 (g·s)", "c2", 1.0),
+        ("C3 (g·s²)", "c3", 1.0),
     ):
         a, b = getattr(paper, attr) * scale, getattr(table, attr) * scale
         rows.append([label, num(a), num(b), num(a / b, 3)])
-    sheet.tables.append(Table(
-        f"Paper's tri-linear construct against AS 1170.4 Table 6.4, class {cls}, same kpZ = {num(kpz, 3)}",
-        "Unified model, Sec. 2; AS 1170.4–2007 Table 6.4",
-        ["parameter", "paper (used)", f"Table 6.4 {cls}", "ratio"], rows))
+    sheet.tables.append(
+        Table(
+            f"Paper's tri-linear construct against AS 1170.4 Table 6.4, class {cls}, same kpZ = {num(kpz, 3)}",
+            "Unified model, Sec. 2; AS 1170.4–2007 Table 6.4",
+            ["parameter", "paper (used)", f"Table 6.4 {cls}", "ratio"],
+            rows,
+        )
+    )
     be = as1170_4.spectral_shape_coefficients("Be")
     # Site factors Table 6.4 implies for each class, relative to rock (Be): velocity c2/c2(Be),
     # acceleration cap/3 (the paper's Amax = 3·Z·Fa).
@@ -93,18 +119,24 @@ def _compare_with_table_6_4(sheet: CaseSheet, paper: avd.TrilinearSpectrum, kpz:
         f"Model used: the paper's tri-linear construct (Amax = 3·Z·Fa, Vmax = 1.8·750·Z·Fv mm/s, "
         f"Dmax = Vmax·T2/2π, T2 = 1.5 s), not AS 1170.4 Table 6.4. Differences from Table 6.4: "
         f"C1 = 3·Z·Fa = {3 * fa:g}·kpZ against the table's plateau cap {b.cap:g}·kpZ for class {cls}; "
-        "no 0–0.1 s ramp (the plateau runs to T = 0); the velocity branch follows Fv.")
+        "no 0–0.1 s ramp (the plateau runs to T = 0); the velocity branch follows Fv."
+    )
     sheet.notes.append(
         f"Fv = {fv:g} corresponds to the velocity branch of Table 6.4 class {nearest} "
         f"(c2 = {as1170_4.spectral_shape_coefficients(nearest).c2:g} s = {implied_fv[nearest]:.3g} × "
         f"{be.c2:g} s of class Be)"
-        + ("." if nearest == cls else
-           f", not the stated class {cls} (c2 = {b.c2:g} s, equivalent Fv = {implied_fv[cls]:.3g}).")
+        + (
+            "."
+            if nearest == cls
+            else f", not the stated class {cls} (c2 = {b.c2:g} s, equivalent Fv = {implied_fv[cls]:.3g})."
+        )
     )
     if nearest != cls:
-        sheet.warn(f"The trilinear model with Fv = {fv:g} matches Table 6.4 class {nearest}'s velocity "
-                   f"branch, not the stated class {cls}: its Vmax is {paper.vmax / table.vmax:.2f} × that of "
-                   f"Table 6.4 class {cls}.")
+        sheet.warn(
+            f"The trilinear model with Fv = {fv:g} matches Table 6.4 class {nearest}'s velocity "
+            f"branch, not the stated class {cls}: its Vmax is {paper.vmax / table.vmax:.2f} × that of "
+            f"Table 6.4 class {cls}."
+        )
 
 
 def _record_results(sheet: CaseSheet, spec: avd.TrilinearSpectrum) -> None:
@@ -136,8 +168,10 @@ def _ordinates_table(sheet: CaseSheet, case: SeismicCase, spec, kpz: float) -> N
         first = num(a / kpz) if standard else avd.trilinear_region(float(t), spec.t1, spec.t2)
         rows.append([format_number(float(t), 4, True), first, num(a), num(v * 1e3), num(d * 1e3)])
     if standard:
-        title = (f"Spectral ordinates, Table 6.4 class {case.site.subsoil_class} with the 0–0.1 s ramp "
-                 "(modal analysis form; equivalent static analysis uses the plateau)")
+        title = (
+            f"Spectral ordinates, Table 6.4 class {case.site.subsoil_class} with the 0–0.1 s ramp "
+            "(modal analysis form; equivalent static analysis uses the plateau)"
+        )
         ref = f"{STD} Table 6.4; Unified model, Eq. (2a), (2c)"
         header = ["T (s)", "Ch(T)", "RSA (g)", "RSV (mm/s)", "RSD (mm)"]
     else:
@@ -160,15 +194,21 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
             subst = rf"\frac{{{num(b.c2, 3)}\,\mathrm{{s}}}}{{{tq}}}"
         else:
             subst = rf"\frac{{{num(b.c3, 4)}\,\mathrm{{s^2}}}}{{({tq})^2}}"
-        sheet.record("Spectral shape factor at the structure's period (equivalent static: no ramp)",
-                     f"{STD} Table 6.4, Cl 6.2", r"C_h(T_1)", dimless(ch), substituted=subst,
-                     note=as1170_4.spectral_shape_rule(t, cls, ramp=False))
-        rsa = sheet.step("Elastic spectral acceleration at T1", as1170_4.elastic_spectral_acceleration,
-                         kpz=kpz, ch=ch)
+        sheet.record(
+            "Spectral shape factor at the structure's period (equivalent static: no ramp)",
+            f"{STD} Table 6.4, Cl 6.2",
+            r"C_h(T_1)",
+            dimless(ch),
+            substituted=subst,
+            note=as1170_4.spectral_shape_rule(t, cls, ramp=False),
+        )
+        rsa = sheet.step("Elastic spectral acceleration at T1", as1170_4.elastic_spectral_acceleration, kpz=kpz, ch=ch)
         if t <= as1170_4.RAMP_END_PERIOD:
-            sheet.notes.append(f"T1 = {t:.3g} s ≤ 0.1 s: the equivalent static plateau is used; the modal "
-                               f"spectrum (with the ramp) gives Ch = "
-                               f"{as1170_4.spectral_shape_factor(t, cls, ramp=True):.4g}.")
+            sheet.notes.append(
+                f"T1 = {t:.3g} s ≤ 0.1 s: the equivalent static plateau is used; the modal "
+                f"spectrum (with the ramp) gives Ch = "
+                f"{as1170_4.spectral_shape_factor(t, cls, ramp=True):.4g}."
+            )
     else:
         rsa = float(spec.rsa(t))
         region = avd.trilinear_region(t, spec.t1, spec.t2)
@@ -176,22 +216,40 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
         eq, latex, subst = {
             "acceleration": ("1a", r"RSA = C_1", Quantity(spec.c1, "g0").latex()),
             "velocity": ("1b", r"RSA = \frac{C_2}{T_1}", rf"\frac{{{Quantity(spec.c2, 'g0*s').latex()}}}{{{tq}}}"),
-            "displacement": ("1c", r"RSA = \frac{C_3}{T_1^2}",
-                             rf"\frac{{{Quantity(spec.c3, 'g0*s**2').latex()}}}{{({tq})^2}}"),
+            "displacement": (
+                "1c",
+                r"RSA = \frac{C_3}{T_1^2}",
+                rf"\frac{{{Quantity(spec.c3, 'g0*s**2').latex()}}}{{({tq})^2}}",
+            ),
         }[region]
-        sheet.record("Spectral acceleration at T1 (paper's tri-linear construct)", f"Unified model, Eq. ({eq})",
-                     latex, Quantity(rsa, "g0"), substituted=subst, note=f"{region}-controlled segment")
+        sheet.record(
+            "Spectral acceleration at T1 (paper's tri-linear construct)",
+            f"Unified model, Eq. ({eq})",
+            latex,
+            Quantity(rsa, "g0"),
+            substituted=subst,
+            note=f"{region}-controlled segment",
+        )
         ch = rsa / kpz
-        sheet.record("Equivalent spectral shape factor of the tri-linear construct", "RSA = kpZ·Ch(T) (Cl 6.4)",
-                     r"C_h = \frac{RSA}{k_pZ}", dimless(ch),
-                     substituted=rf"\frac{{{num(rsa)}}}{{{num(kpz, 3)}}}")
+        sheet.record(
+            "Equivalent spectral shape factor of the tri-linear construct",
+            "RSA = kpZ·Ch(T) (Cl 6.4)",
+            r"C_h = \frac{RSA}{k_pZ}",
+            dimless(ch),
+            substituted=rf"\frac{{{num(rsa)}}}{{{num(kpz, 3)}}}",
+        )
     rsv = sheet.step("Spectral velocity at T1", avd.rsv_from_rsa, rsa=rsa, period=t, display="mm/s")
     rsd = sheet.step("Spectral displacement at T1", avd.rsd_from_rsa, rsa=rsa, period=t, display="mm")
     region = avd.trilinear_region(t, spec.t1, spec.t2)
-    sheet.notes.append(f"T1 = {t:.3g} s lies on the {region}-controlled segment of the spectrum "
-                       f"(T1 = {spec.t1:.3g} s, T2 = {spec.t2:.3g} s; Unified model, Sec. 2).")
-    label = "Spectral shape factor Ch(T1)" if case.spectrum.model == "as1170.4" else \
-        "Spectral shape factor Ch(T1) (tri-linear: RSA/kpZ)"
+    sheet.notes.append(
+        f"T1 = {t:.3g} s lies on the {region}-controlled segment of the spectrum "
+        f"(T1 = {spec.t1:.3g} s, T2 = {spec.t2:.3g} s; Unified model, Sec. 2)."
+    )
+    label = (
+        "Spectral shape factor Ch(T1)"
+        if case.spectrum.model == "as1170.4"
+        else "Spectral shape factor Ch(T1) (tri-linear: RSA/kpZ)"
+    )
     sheet.result("spectral_shape_factor", label, dimless(ch))
     sheet.result("spectral_acceleration", "Spectral acceleration RSA(T1)", rsa, "g0")
     sheet.result("spectral_velocity", "Spectral velocity RSV(T1)", rsv, "m/s", "mm/s")
@@ -205,8 +263,10 @@ def site_spectrum(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.Trilin
         spec = _standard(sheet, kpz, case.site.subsoil_class)
     else:
         spec = _paper(sheet, case, kpz)
-        sheet.warn("The spectrum is the paper's tri-linear construct, not AS 1170.4 Table 6.4: values "
-                   "derived from it are for comparison, not AS 1170.4 design values.")
+        sheet.warn(
+            "The spectrum is the paper's tri-linear construct, not AS 1170.4 Table 6.4: values "
+            "derived from it are for comparison, not AS 1170.4 design values."
+        )
     _record_results(sheet, spec)
     if case.spectrum.periods is not None:
         _ordinates_table(sheet, case, spec, kpz)

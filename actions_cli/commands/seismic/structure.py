@@ -25,12 +25,22 @@ from actions_cli.units import format_number
 NOT_DETERMINED = "not determined"
 
 
-def _record_vector(sheet: CaseSheet, title: str, f: Formula, values, display: str, note: str = "",
-                   substituted: str | None = None, **kwargs) -> list[Quantity]:
+def _record_vector(
+    sheet: CaseSheet,
+    title: str,
+    f: Formula,
+    values,
+    display: str,
+    note: str = "",
+    substituted: str | None = None,
+    **kwargs,
+) -> list[Quantity]:
     """Record a formula evaluated for every level (its result is a list, bottom level first)."""
     if substituted is None:
-        rendered = {name: Quantity.from_si(float(kwargs[name]), f.units[name], f.show.get(name)).latex()
-                    for name in f.placeholders}
+        rendered = {
+            name: Quantity.from_si(float(kwargs[name]), f.units[name], f.show.get(name)).latex()
+            for name in f.placeholders
+        }
         substituted = f.substitute(rendered)
     result = [Quantity.from_si(float(v), f.result_unit, display) for v in values]
     sheet.record(title, f.ref, f.latex, result, substituted=substituted, note=note)
@@ -45,14 +55,18 @@ def _period(sheet: CaseSheet, case: SeismicCase) -> float:
         sheet.given("k_t", "period coefficient", kt, "", "AS 1170.4 Cl 6.2.3")
         sheet.record(f"Period coefficient for the system '{st.system}'", f"{STD} Cl 6.2.3", "k_t", dimless(kt))
         note = "for comparison only: the given period is used" if st.period is not None else ""
-        formula_period = sheet.step("Fundamental natural period", as1170_4.fundamental_period,
-                                    kt=kt, hn=st.height, note=note)
+        formula_period = sheet.step(
+            "Fundamental natural period", as1170_4.fundamental_period, kt=kt, hn=st.height, note=note
+        )
     if st.period is not None:
-        sheet.record("Fundamental natural period: value given by user", "Value given by user", "T_1",
-                     Quantity(st.period, "s"))
+        sheet.record(
+            "Fundamental natural period: value given by user", "Value given by user", "T_1", Quantity(st.period, "s")
+        )
         if formula_period is not None:
-            sheet.notes.append(f"The given period T1 = {st.period:.4g} s is used; Eq. 6.2(7) gives "
-                               f"{formula_period:.4g} s for the stated height and system.")
+            sheet.notes.append(
+                f"The given period T1 = {st.period:.4g} s is used; Eq. 6.2(7) gives "
+                f"{formula_period:.4g} s for the stated height and system."
+            )
         t = st.period
     else:
         t = formula_period
@@ -65,18 +79,26 @@ def _sp_mu(sheet: CaseSheet, case: SeismicCase) -> None:
     mu, sp = st.ductility, st.performance_factor
     listed = as1170_4.is_listed_sp_mu(mu, sp)
     pairs = ", ".join(f"μ = {m:g} with Sp = {s:g}" for m, s in as1170_4.SP_MU_STEEL_CONCRETE)
-    sheet.record("Structural performance factor over ductility", f"{STD} Table 6.5(A) (steel and concrete)",
-                 r"\frac{S_p}{\mu}", dimless(sp / mu), substituted=rf"\frac{{{num(sp, 3)}}}{{{num(mu, 3)}}}",
-                 note="a combination listed in Table 6.5(A)" if listed else "not a listed combination")
+    sheet.record(
+        "Structural performance factor over ductility",
+        f"{STD} Table 6.5(A) (steel and concrete)",
+        r"\frac{S_p}{\mu}",
+        dimless(sp / mu),
+        substituted=rf"\frac{{{num(sp, 3)}}}{{{num(mu, 3)}}}",
+        note="a combination listed in Table 6.5(A)" if listed else "not a listed combination",
+    )
     if not listed:
         same_mu = [s for m, s in as1170_4.SP_MU_STEEL_CONCRETE if math.isclose(m, mu, abs_tol=1e-6)]
         extra = ""
         if same_mu:
-            extra = (f" For μ = {mu:g} the table lists Sp = {same_mu[0]:g}; Sp = {sp:g} is "
-                     + ("conservative." if sp > same_mu[0] else "NOT conservative."))
-        sheet.warn(f"(μ, Sp) = ({mu:g}, {sp:g}) is not a combination listed in Table 6.5(A) for steel and "
-                   f"concrete ({pairs}).{extra} For other systems or materials read Table 6.5(A)/(B) and "
-                   "state both values.")
+            extra = f" For μ = {mu:g} the table lists Sp = {same_mu[0]:g}; Sp = {sp:g} is " + (
+                "conservative." if sp > same_mu[0] else "NOT conservative."
+            )
+        sheet.warn(
+            f"(μ, Sp) = ({mu:g}, {sp:g}) is not a combination listed in Table 6.5(A) for steel and "
+            f"concrete ({pairs}).{extra} For other systems or materials read Table 6.5(A)/(B) and "
+            "state both values."
+        )
 
 
 def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None) -> str | None:
@@ -87,20 +109,31 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None) -> s
     if il is not None and hn is not None:
         cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
         shown = cat if cat is not None else "not required (IL1)"
-        sheet.record("Earthquake design category", f"{STD} Table 2.1 (2007 form)",
-                     r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)", shown, note=rule)
+        sheet.record(
+            "Earthquake design category",
+            f"{STD} Table 2.1 (2007 form)",
+            r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
+            shown,
+            note=rule,
+        )
         computed = cat
         if cat is None:
-            sheet.warn("Importance level 1: AS 1170.4 Table 2.1 does not require design for earthquake "
-                       "actions; the values are shown for information.")
+            sheet.warn(
+                "Importance level 1: AS 1170.4 Table 2.1 does not require design for earthquake "
+                "actions; the values are shown for information."
+            )
     else:
         reason = "no structure height hn" if hn is None else "no importance level"
         if hn is None and il is None:
             reason = "no structure height hn and no importance level"
     stated = case.earthquake_design_category
     if stated is not None:
-        sheet.record("Earthquake design category: value given by user",
-                     f"{STD} Table 2.1 (value given by user)", r"\text{EDC}", stated)
+        sheet.record(
+            "Earthquake design category: value given by user",
+            f"{STD} Table 2.1 (value given by user)",
+            r"\text{EDC}",
+            stated,
+        )
         if computed is not None and stated != computed:
             sheet.warn(f"The stated EDC {stated} differs from Table 2.1's EDC {computed}; the stated EDC is used.")
         edc = stated
@@ -112,9 +145,11 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None) -> s
         sheet.result("earthquake_design_category", "Earthquake design category", "not required (IL1)")
     else:
         sheet.result("earthquake_design_category", "Earthquake design category", NOT_DETERMINED)
-        sheet.notes.append(f"Earthquake design category not determined ({reason}): Table 2.1 needs the "
-                           "importance level and the structure height; state earthquake_design_category "
-                           "to fix it.")
+        sheet.notes.append(
+            f"Earthquake design category not determined ({reason}): Table 2.1 needs the "
+            "importance level and the structure height; state earthquake_design_category "
+            "to fix it."
+        )
     return edc
 
 
@@ -124,20 +159,30 @@ def _weight(sheet: CaseSheet, case: SeismicCase) -> float | None:
         return st.seismic_weight
     wt_levels = float(sum(lv.weight for lv in st.levels))
     terms = " + ".join(units.format_number(lv.weight / 1e3, 6, True) for lv in st.levels)
-    sheet.record("Seismic weight as the sum of the level weights", f"{STD} Cl 6.2 (Wt = Σ Wi)",
-                 r"W_t = \sum_i W_i", Quantity.from_si(wt_levels, "N", "kN"),
-                 substituted=rf"({terms})\,\mathrm{{kN}}", note=f"{len(st.levels)} levels")
+    sheet.record(
+        "Seismic weight as the sum of the level weights",
+        f"{STD} Cl 6.2 (Wt = Σ Wi)",
+        r"W_t = \sum_i W_i",
+        Quantity.from_si(wt_levels, "N", "kN"),
+        substituted=rf"({terms})\,\mathrm{{kN}}",
+        note=f"{len(st.levels)} levels",
+    )
     if st.seismic_weight is None:
         return wt_levels
     diff = abs(wt_levels - st.seismic_weight) / st.seismic_weight
-    sheet.record("Check: the level weights agree with the given seismic weight",
-                 "Input consistency (within 1 %)", r"\frac{|\sum W_i - W_t|}{W_t}", Quantity(100 * diff, "%"),
-                 note="the given Wt is used for V; the level weights distribute it")
+    sheet.record(
+        "Check: the level weights agree with the given seismic weight",
+        "Input consistency (within 1 %)",
+        r"\frac{|\sum W_i - W_t|}{W_t}",
+        Quantity(100 * diff, "%"),
+        note="the given Wt is used for V; the level weights distribute it",
+    )
     return st.seismic_weight
 
 
-def _level_table(sheet: CaseSheet, title: str, ref: str, heights, weights, forces, share=None,
-                 k: float | None = None) -> None:
+def _level_table(
+    sheet: CaseSheet, title: str, ref: str, heights, weights, forces, share=None, k: float | None = None
+) -> None:
     shears = as1170_4.storey_shears(forces)
     moments = as1170_4.overturning_moments(forces, heights)
     header = ["level", "hᵢ (m)", "Wᵢ (kN)"]
@@ -152,8 +197,7 @@ def _level_table(sheet: CaseSheet, title: str, ref: str, heights, weights, force
             row.append(num(share[i] / 1e3))
         row += [num(forces[i] / 1e3), num(shears[i] / 1e3), num(moments[i + 1] / 1e3)]
         rows.append(row)
-    base = ["base", "0", ""] + ([""] if share is not None else []) + ["", num(shears[0] / 1e3),
-                                                                      num(moments[0] / 1e3)]
+    base = ["base", "0", ""] + ([""] if share is not None else []) + ["", num(shears[0] / 1e3), num(moments[0] / 1e3)]
     rows.append(base)
     sheet.tables.append(Table(title, ref, header, rows))
 
@@ -162,11 +206,18 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
     st = case.structure
     wt = _weight(sheet, case)
     if wt is None:
-        sheet.notes.append("No seismic weight given (structure.seismic_weight or structure.levels): the base "
-                           "shear and level forces are not computed.")
+        sheet.notes.append(
+            "No seismic weight given (structure.seismic_weight or structure.levels): the base "
+            "shear and level forces are not computed."
+        )
         return None
-    v_esa = sheet.step("Equivalent static base shear", as1170_4.base_shear, coefficient=cd, wt=wt,
-                       note="for information: EDC I uses Cl 5.3" if edc == "I" else "")
+    v_esa = sheet.step(
+        "Equivalent static base shear",
+        as1170_4.base_shear,
+        coefficient=cd,
+        wt=wt,
+        note="for information: EDC I uses Cl 5.3" if edc == "I" else "",
+    )
     heights = weights = None
     if st.levels is not None:
         heights = np.array([lv.height for lv in st.levels])
@@ -174,17 +225,37 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
     if edc == "I":
         if weights is not None:
             forces = as1170_4.edc1_level_force(weights)
-            fq = _record_vector(sheet, "EDC I: horizontal force at each level (simplified method)",
-                                as1170_4.edc1_level_force, forces, "kN", substituted=r"0.1 \times W_i")
+            fq = _record_vector(
+                sheet,
+                "EDC I: horizontal force at each level (simplified method)",
+                as1170_4.edc1_level_force,
+                forces,
+                "kN",
+                substituted=r"0.1 \times W_i",
+            )
             v = float(np.sum(forces))
-            sheet.record("EDC I: total horizontal force", f"{STD} Cl 5.3 (statics: sum of Fi)",
-                         r"V = \sum_i F_i", Quantity.from_si(v, "N", "kN"))
+            sheet.record(
+                "EDC I: total horizontal force",
+                f"{STD} Cl 5.3 (statics: sum of Fi)",
+                r"V = \sum_i F_i",
+                Quantity.from_si(v, "N", "kN"),
+            )
             sheet.result("level_forces", "Level forces Fi (bottom level first)", fq)
-            _level_table(sheet, "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
-                         f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics", heights, weights, forces)
+            _level_table(
+                sheet,
+                "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
+                f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics",
+                heights,
+                weights,
+                forces,
+            )
         else:
-            v = sheet.step("EDC I: total horizontal force (simplified method)", as1170_4.edc1_level_force, weight=wt,
-                           note="0.1 Wi summed over the levels = 0.1 Wt")
+            v = sheet.step(
+                "EDC I: total horizontal force (simplified method)",
+                as1170_4.edc1_level_force,
+                weight=wt,
+                note="0.1 Wi summed over the levels = 0.1 Wt",
+            )
         sheet.result("base_shear", "Base shear V", v, "N", "kN")
         return v
     sheet.result("base_shear", "Base shear V", v_esa, "N", "kN")
@@ -192,37 +263,60 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
         k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
         forces = as1170_4.level_forces(v_esa, weights, heights, k)
         check(float(np.sum(forces)), v_esa, "level forces sum to V")
-        fq = _record_vector(sheet, "Horizontal equivalent static force at each level", as1170_4.level_forces,
-                            forces, "kN", v=v_esa, k=k)
+        fq = _record_vector(
+            sheet, "Horizontal equivalent static force at each level", as1170_4.level_forces, forces, "kN", v=v_esa, k=k
+        )
         sheet.result("level_forces", "Level forces Fi (bottom level first)", fq)
-        _level_table(sheet, "Level forces, storey shears and overturning moments (level 1 = bottom)",
-                     f"{STD} Cl 6.3; statics", heights, weights, forces, share=weights * heights**k, k=k)
+        _level_table(
+            sheet,
+            "Level forces, storey shears and overturning moments (level 1 = bottom)",
+            f"{STD} Cl 6.3; statics",
+            heights,
+            weights,
+            forces,
+            share=weights * heights**k,
+            k=k,
+        )
     return v_esa
 
 
-def analyse(sheet: CaseSheet, case: SeismicCase, spec: avd.TrilinearSpectrum,
-            kpz: float) -> tuple[float, str | None, float | None]:
+def analyse(
+    sheet: CaseSheet, case: SeismicCase, spec: avd.TrilinearSpectrum, kpz: float
+) -> tuple[float, str | None, float | None]:
     """The structure's steps in order; returns T1, the EDC (or None) and the base shear (or None)."""
     st = case.structure
     t = _period(sheet, case)
     ch, _ = at_period(sheet, case, spec, kpz, t)
     _sp_mu(sheet, case)
-    cd = sheet.step("Design coefficient (horizontal design action coefficient)",
-                    as1170_4.base_shear_coefficient, kpz=kpz, ch=ch, sp=st.performance_factor,
-                    mu=st.ductility)
+    cd = sheet.step(
+        "Design coefficient (horizontal design action coefficient)",
+        as1170_4.base_shear_coefficient,
+        kpz=kpz,
+        ch=ch,
+        sp=st.performance_factor,
+        mu=st.ductility,
+    )
     sheet.result("design_coefficient", "Design coefficient kpZ·Ch(T1)·Sp/μ", dimless(cd))
     hn = st.height
     if hn is None and st.levels is not None:
         hn = st.levels[-1].height
-        sheet.record("Structure height taken as the height of the top level",
-                     f"{STD} (hn: height of the structure above the base)", "h_n", Quantity(hn, "m"),
-                     note="no structure.height given")
+        sheet.record(
+            "Structure height taken as the height of the top level",
+            f"{STD} (hn: height of the structure above the base)",
+            "h_n",
+            Quantity(hn, "m"),
+            note="no structure.height given",
+        )
     elif hn is not None and st.levels is not None and st.levels[-1].height > hn * (1 + 1e-9):
-        sheet.warn(f"The top level ({st.levels[-1].height:g} m) is above the structure height "
-                   f"hn = {hn:g} m: check the heights.")
+        sheet.warn(
+            f"The top level ({st.levels[-1].height:g} m) is above the structure height "
+            f"hn = {hn:g} m: check the heights."
+        )
     edc = _edc(sheet, case, kpz, hn)
     if edc == "III":
-        sheet.warn("EDC III: check when the standard requires a dynamic analysis (Section 7); this "
-                   "sheet gives the equivalent static analysis only.")
+        sheet.warn(
+            "EDC III: check when the standard requires a dynamic analysis (Section 7); this "
+            "sheet gives the equivalent static analysis only."
+        )
     v_base = _base_shear(sheet, case, cd, t, edc)
     return t, edc, v_base

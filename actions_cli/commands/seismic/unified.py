@@ -40,25 +40,48 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float) ->
     wt = case.structure.total_weight
     if imp.target_mass is not None:
         mass = imp.target_mass
-        sheet.record("Impact: effective mass of the structure: value given by user", "Value given by user",
-                     "M", Quantity.from_si(mass, "kg", "t"))
+        sheet.record(
+            "Impact: effective mass of the structure: value given by user",
+            "Value given by user",
+            "M",
+            Quantity.from_si(mass, "kg", "t"),
+        )
     else:
-        mass = sheet.step("Impact: effective mass of the structure (default: the seismic weight as mass)",
-                          mass_from_weight, wt=wt,
-                          note="the whole seismic mass moves with the impact: check the effective mass")
-        sheet.warn("Impact: the structure's effective mass is taken as Wt/g (default). For an impact on "
-                   "a member, use the effective mass at the point of impact (impact.target_mass).")
-    sheet.record("Impact: the target's period is the structure's period", "Unified model, Sec. 6 (Table 2)",
-                 "T = T_1", Quantity(t, "s"))
-    sub_case = ImpactCase.model_validate({
-        "name": case.name, "projectile": imp.projectile,
-        "target": {"mass": f"{mass!r} kg", "period": f"{t!r} s"},
-    })
+        mass = sheet.step(
+            "Impact: effective mass of the structure (default: the seismic weight as mass)",
+            mass_from_weight,
+            wt=wt,
+            note="the whole seismic mass moves with the impact: check the effective mass",
+        )
+        sheet.warn(
+            "Impact: the structure's effective mass is taken as Wt/g (default). For an impact on "
+            "a member, use the effective mass at the point of impact (impact.target_mass)."
+        )
+    sheet.record(
+        "Impact: the target's period is the structure's period",
+        "Unified model, Sec. 6 (Table 2)",
+        "T = T_1",
+        Quantity(t, "s"),
+    )
+    sub_case = ImpactCase.model_validate(
+        {
+            "name": case.name,
+            "projectile": imp.projectile,
+            "target": {"mass": f"{mass!r} kg", "period": f"{t!r} s"},
+        }
+    )
     sub = impact_command.build(sub_case)
     for s in sub.steps:
         extra = {"symbol": s.symbol} if getattr(s, "symbol", "") else {}
-        sheet.record("Impact: " + s.title[0].lower() + s.title[1:], s.reference, s.latex, s.result,
-                     substituted=s.substituted, note=s.note, **extra)
+        sheet.record(
+            "Impact: " + s.title[0].lower() + s.title[1:],
+            s.reference,
+            s.latex,
+            s.result,
+            substituted=s.substituted,
+            note=s.note,
+            **extra,
+        )
     for w in sub.warnings:
         sheet.warn("Impact: " + w)
     r = sub.results
@@ -69,11 +92,14 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float) ->
         th = (_si(r["th_displacement"].value, "m"), _si(r["th_reaction_force"].value, "N"))
     if th is not None and th[1] > gen[1]:
         force_q, disp_q = r["th_reaction_force"].value, r["th_displacement"].value
-        sheet.record("Impact design force: the 2DOF peak reaction exceeds the generalised model's",
-                     "Unified model, Sec. 5 (2DOF model, Figure 9) against the generalised model (Figure 13)",
-                     r"F = \max(F_{gen},\ F_{2DOF})", force_q,
-                     substituted=rf"\max({Quantity.from_si(gen[1], 'N').latex()},\ {force_q.latex()})",
-                     note="the larger (the 2DOF time history) is compared with the base shear")
+        sheet.record(
+            "Impact design force: the 2DOF peak reaction exceeds the generalised model's",
+            "Unified model, Sec. 5 (2DOF model, Figure 9) against the generalised model (Figure 13)",
+            r"F = \max(F_{gen},\ F_{2DOF})",
+            force_q,
+            substituted=rf"\max({Quantity.from_si(gen[1], 'N').latex()},\ {force_q.latex()})",
+            note="the larger (the 2DOF time history) is compared with the base shear",
+        )
         source = "2DOF time history"
     else:
         source = "generalised model" if th is None else "generalised model (≥ the 2DOF peak reaction)"
@@ -84,20 +110,32 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float) ->
         governing = "earthquake and impact (equal)"
     else:
         governing = "impact" if force > v_base else "earthquake"
-    sheet.record("Governing action: base shear against the impact reaction force",
-                 "Unified model, Sec. 6, Table 2 (one action diagram for both)",
-                 r"\max(V,\ F)", governing,
-                 substituted=rf"\max({Quantity.from_si(v_base, 'N').latex()},\ {force_q.latex()})",
-                 note=f"V includes Sp/μ; the impact force ({source}) is elastic")
+    sheet.record(
+        "Governing action: base shear against the impact reaction force",
+        "Unified model, Sec. 6, Table 2 (one action diagram for both)",
+        r"\max(V,\ F)",
+        governing,
+        substituted=rf"\max({Quantity.from_si(v_base, 'N').latex()},\ {force_q.latex()})",
+        note=f"V includes Sp/μ; the impact force ({source}) is elastic",
+    )
     sheet.result("governing_action", "Governing action", governing)
-    sheet.notes.append(f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. The base "
-                       f"shear V = {v_base / 1e3:.4g} kN and the impact reaction F = {force / 1e3:.4g} kN act on "
-                       f"the same structure (T = {t:.3g} s): {governing} governs.")
+    sheet.notes.append(
+        f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. The base "
+        f"shear V = {v_base / 1e3:.4g} kN and the impact reaction F = {force / 1e3:.4g} kN act on "
+        f"the same structure (T = {t:.3g} s): {governing} governs."
+    )
     tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
-    return {"mass": mass, "seismic_mass": wt / G, "V": _si(r["target_velocity"].value, "m/s"), "Tm": tm,
-            "design": (gen[0], gen[1] / mass), "force": gen[1],
-            "th": None if th is None else (th[0], th[1] / mass, th[1]),
-            "base_shear": v_base, "governing": governing}
+    return {
+        "mass": mass,
+        "seismic_mass": wt / G,
+        "V": _si(r["target_velocity"].value, "m/s"),
+        "Tm": tm,
+        "design": (gen[0], gen[1] / mass),
+        "force": gen[1],
+        "th": None if th is None else (th[0], th[1] / mass, th[1]),
+        "base_shear": v_base,
+        "governing": governing,
+    }
 
 
 def _si(q: Quantity, unit: str) -> float:
