@@ -15,8 +15,8 @@ def test_impact_writes_md_html_svg(tmp_path, cli, case_file):
     result = cli("impact", path, "-o", out)
     assert result.exit_code == 0, result.output
     assert (out / "s4.md").is_file() and (out / "s4.html").is_file()
-    svgs = list((out / "s4_figures").glob("*.svg"))
-    assert len(svgs) == 1 and svgs[0].read_text().lstrip().startswith("<?xml")
+    svgs = sorted((out / "s4_figures").glob("*.svg"))  # action diagram and time history
+    assert len(svgs) == 2 and all(svg.read_text().lstrip().startswith("<?xml") for svg in svgs)
     assert "4.080 kN" in result.stdout  # the terminal table
     assert "wrote" in result.stderr
 

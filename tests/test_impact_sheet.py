@@ -14,39 +14,117 @@ def _results(cli, path):
     return json.loads(result.stdout)["cases"][0]
 
 
-def test_hard_projectile_has_no_time_history(cli, case_file):
+BOLLARD = (
+    "command: impact\ncases:\n  - name: bollard\n"
+    "    projectile: {mass: 1.2 t, velocity: 12 km/h, restitution: 0}\n"
+    "    target: {mass: 80 kg, stiffness: 2400 kN/m, damping: 0 %}\n"
+)
+
+
+def test_hard_projectile_runs_the_rigid_contact_limit(cli, case_file):
     case = _results(cli, case_file(SECTION4))
-    assert "th_reaction_force" not in case["results"]
-    assert "projectile_period" not in case["results"] and "peak_force_cap" not in case["results"]
+    r = case["results"]
+    # m ≪ M and ν = 1: one impact, then the target vibrates alone: the Section 4 numbers,
+    # reduced only by the 0.5 % damping over a quarter period (exp(−ζπ/2) ≈ 0.992).
+    assert r["th_reaction_force"]["value"] == pytest.approx(4.080 * 0.9922, rel=2e-3)
+    assert r["reaction_force"]["value"] == pytest.approx(4.080, rel=1e-3)  # Section 4 governs
+    assert r["governing_model"] == "Section 4 hard model"
+    assert "th_contact_force" not in r and "projectile_period" not in r and "peak_force_cap" not in r
+    assert r["th_reaction_force_min"]["value"] < 0  # the rebound
+
+
+def test_heavy_hard_projectile_is_designed_for_the_rigid_contact_limit(cli, case_file):
+    case = _results(cli, case_file(BOLLARD))
+    r = case["results"]
+    # ν = 0: the car stays on the bollard, V = mV0/(m+M) = 3.125 m/s and m + M vibrate on K:
+    # F = V·√(K(m+M)) = 3.125 × √(2.4e6 × 1280) = 173.2 kN; Δ = V/√(K/(m+M)) = 72.17 mm.
+    assert r["reaction_force"]["value"] == pytest.approx(173.205, rel=1e-6)
+    assert r["displacement"]["value"] == pytest.approx(72.1688, rel=1e-6)
+    assert r["simplified_force"]["value"] == pytest.approx(43.30, rel=1e-3)  # Section 4: M alone
+    assert r["governing_model"] == "rigid-contact limit (2DOF)"
+    # the bollard rebounds alone after the car leaves it at x = 0: −V·√(KM) = −43.30 kN
+    assert r["th_reaction_force_min"]["value"] == pytest.approx(-43.301, rel=1e-4)
+    assert any("Section 4 hard model (43.30 kN) is below" in w for w in case["warnings"])
 
 
 def test_section5_time_history_on_the_sheet(cli):
     case = _results(cli, EXAMPLES / "impact" / "section5-two-dof.yaml")
     r = case["results"]
-    # provisions.md: peak reaction about 3.9 kN at about 0.10 s; contact about 4.8 kN
+    # The paper's Section 5 example (Figures 10-11): peak reaction about 3.9 kN at about
+    # 0.10 s; contact about 4.8 kN
     assert r["th_reaction_force"]["value"] == pytest.approx(3.9, rel=0.02)
     assert r["th_time_of_peak_reaction"]["value"] == pytest.approx(0.10, abs=0.005)
     assert r["th_contact_force"]["value"] == pytest.approx(4.8, rel=0.02)
-    # the reaction does not exceed the generalised cap (9.1 kN) when m ≪ M
+    # the reaction does not exceed the generalised cap (9.1 kN) when m ≪ M: the paper's model governs
     assert r["th_reaction_force"]["value"] < r["peak_force_cap"]["value"]
+    assert r["governing_model"] == "Section 5 generalised model"
+    assert r["reaction_force"] == r["simplified_force"]
     titles = [s["title"] for s in case["steps"]]
-    assert any("2DOF time history" in t for t in titles)
-    assert any("Generalised model against the 2DOF" in t for t in titles)
+    assert "Time history (2DOF): peak reaction force K·x" in titles
+    assert "Design reaction force" in titles
 
 
-def test_unconservative_generalised_model_is_flagged(cli, case_file):
+def test_light_target_heavy_soft_projectile_design_is_the_time_history(cli, case_file):
+    # 30 kg (k = 100 kN/m, ν = 1) at 8 m/s on a 10 kg target, T = 0.03 s, ζ = 2 %: the
+    # generalised model gives 6.93 kN, the 2DOF 14.3 kN: the design value is the 2DOF's.
+    text = (
+        "command: impact\ncases:\n  - name: light target\n"
+        "    projectile: {mass: 30 kg, velocity: 8 m/s, restitution: 1, stiffness: 100 kN/m}\n"
+        "    target: {mass: 10 kg, period: 0.03 s, damping: 2 %}\n"
+    )
+    case = _results(cli, case_file(text))
+    r = case["results"]
+    assert r["simplified_force"]["value"] == pytest.approx(6.928, rel=1e-3)
+    assert r["reaction_force"]["value"] == pytest.approx(14.27, rel=2e-3)
+    assert r["reaction_force"] == r["th_reaction_force"]
+    assert r["governing_model"] == "time history (2DOF)"
+    assert any("generalised model (6.928 kN) is below" in w for w in case["warnings"])
+
+
+def test_lorry_on_a_light_pier_design_is_the_time_history(cli, case_file):
     # a heavy soft projectile on a stiff, light target: the cap falls below the 2DOF result
     text = (
         "command: impact\ncases:\n  - name: heavy\n"
         "    projectile: {mass: 30 t, velocity: 25 m/s, restitution: 0, stiffness: 300 kN/m}\n"
         "    target: {mass: 20 t, stiffness: 100 MN/m, damping: 5 %}\n"
     )
+    r = _results(cli, case_file(text))["results"]
+    # generalised (Eq. 4a with ν = 0): M·2π/Tm·V = 20e3 × 2π/(2π√(30e3/3e5)) × 15 = 948.7 kN
+    assert r["simplified_force"]["value"] == pytest.approx(948.7, rel=1e-3)
+    # the elastic 2DOF gives 2.389 MN (solve_ivp, tests/test_twodof.py); the rigid unloading of
+    # ν = 0 changes the response after the contact's largest compression only slightly
+    assert r["th_reaction_force"]["value"] == pytest.approx(2389, rel=0.01)
+    assert r["reaction_force"] == r["th_reaction_force"]
+
+
+def test_design_model_choice_is_stated_and_warned(cli, case_file):
+    text = BOLLARD.replace("damping: 0 %}", "damping: 0 %}\n    design_model: simplified")
     case = _results(cli, case_file(text))
     r = case["results"]
-    # provisions.md: generalised 949 kN (ν = 0), 2DOF about 2.39 MN
-    assert r["reaction_force"]["value"] == pytest.approx(949, rel=5e-3)
-    assert r["th_reaction_force"]["value"] == pytest.approx(2390, rel=0.01)
-    assert any("unconservative" in w for w in case["warnings"])
+    assert r["reaction_force"]["value"] == pytest.approx(43.30, rel=1e-3)
+    assert r["governing_model"] == "Section 4 hard model"
+    assert any("chosen by design_model: simplified) is below the rigid-contact limit" in w for w in case["warnings"])
+    step = next(s for s in case["steps"] if s["title"] == "Design reaction force")
+    assert "design_model: simplified" in step["reference"]
+
+    chosen_th = _results(cli, case_file(SECTION4 + "    design_model: time-history\n"))
+    r = chosen_th["results"]
+    assert r["reaction_force"] == r["th_reaction_force"] and r["governing_model"] == "rigid-contact limit (2DOF)"
+    assert any("below the Section 4 hard model" in w for w in chosen_th["warnings"])
+
+
+def test_design_model_is_validated(cli, case_file):
+    path = case_file(SECTION4 + "    design_model: largest\n")
+    result = cli("impact", path, "--format", "none")
+    assert result.exit_code == 2
+    assert "design_model" in result.stderr and "Traceback" not in result.output
+
+
+def test_restitution_is_honoured_by_the_time_history(cli, case_file):
+    # The sandbag example (ν = 0): its time history uses rigid unloading, stated on the sheet
+    case = _results(cli, EXAMPLES / "impact" / "section5-soft-projectile-capped.yaml")
+    assert case["results"]["governing_model"] == "time history (2DOF)"
+    assert not any("like for like" in w or "ν = 1" in w for w in case["warnings"])
 
 
 def test_sheet_has_time_history_figure(tmp_path, cli):
@@ -73,12 +151,7 @@ def test_duration_option(cli, case_file):
     assert r["th_time_of_peak_reaction"]["value"] == pytest.approx(0.040, rel=1e-6)
 
 
-def test_restitution_difference_is_not_called_unconservative(cli):
-    # ν = 0 given; the 2DOF contact is elastic. With ν = 1 the generalised cap (2.909 kN) is
-    # above the 2DOF reaction, so the sheet names the restitution, not the model.
-    case = _results(cli, EXAMPLES / "impact" / "section5-soft-projectile-capped.yaml")
-    assert not any("unconservative" in w for w in case["warnings"])
-    assert any("the difference is the restitution" in w for w in case["warnings"])
-    nu1 = next(s for s in case["steps"] if s["title"] == "Generalised model's force with ν = 1")
-    # 200 kg × 2π/0.62832 s × (20 × 2 × 8 / 220) m/s = 2909.1 N
-    assert nu1["result"]["value"] == pytest.approx(2.9091, rel=1e-4)
+def test_duration_before_the_first_peak_warns(cli, case_file):
+    text = SECTION4 + "    time_history: {duration: 1e-9 s}\n"
+    case = _results(cli, case_file(text))
+    assert any("before the target's first displacement peak" in w for w in case["warnings"])

@@ -74,14 +74,14 @@ def test_defaults_are_marked(tmp_path, cli, case_file):
 def test_warnings_on_the_sheet(tmp_path, cli):
     out = _run(cli, EXAMPLES / "impact" / "section5-soft-projectile-capped.yaml", tmp_path / "r")
     md = (out / "section5-soft-projectile-capped.md").read_text()
-    assert "T = 0.2 s ≤ Tm = 0.628 s" in md
-    assert "m/M =" not in md  # 20 kg on 200 kg is "an order of magnitude smaller": no warning
+    assert "**Warning:** The Section 5 generalised model (1.455 kN) is below the time history (2DOF)" in md
+    assert "m/M =" not in md  # 20 kg on 200 kg is "an order of magnitude smaller": no note
 
 
 def test_heavy_projectile_warning(tmp_path, cli, case_file):
     path = case_file(SECTION4.replace("mass: 10 kg", "mass: 50 kg"))
     md = (_run(cli, path, tmp_path / "r") / "case.md").read_text()
-    assert "**Warning:** m/M = 0.5: the projectile is not small" in md
+    assert "m/M = 0.5: the projectile is not small compared with the target" in md
 
 
 def test_two_runs_give_identical_bytes(tmp_path, cli):
@@ -90,7 +90,7 @@ def test_two_runs_give_identical_bytes(tmp_path, cli):
     b = _run(cli, src, tmp_path / "b")
     files_a = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
     files_b = sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
-    assert files_a == files_b and len(files_a) == 3
+    assert files_a == files_b and len(files_a) == 4  # md, html, action diagram, time history
     for rel in files_a:
         assert (a / rel).read_bytes() == (b / rel).read_bytes(), rel
     svg = next(a.rglob("*.svg")).read_text()

@@ -40,6 +40,9 @@ def test_customary_units_give_the_same_si_answer(tmp_path, cli, m, v, k, M, T):
     a, b = _json(cli, si), _json(cli, us)
     assert a.keys() == b.keys()
     for key in a:
+        if isinstance(a[key], str):  # a text result (the governing model)
+            assert a[key] == b[key], key
+            continue
         assert a[key]["unit"] == b[key]["unit"]
         assert b[key]["value"] == pytest.approx(a[key]["value"], rel=1e-9), key
 

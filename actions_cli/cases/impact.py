@@ -17,6 +17,10 @@ OptStiffness = quantity("stiffness", gt=0, optional=True)
 OptPeriod = quantity("period", gt=0, optional=True)
 Damping = quantity("ratio", ge=0, lt=1)
 Displacement = quantity("displacement", ge=0)
+DESIGN_MODELS = ("envelope", "simplified", "time-history")
+DesignModel = Literal[DESIGN_MODELS]
+"""Which model's values are the design values: the envelope of the models run (default), the
+paper's simplified model, or the two-degree-of-freedom time history."""
 Force = quantity("force", ge=0)
 
 
@@ -76,7 +80,7 @@ class Target(Strict):
 
 
 class TimeHistoryOptions(Strict):
-    """Options of the two-degree-of-freedom time history (soft projectiles)."""
+    """Options of the two-degree-of-freedom time history (rigid or hysteretic contact)."""
 
     duration: quantity("duration", gt=0, optional=True) = None  # type: ignore[valid-type]
 
@@ -122,6 +126,7 @@ class ImpactCase(CaseBase):
     target: Target
     time_history: TimeHistoryOptions = Field(default_factory=TimeHistoryOptions)
     sweep: Sweep | None = None
+    design_model: DesignModel = "envelope"
 
     @model_validator(mode="after")
     def _sweep_needs_softness(self):

@@ -25,9 +25,11 @@ RESULT_KEYS = (
     "hard_displacement",
     "hard_force",
     "peak_force_cap",
+    "simplified_force",
     "acceleration",
     "displacement",
     "reaction_force",
+    "governing_model",
     "nonlinear_displacement",
     "nonlinear_force",
     "energy_displacement",
@@ -35,6 +37,7 @@ RESULT_KEYS = (
     "th_displacement",
     "th_contact_force",
     "th_time_of_peak_reaction",
+    "th_reaction_force_min",
 )
 
 SUMMARY_KEYS = ("target_velocity", "acceleration", "displacement", "reaction_force")
@@ -182,80 +185,24 @@ def build(case: ImpactCase) -> CaseSheet:
     sheet.result("hard_displacement", "Hard model displacement", D_h, "m", "mm")
     sheet.result("hard_force", "Hard model force", F_h, "N")
 
-    A, D, F = A_h, D_h, F_h
-    if Tm is not None:
-        F_cap = sheet.step(
-            "Force cap of the soft projectile (radial line for T_m meets the hyperbola)",
-            mech.peak_force_cap,
-            M=M,
-            V=V,
-            Tm=Tm,
-        )
-        sheet.result("peak_force_cap", "Force cap F_peak", F_cap, "N")
-        if T <= Tm:
-            F = F_cap
-            A = F_cap / M
-            D = sheet.step("Displacement under the capped force", mech.capped_displacement, F=F_cap, M=M, T=T)
-            sheet.record(
-                "Governing branch: T ≤ T_m, the force is capped",
-                "Unified model, Section 5, Figure 13",
-                r"F = F_{peak}",
-                Quantity.from_si(F, "N"),
-            )
-            sheet.model = "Generalised model, soft projectile with T ≤ Tm (Section 5): flat cap governs"
-            sheet.warn(
-                f"T = {T:.3g} s ≤ Tm = {Tm:.3g} s: the force is capped by the projectile's softness "
-                "(Section 5). The paper derived the cap from 2DOF analyses with m ≪ M; check it "
-                "against a time history when the projectile is not light."
-            )
-        else:
-            sheet.record(
-                "Governing branch: T > T_m, the hard-projectile values govern",
-                "Unified model, Section 5, Figure 13",
-                r"F = M \frac{2\pi}{T} V",
-                Quantity.from_si(F, "N"),
-            )
-            sheet.model = "Generalised model, soft projectile with T > Tm (Section 5): hard-model values govern"
-    else:
-        sheet.model = "Hard projectile (Section 4): instantaneous momentum transfer"
+    A, D, F = _simplified(sheet, case, V=V, T=T, Tm=Tm, hard=(A_h, D_h, F_h))
+    sheet.result("simplified_force", "Simplified model force", F, "N")
 
-    E = sheet.step("Kinetic energy delivered to the target", kinetic_energy, M=M, V=V)
-    if Tm is None or T > Tm:
-        U = sheet.step(
-            "Energy check: strain energy at the design point",
-            strain_energy,
-            F=F,
-            D=D,
-            note="equals ½MV² for a linear target (Eq. 3 is A·Δ = V²)",
-        )
-        if not math.isclose(U, E, rel_tol=1e-9):  # pragma: no cover - guards the algebra above
-            raise CalculationError(f"energy check failed: ½FΔ = {U} J but ½MV² = {E} J")
-
-    sheet.result("acceleration", "Design acceleration A", A, "m/s^2")
-    sheet.result("displacement", "Design displacement Δ", D, "m", "mm")
-    sheet.result("reaction_force", "Design reaction force F", F, "N")
-
-    th = _time_history(sheet, case, v0=v0, K=K, F=F) if Tm is not None else None
-    if Tm is None:
-        sheet.notes.append(
-            "Hard projectile: the two-degree-of-freedom time history needs a contact "
-            "stiffness (the hard model is its k → ∞ limit) and is not run."
-        )
+    th = _time_history(sheet, case, v0=v0, K=K)
+    A, D, F = _design_values(sheet, case, simplified=(A, D, F), th=th)
 
     nonlinear = _nonlinear(sheet, case, V) if t.capacity is not None else None
     if nonlinear is not None:
         sheet.model += "; non-linear target by its capacity backbone (Figure 8b)"
 
     if m > LIGHT_PROJECTILE_RATIO * M:
-        sheet.warn(
-            f"m/M = {m / M:.3g}: the projectile is not small compared with the target. Eq. (4a) "
-            "still holds, but the generalised model's cap can be unconservative for a heavy "
-            "projectile on a stiff target (provisions: applicability of the generalised model)."
+        sheet.notes.append(
+            f"m/M = {m / M:.3g}: the projectile is not small compared with the target. Eq. (4a) still holds, but "
+            "the paper's simplified models were derived for m ≪ M (Sections 4 and 5); the time history, which "
+            "does not assume it, is part of the design envelope."
         )
-    if not t.given("damping"):
-        sheet.notes.append("Damping ζ = 5 % (default) is not used by the simplified models.")
 
-    extra = [] if th is None else [(float(th.displacement), float(th.reaction_force) / M, "2DOF peak reaction")]
+    extra = [(th.displacement, th.reaction_force / M, "time-history peak reaction")]
     sheet.figures.append(
         FigureSpec(
             "action-diagram",
@@ -269,153 +216,229 @@ def build(case: ImpactCase) -> CaseSheet:
         from actions_cli.commands import impact_sweep
 
         impact_sweep.add_to_sheet(sheet, case, v0)
-    if th is not None:
-        sheet.figures.append(
-            FigureSpec(
-                "time-history",
-                "Two-degree-of-freedom time history: contact force, reaction force and target displacement",
-                lambda: _time_history_figure(case, v0=v0, K=K, peaks=th),
-            )
+    sheet.figures.append(
+        FigureSpec(
+            "time-history",
+            "Time history of the impact (2DOF model, contact honouring ν): reaction force, target displacement "
+            + ("and contact force" if case.projectile.is_soft else "(rigid contact: the impacts are impulses)"),
+            lambda: _time_history_figure(case, th),
         )
+    )
     return sheet
 
 
-@formula(
-    ref="Comparison of the generalised model with the 2DOF time history",
-    latex=r"r = F / F_{2DOF}",
-    subst=r"<F> / <F2>",
-    units={"F": "N", "F2": "N"},
-    result_unit="",
-)
-def force_ratio(F, F2):
-    """Ratio of the generalised model's force to the 2DOF peak reaction (> 1: conservative)."""
-    return F / F2
+def _simplified(sheet: CaseSheet, case: ImpactCase, *, V, T, Tm, hard) -> tuple[float, float, float]:
+    """The paper's simplified model: Section 4 (hard) or the generalised model of Section 5 (soft)."""
+    M = case.target.mass
+    A, D, F = hard
+    if Tm is None:
+        sheet.model = "Hard projectile (Section 4) and the rigid-contact time history"
+    else:
+        F_cap = sheet.step(
+            "Force cap of the soft projectile (radial line for T_m meets the hyperbola)",
+            mech.peak_force_cap,
+            M=M,
+            V=V,
+            Tm=Tm,
+        )
+        sheet.result("peak_force_cap", "Force cap F_peak", F_cap, "N")
+        if T <= Tm:
+            F, A = F_cap, F_cap / M
+            D = sheet.step("Displacement under the capped force", mech.capped_displacement, F=F_cap, M=M, T=T)
+            sheet.record(
+                "Generalised model, branch T ≤ T_m: the force is capped",
+                "Unified model, Section 5, Figure 13",
+                r"F_s = F_{peak}",
+                Quantity.from_si(F, "N"),
+            )
+            sheet.model = "Generalised model (Section 5, T ≤ Tm: flat cap) and the 2DOF time history"
+        else:
+            sheet.record(
+                "Generalised model, branch T > T_m: the hard-projectile values apply",
+                "Unified model, Section 5, Figure 13",
+                r"F_s = M \frac{2\pi}{T} V",
+                Quantity.from_si(F, "N"),
+            )
+            sheet.model = "Generalised model (Section 5, T > Tm: hard-model values) and the 2DOF time history"
+    E = sheet.step("Kinetic energy delivered to the target", kinetic_energy, M=M, V=V)
+    if Tm is None or T > Tm:
+        U = sheet.step(
+            "Energy check: strain energy at the simplified model's point",
+            strain_energy,
+            F=F,
+            D=D,
+            note="equals ½MV² for a linear target (Eq. 3 is A·Δ = V²)",
+        )
+        if not math.isclose(U, E, rel_tol=1e-9):  # pragma: no cover - guards the algebra above
+            raise CalculationError(f"energy check failed: ½FΔ = {U} J but ½MV² = {E} J")
+    return A, D, F
 
 
-def _time_history(sheet: CaseSheet, case: ImpactCase, *, v0: float, K: float, F: float):
-    """The two-degree-of-freedom time history of a soft projectile (Section 5, Figure 9)."""
-    from actions_cli.mechanics import twodof
+def _contact_note(case: ImpactCase) -> tuple[str, str]:
+    """Title and statement of the contact law the time history uses."""
+    nu = case.projectile.restitution
+    if not case.projectile.is_soft:
+        return (
+            "rigid-contact limit (2DOF)",
+            "Rigid contact (the limit k → ∞ of the 2DOF model of Section 5, Figure 9): each impact is "
+            f"instantaneous, conserves momentum and reverses the relative velocity times ν = {nu:g} (Newton's "
+            "restitution, as in Eq. 4a); with ν = 0 the bodies move together on K with mass m + M while the "
+            "contact force m(Kx + cẋ)/(m + M) is compressive, then separate. Every impact is found.",
+        )
+    law = (
+        "the elastic contact spring k of the paper"
+        if nu == 1.0
+        else f"loading along k; unloading and reloading along k/ν² = {1 / nu**2:.4g}·k from the permanent "
+        "indentation δmax(1 − ν²), which returns the fraction ν² of the stored energy (an isolated impact on a "
+        "rigid wall rebounds with exactly ν)"
+        if nu > 0.0
+        else "loading along k and rigid unloading (ν = 0): the bodies then move together while the contact "
+        "force is compressive and below k·δmax"
+    )
+    return (
+        "time history (2DOF)",
+        "2DOF model (Section 5, Figure 9) with a compression-only bilinear hysteretic contact that honours the "
+        f"restitution ν = {nu:g}: {law}.",
+    )
+
+
+def _time_history(sheet: CaseSheet, case: ImpactCase, *, v0: float, K: float):
+    """The time history of the impact: rigid contact (hard) or hysteretic contact (soft), exact."""
+    from actions_cli.mechanics import contact, twodof
 
     p, t = case.projectile, case.target
-    k = p.stiffness if p.stiffness is not None else mech.stiffness_from_period(p.mass, p.period)
     sheet.step(
         "Dashpot of the target's support (2DOF model)", twodof.dashpot_coefficient, zeta=t.damping, K=K, M=t.mass
     )
-    peaks = twodof.peaks(p.mass, k, t.mass, K, t.damping, v0, case.time_history.duration)
-    ref = "Unified model, Section 5, Figure 9: 2DOF model solved exactly phase by phase"
-    run = (
-        f"m = {p.mass:g} kg, k = {k / 1e3:.4g} kN/m, M = {t.mass:g} kg, K = {K / 1e3:.4g} kN/m, "
-        f"ζ = {t.damping * 100:.3g} %, V0 = {v0:.4g} m/s"
-    )
-    sheet.record(
-        "2DOF time history: peak reaction force K·x",
-        ref,
-        r"F_{2DOF} = \max_t K\,x(t)",
-        Quantity.from_si(float(peaks.reaction_force), "N"),
-        symbol="F_{2DOF}",
-        note=run,
-    )
-    sheet.record(
-        "2DOF time history: time of the peak reaction",
-        ref,
-        r"t_{peak}",
-        Quantity.from_si(float(peaks.time_of_peak_reaction), "s"),
-        symbol="t_{peak}",
-    )
-    sheet.record(
-        "2DOF time history: peak contact force",
-        ref,
-        r"P_{max} = \max_t k\,(x_m - x)",
-        Quantity.from_si(float(peaks.contact_force), "N"),
-        symbol="P_{max}",
-    )
-    sheet.record(
-        "2DOF time history: peak target displacement",
-        ref,
-        r"\Delta_{2DOF} = \max_t x(t)",
-        Quantity.from_si(float(peaks.displacement), "m", "mm"),
-        symbol=r"\Delta_{2DOF}",
-    )
-    sheet.result("th_reaction_force", "2DOF peak reaction", float(peaks.reaction_force), "N")
-    sheet.result("th_displacement", "2DOF peak displacement", float(peaks.displacement), "m", "mm")
-    sheet.result("th_contact_force", "2DOF peak contact force", float(peaks.contact_force), "N")
-    sheet.result("th_time_of_peak_reaction", "2DOF time of peak reaction", float(peaks.time_of_peak_reaction), "s")
-    F2 = float(peaks.reaction_force)
-    ratio = sheet.step("Generalised model against the 2DOF time history", force_ratio, F=F, F2=F2)
-    if ratio < 1.0:
-        F_elastic = _generalised_force_elastic(sheet, case, v0=v0, K=K) if p.restitution < 1.0 else F
-        if F_elastic < F2:
-            sheet.warn(
-                f"The generalised model's force ({F / 1e3:.4g} kN) is below the 2DOF peak reaction "
-                f"({F2 / 1e3:.4g} kN; ratio {ratio:.3g}), even with ν = 1 as in the elastic 2DOF contact "
-                f"({F_elastic / 1e3:.4g} kN): the simplified model is unconservative here (heavy "
-                "projectile or stiff target). Design for the 2DOF value."
-            )
+    duration = case.time_history.duration
+    try:
+        if p.is_soft:
+            k = _contact_stiffness(p)
+            run = contact.hysteretic_contact(p.mass, k, t.mass, K, t.damping, v0, p.restitution, duration)
         else:
-            sheet.warn(
-                f"The generalised model's force ({F / 1e3:.4g} kN, with ν = {p.restitution:g}) is below "
-                f"the 2DOF peak reaction ({F2 / 1e3:.4g} kN; ratio {ratio:.3g}). The 2DOF contact spring is "
-                "elastic — the projectile rebounds as if ν = 1 — and with ν = 1 the generalised model gives "
-                f"{F_elastic / 1e3:.4g} kN, above the 2DOF value: the difference is the restitution, not "
-                "the model. Judge which restitution the contact really has."
-            )
-    sheet.notes.append(
-        "2DOF model (Section 5, Figure 9): the contact spring k acts in compression only and is elastic, "
-        "so the time history does not use ν; the target's dashpot c = 2ζ√(KM) acts in parallel with K. "
-        f"The run ends at {float(peaks.end_time) * 1e3:.4g} ms"
-        + (
-            " (the duration given)."
-            if case.time_history.duration
-            else ", the target's first displacement peak after the last separation."
+            run = contact.rigid_contact(p.mass, t.mass, K, t.damping, v0, p.restitution, duration)
+    except contact.IncompleteRunError as exc:
+        raise CalculationError(f"case '{case.name}': {exc}; no peak is reported") from None
+    name, law = _contact_note(case)
+    ref = "Unified model, Section 5, Figure 9: 2DOF model solved exactly phase by phase"
+    run_text = f"m = {p.mass:g} kg, M = {t.mass:g} kg, K = {K / 1e3:.4g} kN/m, ζ = {t.damping * 100:.3g} %, "
+    run_text += f"V0 = {v0:.4g} m/s, ν = {p.restitution:g}"
+    if p.is_soft:
+        run_text += f", k = {k / 1e3:.4g} kN/m"
+    records = [
+        ("peak reaction force K·x", r"F_{TH} = \max_t K\,x(t)", run.reaction_force, "N", None, "F_{TH}"),
+        ("time of the peak reaction", r"t_{peak}", run.time_of_peak_reaction, "s", None, "t_{peak}"),
+        ("peak target displacement", r"\Delta_{TH} = \max_t x(t)", run.displacement, "m", "mm", r"\Delta_{TH}"),
+        (
+            "largest reverse (rebound) reaction",
+            r"F_{TH,min} = \min_t K\,x(t)",
+            run.reaction_force_min,
+            "N",
+            None,
+            r"F_{TH,min}",
+        ),
+    ]
+    if p.is_soft:
+        records.insert(2, ("peak contact force", r"P_{max} = \max_t P(t)", run.contact_force, "N", None, "P_{max}"))
+    for i, (what, latex, value, unit, display, symbol) in enumerate(records):
+        sheet.record(
+            f"{name[0].upper()}{name[1:]}: {what}",
+            ref,
+            latex,
+            Quantity.from_si(value, unit, display),
+            symbol=symbol,
+            note=run_text if i == 0 else "",
         )
+    sheet.result("th_reaction_force", "Time-history peak reaction", run.reaction_force, "N")
+    sheet.result("th_displacement", "Time-history peak displacement", run.displacement, "m", "mm")
+    if p.is_soft:
+        sheet.result("th_contact_force", "Time-history peak contact force", run.contact_force, "N")
+    sheet.result("th_time_of_peak_reaction", "Time of the peak reaction", run.time_of_peak_reaction, "s")
+    sheet.result("th_reaction_force_min", "Largest reverse (rebound) reaction", run.reaction_force_min, "N")
+    if not run.peak_found:
+        sheet.warn(
+            f"The time history ends at {run.end_time:.4g} s (the duration given) before the target's first "
+            "displacement peak: its values are those at the end of the duration, not peaks. Lengthen "
+            "time_history.duration or omit it."
+        )
+    end = (
+        " (the duration given)."
+        if duration
+        else ", once the projectile cannot reach the target again and the target has passed its first peak "
+        "and its first reverse peak after the last separation."
     )
-    return peaks
-
-
-def _generalised_force_elastic(sheet: CaseSheet, case: ImpactCase, *, v0: float, K: float) -> float:
-    """The generalised model's force with ν = 1, like for like with the elastic 2DOF contact."""
-    p, t = case.projectile, case.target
-    V1 = sheet.step(
-        "Target velocity with ν = 1 (as the elastic 2DOF contact)",
-        mech.target_velocity,
-        m=p.mass,
-        nu=1.0,
-        v0=v0,
-        M=t.mass,
-        note="for the comparison with the time history only",
+    sheet.notes.append(
+        f"{law} The target's dashpot c = 2ζ√(KM) acts in parallel with K; {run.contacts} contact(s). "
+        f"The run ends at {run.end_time * 1e3:.4g} ms{end}"
     )
-    Tm = mech.projectile_period(p.mass, p.stiffness) if p.stiffness is not None else p.period
-    T = mech.natural_period(t.mass, K)
-    A, _ = mech.generalised_response(V1, T, Tm)
-    F1 = float(t.mass * A)
-    sheet.record(
-        "Generalised model's force with ν = 1",
-        "Unified model, Section 5, Figure 13",
-        r"F_{\nu=1} = M\,\frac{2\pi}{\max(T, T_m)}\,V_{\nu=1}",
-        Quantity.from_si(F1, "N"),
-        symbol=r"F_{\nu=1}",
+    return run
+
+
+def _contact_stiffness(p: Projectile) -> float:
+    return p.stiffness if p.stiffness is not None else float(mech.stiffness_from_period(p.mass, p.period))
+
+
+def _design_values(sheet: CaseSheet, case: ImpactCase, *, simplified, th) -> tuple[float, float, float]:
+    """Design values: the envelope of the simplified model and the time history, or the case's choice."""
+    from actions_cli.commands import design_value
+
+    A_s, D_s, F_s = simplified
+    M = case.target.mass
+    hard = not case.projectile.is_soft
+    paper = design_value.ModelValue(
+        "simplified", "Section 4 hard model" if hard else "Section 5 generalised model", "F_s", F_s
     )
-    return F1
+    history = design_value.ModelValue("time-history", _contact_note(case)[0], "F_{TH}", th.reaction_force)
+    chosen, F = design_value.record_design_force(
+        sheet, [paper, history], case.design_model, title="Design reaction force"
+    )
+    if case.design_model == design_value.ENVELOPE:
+        design_value.warn_if_paper_model_below(
+            sheet,
+            paper,
+            chosen,
+            "the paper's model assumes a light projectile (m ≪ M) that transfers its momentum in one instant."
+            if hard
+            else "the generalised model's cap does not cover this combination of masses, periods and restitution.",
+        )
+        A, D = max(A_s, th.reaction_force / M), max(D_s, th.displacement)
+        D_step = r"\Delta = \max(\Delta_s,\ \Delta_{TH})"
+        shown = ", ".join(Quantity.from_si(x, "m", "mm").latex() for x in (D_s, th.displacement))
+        sheet.record(
+            "Design displacement",
+            "Design rule of this sheet: the envelope of the models it runs",
+            D_step,
+            Quantity.from_si(D, "m", "mm"),
+            substituted=rf"\max({shown})",
+        )
+    else:
+        A, D = (A_s, D_s) if chosen is paper else (th.reaction_force / M, th.displacement)
+    sheet.result("acceleration", "Design acceleration A", A, "m/s^2")
+    sheet.result("displacement", "Design displacement Δ", D, "m", "mm")
+    sheet.result("reaction_force", "Design reaction force F", F, "N")
+    sheet.result("governing_model", "Governing model", chosen.name)
+    if not case.target.given("damping"):
+        sheet.notes.append("Damping ζ = 5 % (default): used by the time history, not by the simplified models.")
+    return A, D, F
 
 
-def _time_history_figure(case: ImpactCase, *, v0: float, K: float, peaks) -> str:
+def _time_history_figure(case: ImpactCase, run) -> str:
     import numpy as np
 
-    from actions_cli.mechanics import twodof
     from actions_cli.report import figures
 
-    p, t = case.projectile, case.target
-    k = p.stiffness if p.stiffness is not None else mech.stiffness_from_period(p.mass, p.period)
-    end = float(case.time_history.duration or 1.25 * float(peaks.end_time))
+    end = float(case.time_history.duration or 1.25 * run.end_time)
     times = np.linspace(0.0, end, 1201)
-    h = twodof.time_history(p.mass, k, t.mass, K, t.damping, v0, times)
+    h = run.time_history(times)
+    soft = case.projectile.is_soft
     return figures.time_history_figure(
         t=times,
-        contact_force=h["contact_force"],
+        contact_force=h["contact_force"] if soft else None,
         reaction_force=h["reaction_force"],
         displacement=h["x_target"],
-        peak_reaction=(float(peaks.time_of_peak_reaction), float(peaks.reaction_force)),
-        peak_contact=(float(peaks.time_of_peak_contact), float(peaks.contact_force)),
+        peak_reaction=(run.time_of_peak_reaction, run.reaction_force),
+        peak_contact=(run.time_of_peak_contact, run.contact_force) if soft else None,
+        rebound=(run.time_of_min_reaction, run.reaction_force_min),
     )
 
 

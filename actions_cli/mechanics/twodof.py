@@ -29,15 +29,16 @@ nearly defective: a critically damped target almost uncoupled from a very soft p
 Every function is vectorised: the parameters broadcast against each other and all cases
 advance together in batched numpy; the only Python loop is over search windows.
 
-A hard projectile (no ``k``) is the limit ``k → ∞`` of this model, the momentum-transfer
-model of Section 4 (``V = m(1+ν)V0/(m+M)``, elastic ``ν = 1``); it is not simulated here.
+The contact spring here is elastic (restitution ν = 1). Contact that honours ν — the
+rigid-contact limit k → ∞ of a hard projectile and the bilinear hysteretic contact of a soft
+one — is :mod:`actions_cli.mechanics.contact`, one case at a time; :func:`contact.soft_peaks`
+dispatches a batch to this vectorised engine when every case is elastic.
 
 Pure module: numpy only, no I/O, SI units (kg, m, s, N).
 """
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -89,6 +90,8 @@ class TwoDofPeaks:
     #                       the last separation (the separation itself if no peak matters) [s]
     projectile_velocity: np.ndarray  # projectile velocity at end_time [m/s] (< 0: rebound)
     target_velocity: np.ndarray  # target velocity at the first separation [m/s]
+    complete: np.ndarray  # False where the run stopped at its window limit before its end
+    #                       condition: the other fields are then partial and must not be used
 
 
 class _Params:
@@ -484,6 +487,7 @@ class _Run:
         self.contacts = np.ones(n, dtype=int)
         self.t_end = np.full(n, np.nan)
         self.v_end = np.full(n, np.nan)
+        self.complete = np.ones(n, dtype=bool)
         self.log = [] if record else None
         self._record(np.arange(n), _CONTACT)
 
@@ -499,8 +503,7 @@ class _Run:
             if apart.size:
                 self._apart_window(apart)
         left = np.flatnonzero(self.kind != _DONE)
-        message = f"2DOF impact: {left.size} case(s) stopped after {_MAX_WINDOWS} windows"
-        warnings.warn(message, RuntimeWarning, stacklevel=3)
+        self.complete[left] = False
         self._finish(left, self.t0[left] + self.tau[left], self.y0[left, 2])
         return self
 
@@ -646,7 +649,8 @@ def peaks(m, k, M, K, zeta, v0, duration=None) -> TwoDofPeaks:
     ``v0`` impact velocity [m/s]. The arguments broadcast against each other; every field of
     the result has the broadcast shape. ``duration`` [s] (optional, broadcast too) runs every
     case to that time instead of to the target's first displacement peak after the last
-    separation.
+    separation. A case whose run hits the window limit before its end condition has
+    ``complete`` False: its peaks are partial and must not be reported as the answer.
     """
     shape, p = _broadcast(m, k, M, K, zeta, v0)
     if duration is None:
@@ -669,6 +673,7 @@ def peaks(m, k, M, K, zeta, v0, duration=None) -> TwoDofPeaks:
         "end_time": run.t_end,
         "projectile_velocity": run.v_end,
         "target_velocity": run.v_target_sep,
+        "complete": run.complete,
     }
     return TwoDofPeaks(**{name: np.asarray(v).reshape(shape) for name, v in fields.items()})
 

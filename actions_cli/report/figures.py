@@ -185,21 +185,24 @@ def time_history_figure(
     displacement,
     peak_reaction: tuple[float, float],
     peak_contact: tuple[float, float] | None = None,
+    rebound: tuple[float, float] | None = None,
     body: str = "target",
 ) -> str:
     """Contact and reaction force against time, the struck body's displacement on a second
     axis (paper Figures 10–11), as SVG text.
 
-    SI inputs (s, N, m); ``peak_reaction`` and ``peak_contact`` are (time, force) of the exact
-    peaks; ``body`` names the struck body in the labels ("target", "pier").
+    SI inputs (s, N, m); ``peak_reaction``, ``peak_contact`` and ``rebound`` (the largest
+    reverse reaction) are (time, force) of the exact peaks; ``contact_force`` None (rigid
+    contact: impulses) draws no contact force; ``body`` names the struck body in the labels.
     """
     with styled():
         fig = new_figure(6.3, 3.6)
         ax = fig.add_subplot()
         t_ms = np.asarray(t, dtype=float) * 1e3
-        contact = np.asarray(contact_force, dtype=float) / 1e3
         reaction = np.asarray(reaction_force, dtype=float) / 1e3
-        ax.plot(t_ms, contact, color=DEMAND, lw=1.5, label="contact force k·(x_m − x)")
+        contact = reaction[:0] if contact_force is None else np.asarray(contact_force, dtype=float) / 1e3
+        if contact_force is not None:
+            ax.plot(t_ms, contact, color=DEMAND, lw=1.5, label="contact force")
         ax.plot(t_ms, reaction, color=CAPACITY, lw=1.5, label="support reaction K·x")
         tr, fr = peak_reaction
         label_point(
@@ -217,8 +220,19 @@ def time_history_figure(
             label_point(
                 ax, tc * 1e3, fc / 1e3, f"peak contact\n{fc / 1e3:.4g} kN at {tc * 1e3:.4g} ms", DEMAND, dx=8, dy=6
             )
-        lo = min(0.0, float(contact.min()), float(reaction.min()))
-        hi = max(float(contact.max()), float(reaction.max()))
+        if rebound is not None and rebound[1] < 0.0:
+            tb, fb = rebound
+            label_point(
+                ax,
+                tb * 1e3,
+                fb / 1e3,
+                f"largest reverse reaction\n{fb / 1e3:.4g} kN at {tb * 1e3:.4g} ms",
+                CAPACITY,
+                dx=8,
+                dy=10,
+            )
+        lo = min(0.0, float(contact.min(initial=0.0)), float(reaction.min()))
+        hi = max(float(contact.max(initial=0.0)), float(reaction.max()))
         ax.set_ylim(1.15 * lo, 1.25 * hi)
         ax.set_xlim(0, t_ms[-1])
         ax.set_xlabel("time (ms)")

@@ -1,5 +1,5 @@
-# A soft projectile on a stiff target (T < Tm): the generalised model's flat cap governs
-# (paper Section 5, Figure 13). A 20 kg sandbag-like object with contact stiffness 2 kN/m
+# A soft projectile on a stiff target (T < Tm): the generalised model's flat cap (paper
+# Section 5, Figure 13) and the 2DOF time history, which governs here. A 20 kg sandbag-like object with contact stiffness 2 kN/m
 # (Tm = 2π√(20/2000) = 0.6283 s) at 8 m/s, no rebound, on a 200 kg target with T = 0.20 s.
 #
 # Hand calculation:
@@ -7,6 +7,15 @@
 #   Fpeak = 200 × (2π/0.62832) × 0.72727 = 200 × 10 × 0.72727 = 1454.5 N
 #   Δ     = (1454.5/200) / (2π/0.20)² = 7.2727 / 986.96      = 7.369 mm
 #   hard  : A = 2π × 0.72727/0.20 = 22.848 m/s², F = 4569.6 N, Δ = 23.15 mm
+#
+# The design values are the envelope of the models the sheet runs. The 2DOF time history
+# (Section 5, Figure 9) gives a larger reaction than the flat cap: 2265.86 N at t = 0.1524 s,
+# Δ = 11.479 mm, from an independent numerical integration (scipy solve_ivp, DOP853,
+# rtol 1e-11, with event location for the contact). The peak comes at 0.152 s, before the
+# contact reaches its largest compression (0.158 s), so it lies on the loading branch of the
+# contact and is the same for any restitution ν: the elastic integration holds for ν = 0.
+# The generalised model is therefore 1454.5 / 2265.86 = 0.64 of the time history here, and
+# the sheet warns.
 command: impact
 project:
   title: Soft projectile on a stiff target (T < Tm)
@@ -26,7 +35,10 @@ cases:
       target_velocity: 0.72727 m/s ± 0.1%
       projectile_period: 0.62832 s ± 0.1%
       peak_force_cap: 1454.5 N ± 0.1%
-      reaction_force: 1.4545 kN ± 0.1%
-      displacement: 7.369 mm ± 0.1%
+      simplified_force: 1.4545 kN ± 0.1%
+      reaction_force: 2265.86 N ± 0.01%
+      th_reaction_force: 2265.86 N ± 0.01%
+      displacement: 11.479 mm ± 0.01%
+      governing_model: time history (2DOF)
       hard_force: 4569.6 N ± 0.1%
       hard_displacement: 23.15 mm ± 0.1%

@@ -1,0 +1,641 @@
+"""Impact with restitution, solved exactly phase by phase: rigid and hysteretic contact.
+
+The model is the paper's two-degree-of-freedom system (Section 5, Figure 9): a projectile of
+mass ``m`` moving at ``v0`` strikes a target of mass ``M`` on a support spring ``K`` with a
+dashpot ``c = 2ζ√(KM)`` in parallel; the reaction is ``K·x_target``. Here the contact honours
+Newton's coefficient of restitution ``ν`` (the ν of Eq. 4a):
+
+* **Rigid contact** (a hard projectile, the limit k → ∞): each impact is instantaneous,
+  conserves momentum and reverses the relative velocity times ν. With ν = 0, or when an
+  impact leaves no relative velocity, the bodies move together on K with mass m + M while the
+  contact force ``N = m·(K·x + c·ẋ)/(m + M)`` is compressive, then separate. A heavy
+  projectile can catch the rebounding target again; every impact is found.
+* **Hysteretic contact** (a soft projectile of contact stiffness ``k``): loading follows
+  ``k``; unloading and reloading follow ``k/ν²`` from the permanent indentation
+  ``δp = δmax·(1 − ν²)``, which returns the fraction ν² of the stored energy — an isolated
+  impact on a rigid wall rebounds with exactly ν (textbook bilinear contact law; ν = 1 is the
+  elastic spring of the paper's 2DOF model). ν = 0 unloads rigidly: the bodies then move
+  together while the contact is compressive and below ``k·δmax``, as for rigid contact.
+
+Every phase is linear with constant coefficients and is solved in closed form: the bodies
+apart (projectile at constant velocity, target a damped oscillator), the bodies together
+(one damped oscillator of mass m + M), or the contact spring (the 4×4 state matrix
+diagonalised, the response a modal sum). Phase changes and response peaks are bracketed on
+a grid of the closed-form solution (16 points per period of the fastest mode) and refined
+by safeguarded Newton iteration; a change too brief to show on the grid is caught from the
+signal's extremum inside a grid cell.
+
+Without ``duration`` the run ends once the projectile provably cannot reach the target again
+(the target's energy bounds its travel) and the target has passed its first peak and its
+first reverse peak after the last separation, so that the rebound (``reaction_force_min``)
+is part of the answer. A run that cannot reach that end within its limits raises
+:class:`IncompleteRunError`; it never returns a partial peak.
+
+Pure module: numpy only, no I/O, SI units (kg, m, s, N). One case per call (the elastic,
+vectorised engine for batches is :mod:`actions_cli.mechanics.twodof`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+__all__ = ["BatchPeaks", "ContactRun", "IncompleteRunError", "hysteretic_contact", "rigid_contact", "soft_peaks"]
+
+TWO_PI = 2.0 * math.pi
+_PER_PERIOD = 16  # grid points per period of the fastest mode
+_CELLS = 32  # grid cells per search window
+_MAX_WINDOWS = 20_000
+_MAX_PHASES = 2_000
+_NEWTON_ITERS = 80
+_PLASTIC_RTOL = 1e-9  # an impact slower than this fraction of v0 is treated as plastic
+
+_X, _V = np.array([0.0, 1.0, 0.0, 0.0]), np.array([0.0, 0.0, 0.0, 1.0])  # x_t and v_t rows
+_DELTA = np.array([1.0, -1.0, 0.0, 0.0])  # indentation δ = x_p − x_t
+_DELTA_RATE = np.array([0.0, 0.0, 1.0, -1.0])
+
+
+class IncompleteRunError(RuntimeError):
+    """The run could not reach its end condition; no peak is reported."""
+
+
+# --- Closed-form phases ------------------------------------------------------------------
+
+
+def _oscillator(w, zeta, x0, v0, tau):
+    """Damped oscillator from (x0, v0): x, v, a and jerk at times ``tau`` (closed form)."""
+    sigma = zeta * w
+    if zeta < 1.0:
+        wd = w * math.sqrt(1.0 - zeta * zeta)
+        decay = np.exp(-sigma * tau)
+        cos_part, sin_part = decay * np.cos(wd * tau), decay * np.sin(wd * tau) / wd
+    else:  # ζ ≥ 1: e^(−στ)cosh(aτ) and e^(−στ)sinh(aτ)/a, a = ω√(ζ²−1), overflow-safe
+        a = w * math.sqrt(zeta * zeta - 1.0)
+        with np.errstate(over="ignore"):
+            slow, fast = np.exp((a - sigma) * tau), np.exp(-(a + sigma) * tau)
+        at = a * tau
+        small = at < 1.0
+        decay = np.exp(-sigma * tau)
+        ats = np.where(small, at, 1.0)
+        cos_part = np.where(small, decay * np.cosh(np.where(small, at, 0.0)), 0.5 * (slow + fast))
+        sinhc = np.where(ats > 0, np.sinh(ats) / np.where(ats > 0, ats, 1.0), 1.0)
+        sin_part = np.where(small, decay * tau * sinhc, (slow - fast) / (2.0 * max(a, 1e-300)))
+    x = x0 * cos_part + (v0 + sigma * x0) * sin_part
+    v = v0 * cos_part - (w * w * x0 + sigma * v0) * sin_part
+    a_ = -w * w * x - 2.0 * sigma * v
+    j = -w * w * v - 2.0 * sigma * a_
+    return x, v, a_, j
+
+
+class _Apart:
+    """Bodies apart: projectile at constant velocity, target a damped oscillator on K."""
+
+    kind = "apart"
+
+    def __init__(self, y0, s):
+        self.y0, self.s = y0, s
+        self.rate = s.w * (1.0 + s.zeta)
+
+    def derivs(self, tau):
+        """State y, y' and y'' (each (n, 4)) at times ``tau`` (n,)."""
+        x, v, a, j = _oscillator(self.s.w, self.s.zeta, self.y0[1], self.y0[3], tau)
+        y, yd, ydd = (np.zeros((tau.size, 4)) for _ in range(3))
+        y[:, 0], y[:, 1], y[:, 2], y[:, 3] = self.y0[0] + self.y0[2] * tau, x, self.y0[2], v
+        yd[:, 0], yd[:, 1], yd[:, 3] = self.y0[2], v, a
+        ydd[:, 1], ydd[:, 3] = a, j
+        return y, yd, ydd
+
+    def contact_force(self, y):
+        return np.zeros(y.shape[0])
+
+
+class _Together:
+    """Bodies moving together (plastic contact) as one damped oscillator of mass m + M."""
+
+    kind = "together"
+
+    def __init__(self, y0, s):
+        self.y0, self.s = y0, s
+        self.lock = y0[0] - y0[1]  # indentation carried while together
+        self.w = math.sqrt(s.K / (s.m + s.M))
+        self.zeta = s.c / (2.0 * math.sqrt(s.K * (s.m + s.M)))
+        self.rate = self.w * (1.0 + self.zeta)
+        self.n_row = s.m / (s.m + s.M) * np.array([0.0, s.K, 0.0, s.c])  # N = m(Kx + cẋ)/(m+M)
+
+    def derivs(self, tau):
+        x, v, a, j = _oscillator(self.w, self.zeta, self.y0[1], self.y0[3], tau)
+        y, yd, ydd = (np.empty((tau.size, 4)) for _ in range(3))
+        y[:, 0], y[:, 1], y[:, 2], y[:, 3] = x + self.lock, x, v, v
+        yd[:, 0], yd[:, 1], yd[:, 2], yd[:, 3] = v, v, a, a
+        ydd[:, 0], ydd[:, 1], ydd[:, 2], ydd[:, 3] = a, a, j, j
+        return y, yd, ydd
+
+    def contact_force(self, y):
+        return y @ self.n_row
+
+
+class _Spring:
+    """Contact through a spring of stiffness ``kc`` about the indentation ``delta0``.
+
+    The contact force is kc·(δ − δ0); in coordinates z = y − (δ0, 0, 0, 0) the system is
+    homogeneous, z' = A z, solved by its modal sum z(τ) = Re Σ φⱼ exp(λⱼ τ).
+    """
+
+    kind = "spring"
+
+    def __init__(self, y0, s, kc, delta0):
+        self.y0, self.s, self.kc, self.delta0 = y0, s, kc, delta0
+        A = np.zeros((4, 4))
+        A[0, 2] = A[1, 3] = 1.0
+        A[2, 0], A[2, 1] = -kc / s.m, kc / s.m
+        A[3, 0], A[3, 1], A[3, 3] = kc / s.M, -(kc + s.K) / s.M, -s.c / s.M
+        lam, vec = np.linalg.eig(A)
+        z0 = y0 - np.array([delta0, 0.0, 0.0, 0.0])
+        q = np.linalg.solve(vec, z0.astype(complex))
+        self.lam, self.phi = lam, vec * q[None, :]  # phi[:, j]: mode j's coefficient vector
+        self.rate = float(np.abs(lam).max())
+
+    def derivs(self, tau):
+        e = np.exp(np.outer(tau, self.lam))
+        y = (e @ self.phi.T).real
+        y[:, 0] += self.delta0
+        yd = ((e * self.lam) @ self.phi.T).real
+        ydd = ((e * self.lam**2) @ self.phi.T).real
+        return y, yd, ydd
+
+    def contact_force(self, y):
+        return self.kc * (y @ _DELTA - self.delta0)
+
+
+# --- Events ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Exit:
+    """The phase ends where ``row·y + offset`` crosses zero in ``sense`` (+1 rises, −1 falls)."""
+
+    row: np.ndarray
+    offset: float
+    sense: float
+    to: str
+    from_zero: bool = False  # the signal is zero where the phase starts
+
+
+def _refine(fun, a, b, fa):
+    """Root of ``fun`` (value, slope) bracketed in [a, b] with fun(a) = fa: safeguarded Newton.
+
+    Newton steps that leave the bracket are clipped to it once, then bisected, so a root at
+    the bracket's end (a grid point that falls on the root) converges as fast as one inside.
+    """
+    tol = 1e-13 * max(abs(b), abs(b - a), 1e-300)
+    f_b = fun(b)[0]
+    frac = fa / (fa - f_b) if fa != f_b else 0.5
+    x = a + min(max(frac, 0.0), 1.0) * (b - a)
+    clipped_before = False
+    for _ in range(_NEWTON_ITERS):
+        f, df = fun(x)
+        if f == 0.0:
+            return x
+        if (f > 0) == (fa > 0):
+            a, fa = x, f
+        else:
+            b = x
+        newton = x - f / df if df != 0.0 else math.nan
+        if a <= newton <= b:
+            x_new, clipped_before = newton, False
+        elif not clipped_before and math.isfinite(newton):
+            x_new, clipped_before = min(max(newton, a), b), True
+        else:
+            x_new, clipped_before = 0.5 * (a + b), False
+        if abs(x_new - x) <= tol or b - a <= tol:
+            return x_new
+        x = x_new
+    return x
+
+
+def _signal_fun(phase, row, offset=0.0, order=0, quotient=False):
+    """(value, slope) of a linear signal s = row·y + offset (order 0) or of its rate (order 1).
+
+    With ``quotient`` the signal is s/τ: a phase that starts at a zero of s keeps the sign
+    of its start in the quotient, so a change inside the first grid cell is not missed.
+    """
+
+    def fun(tau):
+        y, yd, ydd = phase.derivs(np.array([tau]))
+        s, ds, dds = float(y[0] @ row + offset), float(yd[0] @ row), float(ydd[0] @ row)
+        if quotient:
+            q = s / tau
+            dq = (ds - q) / tau
+            s, ds, dds = q, dq, (dds - 2.0 * dq) / tau
+        return (s, ds) if order == 0 else (ds, dds)
+
+    return fun
+
+
+def _values(tau, y, yd, ydd, exit_):
+    """Signal and its slope on the grid, as quotients s/τ for an exit that starts at zero."""
+    s, ds = y @ exit_.row + exit_.offset, yd @ exit_.row
+    if not exit_.from_zero:
+        return s, ds
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = s / tau
+        dq = (ds - q) / tau
+    at0 = tau == 0.0
+    q[at0], dq[at0] = ds[at0], 0.5 * (ydd @ exit_.row)[at0]
+    return q, dq
+
+
+def _first_crossing(phase, tau, y, yd, ydd, exit_):
+    """Earliest time in the window where ``exit_``'s signal crosses (inf if none)."""
+    s, ds = _values(tau, y, yd, ydd, exit_)
+    u, du = exit_.sense * s, exit_.sense * ds  # u < 0 inside the phase, crossing where u ≥ 0
+    cross = (u[:-1] < 0) & (u[1:] >= 0)
+    first = int(np.argmax(cross)) if cross.any() else None
+    limit = first if first is not None else u.size - 1
+    value = _signal_fun(phase, exit_.row, exit_.offset, quotient=exit_.from_zero)
+    # A brief excursion between two inside samples: u has a maximum above zero in the cell.
+    hidden = np.flatnonzero((u[:-1] < 0) & (u[1:] < 0) & (du[:-1] > 0) & (du[1:] <= 0))
+    for j in hidden[hidden < limit]:
+        rate = _signal_fun(phase, exit_.row, exit_.offset, order=1, quotient=exit_.from_zero)
+        t_ext = _refine(rate, tau[j], tau[j + 1], ds[j])
+        if exit_.sense * value(t_ext)[0] >= 0:
+            return _refine(value, tau[j], t_ext, s[j])
+    if first is None:
+        return math.inf
+    if s[first + 1] == 0.0:
+        return float(tau[first + 1])
+    return _refine(value, tau[first], tau[first + 1], s[first])
+
+
+def _extrema(phase, tau, y, yd, row, t_end):
+    """Times of the maxima and minima of the signal ``row·y`` in the window up to ``t_end``."""
+    ds = yd @ row
+    maxima, minima = [], []
+    for cells, bucket in (
+        (np.flatnonzero((ds[:-1] > 0) & (ds[1:] <= 0)), maxima),
+        (np.flatnonzero((ds[:-1] < 0) & (ds[1:] >= 0)), minima),
+    ):
+        for j in cells:
+            if tau[j] >= t_end:
+                break
+            rate = _signal_fun(phase, row, order=1)
+            t = float(tau[j + 1]) if ds[j + 1] == 0.0 else _refine(rate, tau[j], tau[j + 1], ds[j])
+            if t <= t_end:
+                bucket.append(t)
+    return maxima, minima
+
+
+# --- The run -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _System:
+    m: float
+    M: float
+    K: float
+    c: float
+    w: float
+    zeta: float
+    v0: float
+
+
+@dataclass
+class ContactRun:
+    """Peaks of one impact with restitution (Section 5, Figure 9, with ν honoured).
+
+    ``reaction_force`` and ``displacement`` peak together (reaction = K·x_target);
+    ``reaction_force_min`` (≤ 0) is the largest reaction of the opposite sign (the rebound).
+    ``contact_force`` is NaN for rigid contact (its impacts are impulses).
+    """
+
+    reaction_force: float = 0.0
+    time_of_peak_reaction: float = 0.0
+    displacement: float = 0.0
+    reaction_force_min: float = 0.0
+    time_of_min_reaction: float = 0.0
+    contact_force: float = 0.0
+    time_of_peak_contact: float = 0.0
+    contacts: int = 0
+    end_time: float = 0.0
+    projectile_velocity: float = 0.0
+    peak_found: bool = False  # the reaction passed a true peak (not the end of a short duration)
+    phases: list = field(default_factory=list, repr=False)  # (start time, phase) for replay
+
+    def time_history(self, t):
+        """Exact state at sample times ``t`` (≥ 0): dict of arrays as :func:`twodof.time_history`."""
+        t = np.asarray(t, dtype=float)
+        flat = t.ravel()
+        y, force = np.zeros((flat.size, 4)), np.zeros(flat.size)
+        starts = [start for start, _ in self.phases] + [math.inf]
+        for i, (start, phase) in enumerate(self.phases):
+            sel = (flat >= starts[i]) & (flat < starts[i + 1])
+            if sel.any():
+                y[sel] = phase.derivs(flat[sel] - start)[0]
+                force[sel] = phase.contact_force(y[sel])
+        names = ("x_projectile", "x_target", "v_projectile", "v_target")
+        out = {name: y[:, j].reshape(t.shape) for j, name in enumerate(names)}
+        out["contact_force"] = np.maximum(force, 0.0).reshape(t.shape)
+        out["reaction_force"] = (self.phases[0][1].s.K * y[:, 1]).reshape(t.shape)
+        return out
+
+
+def _system(m, M, K, zeta, v0):
+    values = (m, M, K, zeta, v0)
+    if not all(math.isfinite(v) for v in values):
+        raise ValueError("impact: m, M, K, zeta and v0 must be finite")
+    if min(m, M, K, v0) <= 0 or zeta < 0:
+        raise ValueError("impact: m, M, K and v0 must be positive and zeta not negative")
+    c = 2.0 * zeta * math.sqrt(K * M)
+    return _System(m, M, K, c, math.sqrt(K / M), zeta, v0)
+
+
+class _Engine:
+    """Advances one case phase by phase; the contact law decides the transitions."""
+
+    def __init__(self, s, nu, duration, k=None):
+        self.s, self.nu, self.k = s, nu, k
+        self.t_stop = math.inf if duration is None else float(duration)
+        self.run = ContactRun(contact_force=math.nan if k is None else 0.0)
+        self.delta_max = 0.0
+        self.t, self.phase = 0.0, None
+        self.windows = 0
+
+    # contact law -------------------------------------------------------------------------
+
+    @property
+    def delta_p(self):
+        """Permanent indentation δp = δmax(1 − ν²) (0 for rigid contact)."""
+        return 0.0 if self.k is None else self.delta_max * (1.0 - self.nu**2)
+
+    def _impact(self, y):
+        """Newton's restitution on the relative velocity, momentum conserved (rigid contact)."""
+        m, M = self.s.m, self.s.M
+        rel = y[2] - y[3]
+        y = y.copy()
+        momentum = m * y[2] + M * y[3]
+        nu = 0.0 if rel <= _PLASTIC_RTOL * self.s.v0 else self.nu
+        y[2] = (momentum - M * nu * rel) / (m + M)
+        y[3] = (momentum + m * nu * rel) / (m + M)
+        self.run.contacts += 1
+        return y, nu == 0.0
+
+    def _start_contact(self, y):
+        """Phase that starts when the bodies meet (δ = δp, closing)."""
+        if self.k is None:
+            y, plastic = self._impact(y)
+            return self._together(y) if plastic else self._apart(y)
+        self.run.contacts += 1
+        if self.delta_max == 0.0 or self.nu == 1.0:
+            return self._load(y)
+        if self.nu > 0.0:
+            return self._unload(y)
+        m, M = self.s.m, self.s.M  # ν = 0: the rigid unloading line is met: a plastic impact
+        y = y.copy()
+        y[2] = y[3] = (m * y[2] + M * y[3]) / (m + M)
+        return self._together(y)
+
+    def _load(self, y):
+        exits = [_Exit(_DELTA_RATE, 0.0, -1.0, "peak")] if self.nu < 1.0 else []
+        exits.append(_Exit(_DELTA, 0.0, -1.0, "apart"))
+        return _Spring(y, self.s, self.k, 0.0), exits
+
+    def _unload(self, y):
+        dp = self.delta_p
+        exits = [_Exit(_DELTA, -dp, -1.0, "apart"), _Exit(_DELTA, -self.delta_max, 1.0, "load")]
+        return _Spring(y, self.s, self.k / self.nu**2, dp), exits
+
+    def _together(self, y):
+        phase = _Together(y, self.s)
+        n0 = float(phase.contact_force(y[None, :])[0])
+        dn0 = float(phase.derivs(np.zeros(1))[1][0] @ phase.n_row)
+        if n0 < 0.0 or (n0 == 0.0 and dn0 <= 0.0):
+            return self._apart(y)
+        exits = [_Exit(phase.n_row, 0.0, -1.0, "apart")]
+        if self.k is not None:
+            cap = self.k * self.delta_max
+            if n0 >= cap:
+                return self._load(y)
+            exits.append(_Exit(phase.n_row, -cap, 1.0, "load"))
+        return phase, exits
+
+    def _apart(self, y):
+        return _Apart(y, self.s), [_Exit(_DELTA, -self.delta_p, 1.0, "contact")]
+
+    def _transition(self, to, y):
+        if to == "contact":
+            y = y.copy()
+            y[0] = y[1] + self.delta_p  # exactly at the contact surface
+            return self._start_contact(y)
+        if to == "apart":
+            y = y.copy()
+            y[0] = y[1] + self.delta_p  # exactly at the contact surface
+            return self._apart(y)
+        if to == "load":
+            y = y.copy()
+            y[0] = y[1] + self.delta_max
+            return self._load(y)
+        # "peak": the end of loading (δ̇ = 0)
+        self.delta_max = max(self.delta_max, float(y @ _DELTA))
+        return self._unload(y) if self.nu > 0.0 else self._together(y)
+
+    # peaks and the end ---------------------------------------------------------------------
+
+    def _track(self, phase, t0, tau, y, yd, tau_end):
+        run = self.run
+        x = y[:, 1]
+        inside = tau <= tau_end
+        cand_x, cand_t = list(x[inside]), list(tau[inside])
+        maxima, minima = _extrema(phase, tau, y, yd, _X, tau_end)
+        for t_ext in maxima + minima:
+            cand_x.append(float(phase.derivs(np.array([t_ext]))[0][0, 1]))
+            cand_t.append(t_ext)
+        cand_x, cand_t = np.array(cand_x), np.array(cand_t)
+        i, j = int(np.argmax(cand_x)), int(np.argmin(cand_x))
+        if cand_x[i] > run.displacement:
+            run.displacement, run.time_of_peak_reaction = float(cand_x[i]), t0 + float(cand_t[i])
+        if cand_x[j] * self.s.K < run.reaction_force_min:
+            run.reaction_force_min, run.time_of_min_reaction = float(cand_x[j]) * self.s.K, t0 + float(cand_t[j])
+        if maxima:
+            run.peak_found = True
+        if self.k is not None and phase.kind != "apart":
+            force = phase.contact_force(y[inside])
+            f_max, f_t = float(force.max()), float(tau[inside][int(np.argmax(force))])
+            rate_row = _DELTA if phase.kind == "spring" else phase.n_row
+            for t_ext in _extrema(phase, tau, y, yd, rate_row, tau_end)[0]:
+                f = float(phase.contact_force(phase.derivs(np.array([t_ext]))[0])[0])
+                if f > f_max:
+                    f_max, f_t = f, t_ext
+            if f_max > run.contact_force:
+                run.contact_force, run.time_of_peak_contact = f_max, t0 + f_t
+        return [t0 + t for t in maxima], [t0 + t for t in minima]
+
+    def _no_return_after(self, y):
+        """Local time after which the projectile can no longer reach the target (inf: never proven)."""
+        reach = math.hypot(y[1], y[3] / self.s.w)  # the target's energy bounds |x_t|
+        vp, behind = y[2], y[0] - self.delta_p
+        if vp < 0.0:
+            return max(0.0, (behind + reach) / -vp)
+        if vp == 0.0 and behind < -reach:
+            return 0.0
+        return math.inf
+
+    def _extrema_ahead(self, y):
+        """Target extrema (max, min) still to come after a separation, by the closed form."""
+        s, (x0, v0) = self.s, (y[1], y[3])
+        if s.zeta < 1.0:
+            return 2
+        c = s.w**2 * x0 + s.zeta * s.w * v0  # v(τ) = e^(−στ)[v0·cosh(aτ) − c·sinh(aτ)/a]
+        if s.zeta == 1.0:
+            return 1 if c != 0.0 and v0 / c > 0.0 else 0
+        a = s.w * math.sqrt(s.zeta**2 - 1.0)
+        ratio = a * v0 / c if c != 0.0 else math.inf
+        return 1 if 0.0 < ratio < 1.0 else 0
+
+    # main loop ---------------------------------------------------------------------------
+
+    def _enter(self, t0, phase, exits):
+        """Record the phase; mark the exits whose signal is zero at its start."""
+        self.run.phases.append((t0, phase))
+        y0, marked = phase.y0, []
+        for e in exits:
+            scale = float(np.abs(e.row * y0).sum()) + abs(e.offset)
+            zero = abs(float(y0 @ e.row) + e.offset) <= 1e-12 * scale
+            marked.append(replace(e, from_zero=zero))
+        return marked
+
+    def solve(self):
+        s, run = self.s, self.run
+        phase, exits = self._start_contact(np.array([0.0, 0.0, s.v0, 0.0]))
+        t0 = 0.0
+        for _ in range(_MAX_PHASES):
+            exits = self._enter(t0, phase, exits)
+            apart = phase.kind == "apart"
+            safe = self._no_return_after(phase.y0) if apart else math.inf
+            needed = self._extrema_ahead(phase.y0) if apart else 2
+            first_max = first_min = None
+            tau0 = 0.0
+            while True:
+                self.windows += 1
+                if self.windows > _MAX_WINDOWS:
+                    raise IncompleteRunError(
+                        f"impact time history stopped after {_MAX_WINDOWS} search windows at "
+                        f"t = {t0 + tau0:.6g} s, before its end condition (the bodies neither separated for good "
+                        "nor came to a peak)"
+                    )
+                h = TWO_PI / (_PER_PERIOD * phase.rate)
+                room = self.t_stop - t0 - tau0
+                clipped = room <= h * _CELLS
+                if clipped:
+                    h = max(room, 0.0) / _CELLS
+                tau = tau0 + h * np.arange(_CELLS + 1)
+                y, yd, ydd = phase.derivs(tau)
+                events = [(_first_crossing(phase, tau, y, yd, ydd, e), e) for e in exits]
+                tau_event, exit_ = min(events, key=lambda item: item[0])
+                tau_end = min(tau_event, float(tau[-1]))
+                maxima, minima = self._track(phase, t0, tau, y, yd, tau_end)
+                first_max = first_max if first_max is not None or not maxima else maxima[0]
+                first_min = first_min if first_min is not None or not minima else minima[0]
+                if tau_event <= tau[-1]:
+                    y_event = phase.derivs(np.array([tau_event]))[0][0]
+                    t0 += tau_event
+                    phase, exits = self._transition(exit_.to, y_event)
+                    break
+                if clipped:
+                    return self._finish(t0 + tau_end, y[-1], run)
+                extrema = [t for t in (first_max, first_min) if t is not None]
+                if apart and tau_end >= safe and len(extrema) >= min(needed, 2):
+                    return self._finish(max(extrema) if extrema else t0 + safe, y[-1], run)
+                tau0 = tau_end
+        raise IncompleteRunError(
+            f"impact time history stopped after {_MAX_PHASES} contact phases at t = {t0:.6g} s, before its end "
+            "condition (repeated impacts)"
+        )
+
+    def _finish(self, t_end, y_end, run):
+        run.end_time = float(t_end)
+        run.reaction_force = self.s.K * run.displacement
+        run.projectile_velocity = float(y_end[2])
+        return run
+
+
+def rigid_contact(m, M, K, zeta, v0, nu, duration=None) -> ContactRun:
+    """Rigid-contact limit (k → ∞) of the 2DOF impact model with restitution ν (Sections 4-5).
+
+    ``m`` projectile mass [kg], ``M`` target mass [kg], ``K`` support stiffness [N/m],
+    ``zeta`` damping ratio of the target on K, ``v0`` impact velocity [m/s], ``nu`` Newton's
+    coefficient of restitution (0 ≤ ν ≤ 1). For m ≪ M and ν = 1 (ζ = 0) this is the paper's
+    Section 4 model: V = 2mV0/(m + M), peak reaction M·2πV/T.
+    """
+    if not 0.0 <= nu <= 1.0:
+        raise ValueError("impact: the restitution must lie in [0, 1]")
+    return _Engine(_system(m, M, K, zeta, v0), float(nu), duration).solve()
+
+
+def hysteretic_contact(m, k, M, K, zeta, v0, nu, duration=None) -> ContactRun:
+    """2DOF impact model (Section 5, Figure 9) with a bilinear hysteretic contact honouring ν.
+
+    Loading stiffness ``k`` [N/m]; unloading and reloading stiffness k/ν² from the permanent
+    indentation δmax(1 − ν²). ν = 1 is the paper's elastic contact spring; ν = 0 unloads
+    rigidly (the bodies then move together while the contact is compressive).
+    """
+    if not 0.0 <= nu <= 1.0:
+        raise ValueError("impact: the restitution must lie in [0, 1]")
+    if not (math.isfinite(k) and k > 0):
+        raise ValueError("impact: the contact stiffness k must be positive")
+    return _Engine(_system(m, M, K, zeta, v0), float(nu), duration, k=float(k)).solve()
+
+
+@dataclass(frozen=True)
+class BatchPeaks:
+    """Peaks of many soft-projectile cases (arrays of the broadcast shape of the inputs).
+
+    ``complete`` is False where a run could not reach its end condition; every other field
+    is NaN there.
+    """
+
+    reaction_force: np.ndarray
+    contact_force: np.ndarray
+    displacement: np.ndarray
+    time_of_peak_reaction: np.ndarray
+    reaction_force_min: np.ndarray
+    complete: np.ndarray
+
+
+def soft_peaks(m, k, M, K, zeta, v0, nu) -> BatchPeaks:
+    """Peaks of the 2DOF model with restitution ν for a batch of soft-projectile cases.
+
+    Elastic contact (ν = 1 in every case, the paper's Figure 12-15 analyses) runs in one
+    vectorised call of :func:`actions_cli.mechanics.twodof.peaks`, which reports no rebound
+    (``reaction_force_min`` NaN); otherwise each case runs through :func:`hysteretic_contact`.
+    """
+    from actions_cli.mechanics import twodof
+
+    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (m, k, M, K, zeta, v0, nu)))
+    shape = arrays[0].shape
+    if np.all(arrays[6] == 1.0):
+        th = twodof.peaks(*arrays[:6])
+        keep = np.asarray(th.complete)
+        fields = [
+            np.where(keep, np.asarray(getattr(th, name), float), np.nan)
+            for name in ("reaction_force", "contact_force", "displacement", "time_of_peak_reaction")
+        ]
+        return BatchPeaks(*fields, np.full(shape, np.nan), keep)
+    out = np.full((6, arrays[0].size), np.nan)
+    for i, args in enumerate(zip(*(a.ravel() for a in arrays), strict=True)):
+        try:
+            run = hysteretic_contact(*args)
+        except IncompleteRunError:
+            out[5, i] = 0.0
+            continue
+        out[:, i] = (
+            run.reaction_force,
+            run.contact_force,
+            run.displacement,
+            run.time_of_peak_reaction,
+            run.reaction_force_min,
+            1.0,
+        )
+    *fields, complete = (row.reshape(shape) for row in out)
+    return BatchPeaks(*fields, complete.astype(bool))
