@@ -8,6 +8,7 @@ checked against solve_ivp in test_twodof.py) for ν = 1, and a separate numerica
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -102,7 +103,7 @@ def test_damping_never_adds_energy():
     m, M, K, v0 = 1200.0, 80.0, 2.4e6, 3.0
     run = contact.rigid_contact(m, M, K, 0.05, v0, 0.7)
     energies = [_energy(run, m, M, K, t) for t in np.linspace(0.0, run.end_time, 200)]
-    assert all(b <= a * (1 + 1e-9) for a, b in zip(energies, energies[1:], strict=False))
+    assert all(b <= a * (1 + 1e-9) for a, b in itertools.pairwise(energies))
 
 
 def test_run_ends_after_the_rebound():
