@@ -27,6 +27,7 @@ from typing import Any, Literal
 from pydantic import field_validator, model_validator
 
 from actions_cli.cases.base import CaseBase, Strict, Text, lookup, quantity
+from actions_cli.cases.impact import DesignModel
 from actions_cli.mechanics import members
 from actions_cli.provisions import code_loads as cl
 from actions_cli.provisions import vehicles
@@ -241,6 +242,7 @@ class PierCollisionCase(CaseBase):
     approach: Approach | None = None
     pier: Pier
     code_loads: list[CodeLoadEntry] | None = None
+    design_model: DesignModel = "envelope"
 
     @field_validator("approach")
     @classmethod

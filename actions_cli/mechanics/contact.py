@@ -444,14 +444,14 @@ class _Engine:
 
     def _track(self, phase, t0, tau, y, yd, tau_end):
         run = self.run
-        x = y[:, 1]
         inside = tau <= tau_end
-        cand_x, cand_t = list(x[inside]), list(tau[inside])
         maxima, minima = _extrema(phase, tau, y, yd, _X, tau_end)
-        for t_ext in maxima + minima:
-            cand_x.append(float(phase.derivs(np.array([t_ext]))[0][0, 1]))
-            cand_t.append(t_ext)
-        cand_x, cand_t = np.array(cand_x), np.array(cand_t)
+        # grid samples, refined extrema and the window's end (where a phase change may cut a peak off)
+        extra_t = np.array([*maxima, *minima, tau_end])
+        extra_y = phase.derivs(extra_t)[0]
+        cand_t = np.concatenate([tau[inside], extra_t])
+        samples = np.concatenate([y[inside], extra_y])
+        cand_x = samples[:, 1]
         i, j = int(np.argmax(cand_x)), int(np.argmin(cand_x))
         if cand_x[i] > run.displacement:
             run.displacement, run.time_of_peak_reaction = float(cand_x[i]), t0 + float(cand_t[i])
@@ -460,8 +460,8 @@ class _Engine:
         if maxima:
             run.peak_found = True
         if self.k is not None and phase.kind != "apart":
-            force = phase.contact_force(y[inside])
-            f_max, f_t = float(force.max()), float(tau[inside][int(np.argmax(force))])
+            force = phase.contact_force(samples)
+            f_max, f_t = float(force.max()), float(cand_t[int(np.argmax(force))])
             rate_row = _DELTA if phase.kind == "spring" else phase.n_row
             for t_ext in _extrema(phase, tau, y, yd, rate_row, tau_end)[0]:
                 f = float(phase.contact_force(phase.derivs(np.array([t_ext]))[0])[0])

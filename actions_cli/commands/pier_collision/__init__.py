@@ -107,6 +107,7 @@ RESULT_KEYS = (
     "en_annex_c_duration",
     "th_reaction_force",
     "th_contact_force",
+    "th_reaction_force_min",
     "design_force",
     "governing_model",
 )
@@ -137,14 +138,15 @@ def build(case: PierCollisionCase) -> CaseSheet:
     if vr == 0.0:
         no_impact(sheet, v0=v0, a=a, s=s)
         no_impact_code_loads(sheet, loads)
-        add_no_impact_figure(sheet, m=m, k=k, nu=nu, v0=v0, pier=pier, loads=loads)
+        add_no_impact_figure(sheet, m=m, k=k, nu=nu, v0=v0, pier=pier, loads=loads, rule=case.design_model)
         return sheet
 
-    d = demand_models(sheet, m=m, k=k, nu=nu, vr=vr, pier=pier)
+    rule = case.design_model
+    d = demand_models(sheet, m=m, k=k, nu=nu, vr=vr, pier=pier, rule=rule)
     models_table(sheet, d, pier)
     model_warnings(sheet, d, pier, m=m, nu=nu, damping_given=case.pier.given("damping"))
     speeds = compare_code_loads(
-        sheet, loads, F_d=d.F_d, vr=vr, a=a, s=s, m=m, k=k, nu=nu, pier=pier, default=default_loads
+        sheet, loads, F_d=d.F_d, vr=vr, a=a, s=s, m=m, k=k, nu=nu, pier=pier, default=default_loads, rule=rule
     )
-    add_figures(sheet, d, m=m, k=k, nu=nu, vr=vr, pier=pier, loads=loads, speeds=speeds)
+    add_figures(sheet, d, m=m, k=k, nu=nu, vr=vr, pier=pier, loads=loads, speeds=speeds, rule=rule)
     return sheet

@@ -49,7 +49,7 @@ def covered_speed(vr, Fc, Fd):
     return vr * Fc / Fd
 
 
-def solve_covered_speeds(m, k, nu, M, K, zeta, vr, Fd, F_code):
+def solve_covered_speeds(m, k, nu, M, K, zeta, vr, Fd, F_code, rule="envelope"):
     """Impact speeds at which the design force equals each code load, checked numerically.
 
     Every model is positively homogeneous of degree 1 in the speed (linear springs, a
@@ -60,7 +60,7 @@ def solve_covered_speeds(m, k, nu, M, K, zeta, vr, Fd, F_code):
     """
     F_code = np.asarray(F_code, dtype=float)
     v = vr * F_code / Fd
-    f = demand_curves(m, k, nu, M, K, zeta, v)["design"]
+    f = demand_curves(m, k, nu, M, K, zeta, v, rule)["design"]
     miss = np.abs(f / F_code - 1.0)
     v_prev, f_prev = np.full_like(v, vr), np.full_like(v, Fd)
     for _ in range(30):
@@ -70,7 +70,7 @@ def solve_covered_speeds(m, k, nu, M, K, zeta, vr, Fd, F_code):
         slope = np.where(np.isfinite(slope) & (slope > 0), slope, f / v)
         v_new = np.where(miss > COVERED_SPEED_RTOL, v + (F_code - f) / slope, v)
         v_prev, f_prev, v = v, f, np.maximum(v_new, 1e-9 * vr)
-        f = demand_curves(m, k, nu, M, K, zeta, v)["design"]
+        f = demand_curves(m, k, nu, M, K, zeta, v, rule)["design"]
         miss = np.abs(f / F_code - 1.0)
     return v, float(miss.max(initial=0.0))
 
@@ -147,14 +147,26 @@ def _code_load_row(e: CodeLoadEntry) -> CodeLoadRow:
 
 
 def compare_code_loads(
-    sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr, a, s, m, k, nu, pier: PierModel, default: bool
+    sheet: CaseSheet,
+    loads: list[CodeLoadRow],
+    *,
+    F_d,
+    vr,
+    a,
+    s,
+    m,
+    k,
+    nu,
+    pier: PierModel,
+    default: bool,
+    rule: str = "envelope",
 ) -> list[float]:
     """Each code load against the design force; returns the impact speed each covers."""
     if not loads:
         sheet.notes.append("No code loads compared (`code_loads: []`).")
         return []
     speeds_ratio = _utilisations(sheet, loads, F_d=F_d, vr=vr)
-    speeds = _covered_speeds(sheet, loads, speeds_ratio, F_d=F_d, vr=vr, m=m, k=k, nu=nu, pier=pier)
+    speeds = _covered_speeds(sheet, loads, speeds_ratio, F_d=F_d, vr=vr, m=m, k=k, nu=nu, pier=pier, rule=rule)
     before = []
     if a is not None and s is not None:
         for r, vc in zip(loads, speeds, strict=True):
@@ -189,10 +201,21 @@ def _utilisations(sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr) -> lis
 
 
 def _covered_speeds(
-    sheet: CaseSheet, loads: list[CodeLoadRow], speeds_ratio: list[float], *, F_d, vr, m, k, nu, pier: PierModel
+    sheet: CaseSheet,
+    loads: list[CodeLoadRow],
+    speeds_ratio: list[float],
+    *,
+    F_d,
+    vr,
+    m,
+    k,
+    nu,
+    pier: PierModel,
+    rule: str,
 ):
     """The covered speeds solved and checked by re-running every model, as results."""
-    speeds, miss = solve_covered_speeds(m, k, nu, pier.M, pier.K, pier.zeta, vr, F_d, [r.force for r in loads])
+    forces = [r.force for r in loads]
+    speeds, miss = solve_covered_speeds(m, k, nu, pier.M, pier.K, pier.zeta, vr, F_d, forces, rule)
     if not miss <= 1e-6:
         raise CalculationError(f"could not solve for the speeds covered by the code loads (miss {miss:.3g})")
     drift = float(np.max(np.abs(np.asarray(speeds) / np.asarray(speeds_ratio) - 1.0)))

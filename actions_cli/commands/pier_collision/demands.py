@@ -12,8 +12,10 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.commands import design_value
+from actions_cli.errors import CalculationError
+from actions_cli.mechanics import contact, twodof
 from actions_cli.mechanics import impact as mech
-from actions_cli.mechanics import twodof
 from actions_cli.provisions import en1991_1_7 as en
 from actions_cli.sheet import CaseSheet, Quantity, Table
 
@@ -27,29 +29,31 @@ GOVERNING = {
 }
 """Text of the ``governing_model`` result, by model."""
 
+RULE_MODEL = {"simplified": "generalised", "time-history": "th"}
+"""The model a case's ``design_model`` names (``envelope``: the largest of the three)."""
 
-def demand_curves(m, k, nu, M, K, zeta, v):
+
+def demand_curves(m, k, nu, M, K, zeta, v, rule=design_value.ENVELOPE):
     """The demand models against impact speed, vectorised (SI: kg, N/m, m/s → N).
 
     Returns a dict of arrays broadcast over the arguments: ``generalised`` (Section 5 with
-    Eq. 4a), ``en`` (EN 1991-1-7 Annex C, vr·√(km)), ``th`` (2DOF peak support reaction, one
-    vectorised :func:`twodof.peaks` call), ``contact`` (2DOF peak contact force) and
-    ``design`` (the largest of the first three). ``v`` must be positive.
+    Eq. 4a), ``en`` (EN 1991-1-7 Annex C, vr·√(km)), ``th`` (2DOF peak support reaction with
+    the contact honouring ν, :func:`contact.soft_peaks`), ``contact`` (2DOF peak contact
+    force), ``complete`` (False where a 2DOF run could not finish: NaN values there) and
+    ``design`` (by ``rule``, the case's ``design_model``: the largest of the first three, or
+    the model it names). ``v`` must be positive.
     """
     m, k, nu, M, K, zeta, v = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (m, k, nu, M, K, zeta, v)))
     V = mech.target_velocity(m, nu, v, M)
     A, _ = mech.generalised_response(V, mech.natural_period(M, K), mech.projectile_period(m, k))
-    generalised = M * A
-    en_force = en.annex_c_force(v, k, m)
-    th = twodof.peaks(m, k, M, K, zeta, v)
-    design = np.maximum(np.maximum(generalised, en_force), th.reaction_force)
-    return {
-        "generalised": generalised,
-        "en": en_force,
-        "th": th.reaction_force,
-        "contact": th.contact_force,
-        "design": design,
-    }
+    curves = {"generalised": M * A, "en": en.annex_c_force(v, k, m)}
+    th = contact.soft_peaks(m, k, M, K, zeta, v, nu)
+    curves.update(th=th.reaction_force, contact=th.contact_force, complete=th.complete)
+    if rule == design_value.ENVELOPE:
+        curves["design"] = np.maximum(np.maximum(curves["generalised"], curves["en"]), curves["th"])
+    else:
+        curves["design"] = curves[RULE_MODEL[rule]]
+    return curves
 
 
 @dataclass(frozen=True)
@@ -68,7 +72,7 @@ class Demands:
     governing: str
 
 
-def demand_models(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel) -> Demands:
+def demand_models(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel, rule: str) -> Demands:
     """Every demand model on the sheet, then the design force and the model that governs it."""
     M, T = pier.M, pier.T
     Tm = sheet.step("Natural period of the vehicle on its crushing spring", mech.projectile_period, m=m, k=k)
@@ -91,9 +95,9 @@ def demand_models(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel) -> Demands
 
     F_gen = _generalised(sheet, M=M, V=V, T=T, Tm=Tm, F_h=F_h)
     F_en = _en_annex_c(sheet, m=m, k=k, vr=vr)
-    th = _two_dof(sheet, m=m, k=k, vr=vr, pier=pier)
+    th = _two_dof(sheet, m=m, k=k, nu=nu, vr=vr, pier=pier)
     F_th, F_c = float(th.reaction_force), float(th.contact_force)
-    governing, F_d = _design_force(sheet, {"generalised": F_gen, "en": F_en, "th": F_th})
+    governing, F_d = _design_force(sheet, {"generalised": F_gen, "en": F_en, "th": F_th}, rule)
     return Demands(Tm=Tm, V=V, F_h=F_h, F_gen=F_gen, F_en=F_en, F_th=F_th, F_c=F_c, th=th, F_d=F_d, governing=governing)
 
 
@@ -136,17 +140,21 @@ def _en_annex_c(sheet: CaseSheet, *, m, k, vr) -> float:
     return F_en
 
 
-def _two_dof(sheet: CaseSheet, *, m, k, vr, pier: PierModel):
-    """Section 5, Figure 9: the 2DOF time history's peaks (returns the :func:`twodof.peaks` result)."""
+def _two_dof(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel):
+    """Section 5, Figure 9: the 2DOF time history with the contact honouring ν (a :class:`contact.ContactRun`)."""
     M, K, zeta = pier.M, pier.K, pier.zeta
     sheet.step("Dashpot of the pier support", shown(twodof.dashpot_coefficient, K="MN/m"), zeta=zeta, K=K, M=M)
-    th = twodof.peaks(m, k, M, K, zeta, vr)
-    F_th, t_th = float(th.reaction_force), float(th.time_of_peak_reaction)
-    F_c, t_c = float(th.contact_force), float(th.time_of_peak_contact)
-    x_th = float(th.displacement)
+    try:
+        th = contact.hysteretic_contact(m, k, M, K, zeta, vr, nu)
+    except contact.IncompleteRunError as exc:
+        raise CalculationError(f"{exc}; no peak is reported") from None
+    F_th, t_th = th.reaction_force, th.time_of_peak_reaction
+    F_c, t_c = th.contact_force, th.time_of_peak_contact
+    x_th = th.displacement
     ref_2dof = (
-        "Unified model, Section 5, Figure 9: 2DOF, contact spring k in compression only, "
-        "support spring K with dashpot c; exact piecewise solution"
+        "Unified model, Section 5, Figure 9: 2DOF, compression-only contact (loading k, unloading "
+        f"{'k' if nu == 1 else 'rigid' if nu == 0 else 'k/ν²'}: restitution ν = {nu:g}), support spring K with "
+        "dashpot c; exact piecewise solution"
     )
     sheet.record(
         "2DOF time history: peak support reaction",
@@ -162,32 +170,43 @@ def _two_dof(sheet: CaseSheet, *, m, k, vr, pier: PierModel):
         ref_2dof,
         r"F_c = \max_t k\,(x_p - x_t)",
         Quantity.from_si(F_c, "N"),
-        note=f"at t = {t_c:.4g} s; {int(th.contacts)} contact phase(s), first separation at "
-        + (f"t = {float(th.separation_time):.4g} s" if np.isfinite(th.separation_time) else "—"),
+        note=f"at t = {t_c:.4g} s; {th.contacts} contact(s); the run ends at t = {th.end_time:.4g} s",
+    )
+    sheet.record(
+        "2DOF time history: largest reverse (rebound) support reaction",
+        ref_2dof,
+        r"F_{R,min} = \min_t K\,x_t(t)",
+        Quantity.from_si(th.reaction_force_min, "N"),
+        note=f"at t = {th.time_of_min_reaction:.4g} s",
     )
     sheet.result("th_reaction_force", "2DOF reaction", F_th, "N")
     sheet.result("th_contact_force", "2DOF contact force", F_c, "N")
+    sheet.result("th_reaction_force_min", "2DOF reverse (rebound) reaction", th.reaction_force_min, "N")
     return th
 
 
-def _design_force(sheet: CaseSheet, candidates: dict[str, float]) -> tuple[str, float]:
-    """The design force, the largest of the candidates; returns (governing model, F_d)."""
-    governing = max(candidates, key=lambda name: candidates[name])
-    F_d = candidates[governing]
-    sheet.record(
-        "Design force: the largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF reaction",
-        "Design rule of this sheet (hard model for reference only: the vehicle is soft)",
-        r"F_d = \max(F_{gen},\ F_{EN},\ F_R)",
-        Quantity.from_si(F_d, "N"),
-        substituted=r"\max(" + r",\ ".join(Quantity.from_si(x, "N").latex() for x in candidates.values()) + ")",
-        note=f"governed by the {GOVERNING[governing]}",
+_SYMBOLS = {"generalised": "F_{gen}", "en": "F_{EN}", "th": "F_R"}
+_RULE_KEYS = {"generalised": "simplified", "en": "en", "th": "time-history"}
+
+
+def _design_force(sheet: CaseSheet, candidates: dict[str, float], rule: str) -> tuple[str, float]:
+    """The design force by the case's rule (default: the largest of the candidates); returns (model, F_d)."""
+    models = [design_value.ModelValue(_RULE_KEYS[n], GOVERNING[n], _SYMBOLS[n], f) for n, f in candidates.items()]
+    title = (
+        "Design force: the largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF reaction"
+        if rule == design_value.ENVELOPE
+        else "Design force"
     )
+    chosen, F_d = design_value.record_design_force(sheet, models, rule, title=title, symbol="F_d")
+    governing = next(n for n in candidates if GOVERNING[n] == chosen.name)
     sheet.result("design_force", "Design force F_d", F_d, "N")
     sheet.result("governing_model", "Governing model", GOVERNING[governing])
-    sheet.model = (
-        f"Vehicle collision on a pier: design force from the {GOVERNING[governing]} "
-        "(largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF time history)"
+    how = (
+        "largest of the generalised model, EN 1991-1-7 Annex C and the 2DOF time history"
+        if rule == design_value.ENVELOPE
+        else f"design_model: {rule}"
     )
+    sheet.model = f"Vehicle collision on a pier: design force from the {GOVERNING[governing]} ({how})"
     return governing, F_d
 
 

@@ -9,7 +9,6 @@ import math
 
 import numpy as np
 
-from actions_cli.mechanics import twodof
 from actions_cli.sheet import CaseSheet, FigureSpec
 
 from .code_loads import CodeLoadRow
@@ -21,26 +20,50 @@ CHART_MASSES = (1.5e3, 10e3, 20e3, 30e3, 40e3)
 """Vehicle masses (kg) of the design chart's curves (this case's mass is added if absent)."""
 
 CHART_SPEEDS = 100
-"""Impact speeds per curve of the design chart (≥ 500 2DOF runs in one call)."""
+"""Impact speeds per curve of the design chart."""
 
 
-def chart_data(*, m, k, nu, M, K, zeta, v_max, masses=CHART_MASSES, n_speeds=CHART_SPEEDS):
+def chart_data(*, m, k, nu, M, K, zeta, v_max, masses=CHART_MASSES, n_speeds=CHART_SPEEDS, rule="envelope"):
     """The design chart's curves: design force (N) for each mass (rows) at each speed (columns).
 
-    One vectorised 2DOF run over the whole grid (len(masses) × n_speeds cases). Returns
-    (masses [kg], speeds [m/s], forces [N]); the case's own mass is added if not listed.
+    Every demand model is positively homogeneous of degree 1 in the impact speed (linear
+    springs, a contact law whose branches scale with the motion), so each curve is one run at
+    1 m/s scaled by the speed. Returns (masses [kg], speeds [m/s], forces [N]); the case's own
+    mass is added if not listed; a mass whose 2DOF run could not finish has a row of NaN.
     """
-    masses = sorted(set(masses) | {float(m)})
+    masses = np.asarray(sorted(set(masses) | {float(m)}))
     speeds = np.linspace(v_max / n_speeds, v_max, n_speeds)
-    mm, vv = np.meshgrid(np.asarray(masses), speeds, indexing="ij")
-    forces = demand_curves(mm, k, nu, M, K, zeta, vv)["design"]
-    return np.asarray(masses), speeds, forces
+    per_speed = demand_curves(masses, k, nu, M, K, zeta, 1.0, rule)["design"]
+    return masses, speeds, np.outer(per_speed, speeds)
+
+
+def _chart(sheet: CaseSheet, *, m, k, nu, pier: PierModel, v_max, rule):
+    """The design chart's data, computed now so that a curve that could not be run is a sheet warning."""
+    chart = chart_data(m=m, k=k, nu=nu, M=pier.M, K=pier.K, zeta=pier.zeta, v_max=v_max, rule=rule)
+    missing = [f"{mass / 1e3:g} t" for mass, row in zip(chart[0], chart[2], strict=True) if np.isnan(row).any()]
+    if missing:
+        sheet.warn(
+            "Design chart: the 2DOF time history could not be completed for the vehicle mass(es) "
+            f"{', '.join(missing)}; those curves are left out of the chart."
+        )
+    return chart
 
 
 def add_figures(
-    sheet: CaseSheet, d: Demands, *, m, k, nu, vr, pier: PierModel, loads: list[CodeLoadRow], speeds: list[float]
+    sheet: CaseSheet,
+    d: Demands,
+    *,
+    m,
+    k,
+    nu,
+    vr,
+    pier: PierModel,
+    loads: list[CodeLoadRow],
+    speeds: list[float],
+    rule: str = "envelope",
 ) -> None:
     """The three figures of a case with an impact."""
+    chart = _chart(sheet, m=m, k=k, nu=nu, pier=pier, v_max=1.5 * vr, rule=rule)
     sheet.figures.append(
         FigureSpec(
             "action-diagram",
@@ -63,23 +86,22 @@ def add_figures(
             f"Design force against impact speed for vehicles of several masses (k = {q(k, 'N/m')}, this pier, "
             "design rule as above; each curve from the 2DOF model and the closed forms), code loads as "
             "horizontal lines, this case marked",
-            lambda: _design_chart_figure(
-                m=m, k=k, nu=nu, pier=pier, vr=vr, F_d=d.F_d, loads=loads, speeds=speeds, v_ref=vr
-            ),
+            lambda: _design_chart_figure(chart, m=m, vr=vr, F_d=d.F_d, loads=loads, speeds=speeds),
         )
     )
 
 
-def add_no_impact_figure(sheet: CaseSheet, *, m, k, nu, v0, pier: PierModel, loads: list[CodeLoadRow]) -> None:
+def add_no_impact_figure(
+    sheet: CaseSheet, *, m, k, nu, v0, pier: PierModel, loads: list[CodeLoadRow], rule: str = "envelope"
+) -> None:
     """The design chart of a case whose vehicle stops before the pier."""
+    chart = _chart(sheet, m=m, k=k, nu=nu, pier=pier, v_max=1.5 * v0, rule=rule)
     sheet.figures.append(
         FigureSpec(
             "design-chart",
             f"Design force against impact speed for vehicles of several masses (k = {q(k, 'N/m')}, this pier); "
             "code loads as horizontal lines. This vehicle stops before the pier.",
-            lambda: _design_chart_figure(
-                m=m, k=k, nu=nu, pier=pier, vr=0.0, F_d=0.0, loads=loads, speeds=None, v_ref=v0
-            ),
+            lambda: _design_chart_figure(chart, m=m, vr=0.0, F_d=0.0, loads=loads, speeds=None),
         )
     )
 
@@ -105,26 +127,28 @@ def _time_history_figure(d: Demands, *, m, k, vr, pier: PierModel) -> str:
     from actions_cli.report import figures
 
     th, T, Tm = d.th, pier.T, d.Tm
-    t_end = 1.5 * float(th.end_time)
+    t_end = 1.25 * th.end_time
     n = int(np.clip(math.ceil(t_end / (min(T, Tm) / 40.0)), 800, 20000))
     t = np.linspace(0.0, t_end, n)
-    h = twodof.time_history(m, k, pier.M, pier.K, pier.zeta, vr, t)
+    h = th.time_history(t)
     return figures.time_history_figure(
         t=t,
         contact_force=h["contact_force"],
         reaction_force=h["reaction_force"],
         displacement=h["x_target"],
-        peak_reaction=(float(th.time_of_peak_reaction), float(th.reaction_force)),
-        peak_contact=(float(th.time_of_peak_contact), float(th.contact_force)),
+        peak_reaction=(th.time_of_peak_reaction, th.reaction_force),
+        peak_contact=(th.time_of_peak_contact, th.contact_force),
+        rebound=(th.time_of_min_reaction, th.reaction_force_min),
         body="pier",
     )
 
 
-def _design_chart_figure(*, m, k, nu, pier: PierModel, vr, F_d, loads, speeds, v_ref) -> str:
+def _design_chart_figure(chart, *, m, vr, F_d, loads, speeds) -> str:
     from actions_cli.report import pier_figures
 
-    v_max = 1.5 * v_ref
-    masses, v, forces = chart_data(m=m, k=k, nu=nu, M=pier.M, K=pier.K, zeta=pier.zeta, v_max=v_max)
+    masses, v, forces = chart
+    keep = ~np.isnan(forces).any(axis=1)
+    masses, forces, v_max = masses[keep], forces[keep], v[-1]
     covered = []
     if speeds:
         covered = [(vc, r.force) for vc, r in zip(speeds, loads, strict=True) if vc <= v_max]
