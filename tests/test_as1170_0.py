@@ -1,4 +1,4 @@
-"""AS/NZS 1170.0 annual probability of exceedance for earthquake (values from provisions.md)."""
+"""AS/NZS 1170.0 annual probability of exceedance for earthquake (Appendix F, Table F2)."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ def test_il4_asks_for_annual_probability():
         a0.earthquake_annual_probability(4)
     msg = str(err.value)
     assert "annual_probability" in msg
-    assert "AS/NZS 1170.0" in msg and "Table 3.3" in msg and "F2" in msg
+    assert "AS/NZS 1170.0 Appendix F, Table F2" in msg and "Table 3.3" not in msg
     assert "importance level 4" in msg
 
 
@@ -28,7 +28,7 @@ def test_other_design_life_asks_for_annual_probability(life):
     with pytest.raises(ProvisionLookupError) as err:
         a0.earthquake_annual_probability(2, life)
     msg = str(err.value)
-    assert "annual_probability" in msg and "Table 3.3" in msg and "50-year" in msg
+    assert "annual_probability" in msg and "Table F2" in msg and "50-year" in msg
 
 
 @pytest.mark.parametrize("il", [0, 5, -1, "2", None, True])

@@ -1,6 +1,6 @@
-"""AS 1170.4–2007 provisions: tables, spectral shape factor, ESA, EDC.
+"""AS 1170.4–2007 (with Amendment 2): tables, spectral shape factor, ESA, EDC.
 
-Expected values are restated from reference/provisions.md or hand-computed (shown in the
+Expected values are restated from the standard's tables or hand-computed (shown in the
 comments); none is produced by the code under test.
 """
 
@@ -17,7 +17,7 @@ from actions_cli.errors import ProvisionLookupError
 from actions_cli.provisions import as1170_4 as a4
 
 # ---------------------------------------------------------------------------------------
-# Table 3.2 hazard factor Z (restated from provisions.md)
+# Table 3.2 (2007) hazard factor Z (restated from the table)
 # ---------------------------------------------------------------------------------------
 
 TABLE_3_2 = {
@@ -258,7 +258,7 @@ def test_kpz_product():
 
 
 # ---------------------------------------------------------------------------------------
-# Table 6.4 Ch(T) (coefficients restated from provisions.md: cap, c2, c3, a, b)
+# Table 6.4 Ch(T) (coefficients restated from the table: cap, c2, c3, a, b)
 # ---------------------------------------------------------------------------------------
 
 TABLE_6_4 = {
@@ -268,7 +268,7 @@ TABLE_6_4 = {
     "De": (3.68, 1.98, 2.97, 1.1, 25.8),
     "Ee": (3.68, 3.08, 4.62, 1.1, 25.8),
 }
-#: first corner periods to two decimals (provisions.md)
+#: first corner periods T_c1 = c2/cap to two decimals (hand-computed from the table)
 T1_PRINTED = {"Ae": 0.30, "Be": 0.30, "Ce": 0.34, "De": 0.54, "Ee": 0.84}
 
 
@@ -647,7 +647,7 @@ def test_edc_rule_text_is_specific():
 def test_edc_il1_not_designed():
     cat, rule = a4.earthquake_design_category(1, 0.08, "Be", 10.0)
     assert cat is None
-    assert "not designed for earthquake" in rule
+    assert "exempt from earthquake design" in rule and "Section 1 (scope)" in rule
 
 
 @pytest.mark.parametrize("il", [0, 5, "2", True])

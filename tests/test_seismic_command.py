@@ -1,7 +1,8 @@
 """`actions seismic`: the command end to end (CLI, JSON, sheets, figures, bad input).
 
-Expected values are restated from reference/provisions.md, the paper's Table 1, or hand
-calculations shown in the comments; none is produced by the code under test.
+Expected values are restated from the tables of AS 1170.4–2007 (with Amendment 2), the
+paper's Table 1, or hand calculations shown in the comments; none is produced by the code
+under test.
 """
 
 from __future__ import annotations
@@ -123,7 +124,8 @@ def test_melbourne_office_by_hand(run):
     assert q(r["hazard_factor"]) == pytest.approx(0.08)
     assert q(r["probability_factor"]) == pytest.approx(1.0)
     assert q(r["kpz"]) == pytest.approx(0.08)
-    # provisions.md: Be, kpZ = 0.08 → Amax 0.235 g, Vmax 110 mm/s, Dmax 26.2 mm
+    # Table 6.4, Be, kpZ = 0.08 → Amax = 0.08·2.94 = 0.235 g, Vmax = 0.08·0.88·g/2π = 110 mm/s,
+    # Dmax = 0.08·1.32·g/4π² = 26.2 mm
     assert q(r["max_acceleration"], "g0") == pytest.approx(0.235, abs=5e-4)
     assert q(r["max_velocity"], "mm/s") == pytest.approx(110, rel=1e-2)
     assert q(r["max_displacement"], "mm") == pytest.approx(26.2, abs=0.05)

@@ -235,7 +235,7 @@ class SeismicCase(CaseBase):
         if v == 4 and "annual_probability" in info.data and info.data.get("annual_probability") is None:
             raise ValueError(
                 "importance level 4: the annual probability of exceedance is not built in (sources "
-                "give 1/1500 or 1/2500); read AS/NZS 1170.0 Table 3.3 and the building regulations "
+                "give 1/1500 or 1/2500); read AS/NZS 1170.0 Appendix F, Table F2 and the building regulations "
                 "and state 'annual_probability' (for example 1/2500)"
             )
         return v

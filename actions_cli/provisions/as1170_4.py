@@ -6,8 +6,11 @@ shape factor Ch(T) are dimensionless as printed in the standard; a spectral acce
 kpZ·Ch(T) is a number *in g* (formula unit ``"g0"``; the symbol g in a formula template
 stands for standard gravity).
 
-Only values marked High or Medium in the project's provisions notes are built in; each
-function names its clause, table or equation. A lookup that fails raises
+Edition: AS 1170.4–2007 as amended by Amendment 2 (2018); AS 1170.4:2024 is not
+implemented. Tables 2.1 and 3.2 are built in in their 2007 form (Amendment 2 amended both;
+the amended tables were not available), while the Amendment 2 minimum values of Z and kpZ are
+applied. Only values confirmed from public sources are built in; the rest must be stated by
+the user. Each function names its clause, table or equation. A lookup that fails raises
 :class:`actions_cli.errors.ProvisionLookupError` naming the table or clause.
 """
 
@@ -25,6 +28,18 @@ from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import formula
 
 STANDARD = "AS 1170.4–2007"
+#: Amendment 2 (2018) to AS 1170.4–2007, cited by itself where it changed no clause number
+#: that could be verified (the minimum Z = 0.08).
+AMENDMENT_2 = f"{STANDARD} Amdt 2 (2018)"
+#: The edition every seismic sheet applies, and the one it does not.
+EDITION = f"{STANDARD} including Amendment 2 (2018)"
+NOT_IMPLEMENTED_EDITION = "AS 1170.4:2024"
+#: The 2007 hazard table (Amendment 2 amended it: some entries were removed).
+TABLE_3_2 = "Table 3.2 (2007)"
+#: The 2007 earthquake design category table (Amendment 2 amended it).
+TABLE_2_1 = "Table 2.1 (2007 form)"
+#: The scope of the standard (the clause number could not be verified).
+SCOPE = f"{STANDARD}, Section 1 (scope)"
 
 # ---------------------------------------------------------------------------------------
 # Name matching (case- and punctuation-insensitive) and suggestions
@@ -55,7 +70,7 @@ def _suggest(name: Any, keys: dict[str, str], n: int) -> list[str]:
 
 
 # ---------------------------------------------------------------------------------------
-# Table 3.1 probability factor kp; Table 3.3 minimum kpZ (Amendment 2)
+# Table 3.1 probability factor kp; Cl 3.3 and Table 3.3 minimum kpZ (Amendment 2)
 # ---------------------------------------------------------------------------------------
 
 #: Table 3.1: (return period 1/P in years, kp). High; the 1/50 to 1/20 rows Medium.
@@ -74,7 +89,7 @@ PROBABILITY_FACTORS: tuple[tuple[int, float], ...] = (
     (20, 0.20),
 )
 
-#: Table 3.3 (Amendment 2, 2018): (return period 1/P in years, (kpZ)min). High.
+#: Cl 3.3 and Table 3.3 (Amendment 2, 2018): (return period 1/P in years, (kpZ)min). High.
 MINIMUM_KPZ: tuple[tuple[int, float], ...] = (
     (500, 0.08),
     (1000, 0.10),
@@ -133,7 +148,7 @@ def probability_factor(annual_probability: float) -> float:
 def minimum_kpz(annual_probability: float) -> float | None:
     """Minimum value of kpZ for an annual probability P, or None where none is set.
 
-    AS 1170.4–2007 Amendment 2 (2018), Table 3.3: P = 1/500 → 0.08, 1/1000 → 0.10,
+    AS 1170.4–2007 Amendment 2 (2018), Cl 3.3 and Table 3.3: P = 1/500 → 0.08, 1/1000 → 0.10,
     1/1500 → 0.12, 1/2000 → 0.14, 1/2500 → 0.15. Other probabilities: no floor (None).
     Rows are matched by return period within 1 %, as for Table 3.1.
     """
@@ -156,7 +171,7 @@ def kpz_product(kp, z):
 def kpz_with_minimum(kpz: float, annual_probability: float | None) -> tuple[float, float | None, bool]:
     """kpZ with the Amendment 2 floor applied: ``(kpz_used, floor_or_None, raised)``.
 
-    AS 1170.4–2007 Amendment 2, Cl 3.1 / Table 3.3: kpZ is not taken less than (kpZ)min for
+    AS 1170.4–2007 Amendment 2, Cl 3.3 and Table 3.3: kpZ is not taken less than (kpZ)min for
     the probabilities Table 3.3 lists. ``raised`` is True only when kpZ < (kpZ)min (a value
     exactly at the floor is not raised). With ``annual_probability=None`` (kp stated
     directly) or a probability not in Table 3.3, no floor is applied.
@@ -168,10 +183,10 @@ def kpz_with_minimum(kpz: float, annual_probability: float | None) -> tuple[floa
 
 
 # ---------------------------------------------------------------------------------------
-# Table 3.2 hazard design factor Z; Amendment 2 minimum Z = 0.08
+# Table 3.2 (2007) hazard design factor Z; Amendment 2 minimum Z = 0.08
 # ---------------------------------------------------------------------------------------
 
-#: Table 3.2 (2007 table values, High): canonical location name → Z.
+#: Table 3.2 (2007 table values; Amendment 2 removed some entries): location name → Z.
 HAZARD_FACTORS: dict[str, float] = {
     # capital cities
     "Adelaide": 0.10,
@@ -283,12 +298,12 @@ _LOCATION_ALIASES: dict[str, str] = {
 _LOCATION_KEYS: dict[str, str] = {normalise_name(k): k for k in HAZARD_FACTORS}
 _LOCATION_KEYS.update({normalise_name(a): c for a, c in _LOCATION_ALIASES.items()})
 
-#: Amendment 2 (2018): minimum hazard design factor for most of Australia (Medium).
+#: Amendment 2 (2018): minimum hazard design factor for most of Australia.
 MINIMUM_HAZARD_FACTOR = 0.08
 
 
 def nearest_locations(name: str, n: int = 3) -> list[str]:
-    """The ``n`` Table 3.2 location names nearest to ``name`` (difflib), nearest first.
+    """The ``n`` Table 3.2 (2007) location names nearest to ``name`` (difflib), nearest first.
 
     Matching ignores case and punctuation; aliases count towards their canonical name.
     """
@@ -298,7 +313,8 @@ def nearest_locations(name: str, n: int = 3) -> list[str]:
 def hazard_factor_for(location: str) -> tuple[str, float]:
     """Hazard design factor Z of a location: ``(canonical_name, Z_table)``.
 
-    AS 1170.4–2007 Table 3.2 (2007 values, including the Meckering region and islands).
+    AS 1170.4–2007 Table 3.2 in its 2007 form (including the Meckering region and islands;
+    Amendment 2 amended the table, so a value should be checked against the current table).
     Matching ignores case and punctuation ("wagga wagga", "ALBURY / WODONGA"). The value
     returned is the table value; apply :func:`hazard_factor_with_minimum` for Amendment 2.
     An unknown name raises ProvisionLookupError with the nearest listed names.
@@ -308,7 +324,7 @@ def hazard_factor_for(location: str) -> tuple[str, float]:
     if canonical is None:
         suggestions = ", ".join(nearest_locations(location, 3))
         raise ProvisionLookupError(
-            f"{STANDARD} Table 3.2: location {location!r} is not listed; nearest listed "
+            f"{STANDARD} {TABLE_3_2}: location {location!r} is not listed; nearest listed "
             f"names: {suggestions}. For another place state site.hazard_factor."
         )
     return canonical, HAZARD_FACTORS[canonical]
@@ -317,8 +333,9 @@ def hazard_factor_for(location: str) -> tuple[str, float]:
 def hazard_factor_with_minimum(z: float) -> tuple[float, bool]:
     """Hazard factor with the Amendment 2 minimum applied: ``(Z_used, raised)``.
 
-    AS 1170.4–2007 Amendment 2 (2018), Cl 3.2: minimum Z = 0.08. The amendment applies it to
-    "most of Australia" (Medium confidence; the excluded areas are not encoded): this
+    AS 1170.4–2007 Amendment 2 (2018): minimum Z = 0.08 (the amendment did not amend Cl 3.2;
+    it is cited as the amendment). It applies to "most of Australia" (the excluded areas are
+    not encoded): this
     function raises *every* value below 0.08 to 0.08 and reports ``raised=True``; a value
     at or above 0.08 is returned unchanged. Callers that know the floor does not apply to a
     site skip this function (the sheet must then say so).
@@ -337,7 +354,9 @@ _SITE_CLASS_KEYS: dict[str, str] = {normalise_name(c): c for c in SITE_CLASSES}
 
 #: End of the short-period ramp of Table 6.4 (s).
 RAMP_END_PERIOD = 0.1
-#: Second corner period T2 (s): start of the 1/T² branch of Table 6.4, all classes.
+#: Second corner period T_c2 (s): start of the 1/T² branch of Table 6.4, all classes. The
+#: corner periods are written T_c1 and T_c2 (the unified model paper calls them T1 and T2):
+#: T1 is the structure's fundamental period, as in the standard.
 SECOND_CORNER_PERIOD = 1.5
 
 
@@ -347,7 +366,7 @@ class SpectralShapeBranches:
 
     ramp: Ch = ramp_intercept + ramp_slope·T on 0 ≤ T ≤ 0.1 s (modal / time history);
     plateau and velocity: Ch = min(cap, c2/T) on 0.1 < T ≤ 1.5 s;
-    displacement: Ch = c3/T² for T > 1.5 s.
+    displacement: Ch = c3/T² for T > 1.5 s. Corner periods: ``t1`` is T_c1, ``t2`` is T_c2.
     """
 
     site_class: str
@@ -359,12 +378,12 @@ class SpectralShapeBranches:
 
     @property
     def t1(self) -> float:
-        """First corner period T1 = c2/cap (s): the plateau ends here."""
+        """First corner period T_c1 = c2/cap (s): the plateau ends here."""
         return self.c2 / self.cap
 
     @property
     def t2(self) -> float:
-        """Second corner period T2 = 1.5 s."""
+        """Second corner period T_c2 = 1.5 s."""
         return SECOND_CORNER_PERIOD
 
 
@@ -400,14 +419,14 @@ def spectral_shape_coefficients(site_class: str) -> SpectralShapeBranches:
 
 
 def corner_periods(site_class: str) -> tuple[float, float]:
-    """First and second corner periods (T1, T2) in s: T1 = c2/cap, T2 = 1.5 s (Table 6.4)."""
+    """First and second corner periods (T_c1, T_c2) in s: T_c1 = c2/cap, T_c2 = 1.5 s (Table 6.4)."""
     b = spectral_shape_coefficients(site_class)
     return b.t1, b.t2
 
 
 @formula(
     ref="AS 1170.4–2007 Table 6.4",
-    latex=r"T_1 = \frac{c_2}{C_{h,max}}",
+    latex=r"T_{c1} = \frac{c_2}{C_{h,max}}",
     subst=r"\frac{<c2>}{<cap>}",
     units={"c2": "s", "cap": ""},
     result_unit="s",
@@ -425,7 +444,7 @@ def spectral_shape_factor(period, site_class: str, ramp: bool = True):
     * ``ramp=True`` (modal and time-history analysis): 0 ≤ T ≤ 0.1 s → a + b·T
       (T = 0 gives Ch(0) = a; T = 0.1 s belongs to the ramp, which equals the cap there);
     * ``ramp=False`` (equivalent static analysis): the plateau is used down to T = 0;
-    * 0.1 < T ≤ 1.5 s → min(cap, c2/T) (the cap for T ≤ T1 = c2/cap; T = 1.5 s belongs here);
+    * 0.1 < T ≤ 1.5 s → min(cap, c2/T) (the cap for T ≤ T_c1 = c2/cap; T = 1.5 s belongs here);
     * T > 1.5 s → c3/T².
 
     A scalar period gives a float, an array an array of the same shape. Negative or
@@ -454,8 +473,8 @@ def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> st
     if t <= SECOND_CORNER_PERIOD:
         if t <= b.t1:
             lower = "0 ≤ T" if not ramp else "0.1 < T"
-            return f"Table 6.4 class {c}, {lower} ≤ T1 = {b.t1:.3f} s: Ch = {b.cap:g} (plateau)"
-        return f"Table 6.4 class {c}, T1 < T ≤ 1.5 s: Ch = {b.c2:g}/T"
+            return f"Table 6.4 class {c}, {lower} ≤ T_c1 = {b.t1:.3f} s: Ch = {b.cap:g} (plateau)"
+        return f"Table 6.4 class {c}, T_c1 < T ≤ 1.5 s: Ch = {b.c2:g}/T"
     return f"Table 6.4 class {c}, T > 1.5 s: Ch = {b.c3:g}/T²"
 
 
@@ -612,6 +631,11 @@ def overturning_moments(forces, heights) -> np.ndarray:
     return lever @ f
 
 
+#: Cl 5.3 (EDC I): the horizontal force at a level is this fraction of the level's weight,
+#: so it is also the coefficient V/Wt that produces the EDC I base shear.
+EDC1_FORCE_COEFFICIENT = 0.1
+
+
 @formula(
     ref="AS 1170.4–2007 Cl 5.3 (EDC I)",
     latex=r"F_i = 0.1\,W_i",
@@ -621,11 +645,24 @@ def overturning_moments(forces, heights) -> np.ndarray:
     display="kN",
 )
 def edc1_level_force(weight):
-    """EDC I simplified horizontal force Fi = 0.1·Wi (N) at a level (Medium confidence).
+    """EDC I simplified horizontal force Fi = 0.1·Wi (N) at a level.
 
     Vectorised over the level weights Wi (N): a scalar gives a float, an array an array."""
-    f = 0.1 * np.asarray(weight, dtype=float)
+    f = EDC1_FORCE_COEFFICIENT * np.asarray(weight, dtype=float)
     return float(f) if f.ndim == 0 else f
+
+
+@formula(
+    ref="AS 1170.4–2007 Cl 5.3 (EDC I: the level forces 0.1 Wi summed)",
+    latex=r"V = \sum_i 0.1\,W_i = 0.1\,W_t",
+    subst=r"0.1 \times <wt>",
+    units={"wt": "N"},
+    result_unit="N",
+    display="kN",
+)
+def edc1_base_shear(wt):
+    """EDC I base shear V = Σ 0.1·Wi = 0.1·Wt (N) from the seismic weight Wt (N)."""
+    return edc1_level_force(wt)
 
 
 # ---------------------------------------------------------------------------------------
@@ -653,8 +690,32 @@ def is_listed_sp_mu(mu: float, sp: float) -> bool:
 
 
 # ---------------------------------------------------------------------------------------
-# Table 2.1 earthquake design category (2007 form, Medium)
+# Section 1 scope (importance level 1); Table 2.1 earthquake design category (2007 form)
 # ---------------------------------------------------------------------------------------
+
+
+def exempt_from_earthquake_design(importance_level: int) -> bool:
+    """Whether the structure is exempt from earthquake design by the standard's scope.
+
+    AS 1170.4–2007, Section 1 (scope; the clause number could not be verified): structures
+    of importance level 1 are not required to be designed for earthquake actions.
+    """
+    return importance_level == 1 and not isinstance(importance_level, bool)
+
+
+def minimum_kpz_allowed(kp: float, annual_probability: float | None, minimum_z_applied: bool) -> float | None:
+    """The smallest kpZ the Amendment 2 minimum values allow, or None where neither applies.
+
+    The larger of kp·Zmin (Amendment 2 minimum Z = 0.08, when it is applied to the site) and
+    (kpZ)min of Cl 3.3 and Table 3.3 for the probability P (when the table lists P).
+    """
+    floors = [kp * MINIMUM_HAZARD_FACTOR] if minimum_z_applied else []
+    if annual_probability is not None:
+        table = minimum_kpz(annual_probability)
+        if table is not None:
+            floors.append(table)
+    return max(floors) if floors else None
+
 
 #: Table 2.1, first kpZ row for IL2 (upper limits, inclusive) by site class.
 EDC_KPZ_LOW: dict[str, float] = {"Ae": 0.14, "Be": 0.11, "Ce": 0.08, "De": 0.05, "Ee": 0.05}
@@ -674,17 +735,48 @@ def _ge(a: float, b: float) -> bool:
     return a >= b or math.isclose(a, b, rel_tol=_EDGE_RTOL)
 
 
+def unreachable_edc_rows(importance_level: int, kpz_floor: float | None) -> list[str]:
+    """The kpZ bands of Table 2.1 (2007 form) for this importance level that a kpZ of at
+    least ``kpz_floor`` can no longer reach, as text, e.g. "IL2, site classes De, Ee:
+    kpZ ≤ 0.05" (the band of EDC I for hn ≤ 12 m).
+
+    Table 2.1 is built in in its 2007 form while the Amendment 2 minimum values of Z and kpZ
+    are applied: a band whose upper kpZ limit lies below the floor is never used (a limit
+    equal to the floor, within 1e-9, is still reached). IL1 (no category) and IL4 (no kpZ
+    bands) have none; with no floor there are none.
+    """
+    if kpz_floor is None or importance_level not in (2, 3):
+        return []
+    if importance_level == 2:
+        bands = [(EDC_KPZ_LOW, None), (EDC_KPZ_MID, EDC_KPZ_LOW)]
+    else:
+        bands = [(EDC_KPZ_MID, None)]
+    rows = []
+    for upper, lower in bands:
+        groups: dict[tuple[float, float | None], list[str]] = {}
+        for cls in SITE_CLASSES:
+            if upper[cls] < kpz_floor and not math.isclose(upper[cls], kpz_floor, rel_tol=_EDGE_RTOL):
+                groups.setdefault((upper[cls], None if lower is None else lower[cls]), []).append(cls)
+        for (hi, lo), classes in groups.items():
+            band = f"kpZ ≤ {hi:g}" if lo is None else f"{lo:g} < kpZ ≤ {hi:g}"
+            which = ("site class " if len(classes) == 1 else "site classes ") + ", ".join(classes)
+            rows.append(f"IL{importance_level}, {which}: {band}")
+    return rows
+
+
 def earthquake_design_category(
     importance_level: int, kpz: float, site_class: str, height: float
 ) -> tuple[str | None, str]:
     """Earthquake design category from Table 2.1: ``(category, rule_text)``.
 
-    AS 1170.4–2007 Table 2.1 (2007 form, Medium confidence; the Amendment 2 form is not
-    built in). ``height`` is hn in m. kpZ limits and heights within 1e-9 (relative) of a
+    AS 1170.4–2007 Table 2.1 in its 2007 form (Amendment 2 amended the table; the amended
+    form is not built in, so a category should be checked against the current table and
+    may be stated in the case). ``height`` is hn in m. kpZ limits and heights within 1e-9 (relative) of a
     boundary count as on it. Rows:
 
-    * IL1: not required to be designed for earthquake actions → ``(None, text)``
-      (no exception: the command decides what to report).
+    * IL1: exempt from earthquake design by the standard's scope (Section 1; see
+      :func:`exempt_from_earthquake_design`) → ``(None, text)`` (no exception: the command
+      decides what to report).
     * IL2, kpZ ≤ low limit (De/Ee 0.05, Ce 0.08, Be 0.11, Ae 0.14):
       hn ≤ 12 m → "I"; 12 < hn < 50 m → "II"; hn ≥ 50 m → "III".
     * IL2, low < kpZ ≤ mid limit (0.08, 0.12, 0.17, 0.21): hn < 50 m → "II"; ≥ 50 m → "III".
@@ -709,9 +801,9 @@ def earthquake_design_category(
     if not (math.isfinite(kpz) and kpz >= 0.0):
         raise ValueError(f"{STANDARD} Table 2.1: kpZ must be >= 0, got {kpz!r}")
 
-    head = f"{STANDARD} Table 2.1 (2007 form): IL{il}"
-    if il == 1:
-        return None, (f"{head}: importance level 1 structures are not designed for earthquake actions")
+    head = f"{STANDARD} {TABLE_2_1}: IL{il}"
+    if exempt_from_earthquake_design(il):
+        return None, f"{SCOPE}: importance level 1 structures are exempt from earthquake design"
     if il == 4:
         cat = "II" if not _ge(hn, 12.0) else "III"
         rel = "<" if cat == "II" else "≥"

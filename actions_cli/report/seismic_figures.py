@@ -6,7 +6,8 @@ by :func:`actions_cli.commands.seismic.figures.curves` (a dict of numpy arrays i
 in g) and returns deterministic SVG text; nothing here computes code values.
 
 Keys of the curves dict: ``standard`` (Table 6.4 or the paper's construct), ``class``,
-``t1``, ``t2`` (corner periods, s), ``amax`` (g), ``vmax`` (m/s), ``dmax`` (m), ``lin`` and
+``t1``, ``t2`` (the corner periods T_c1, T_c2, s; labelled so, since T₁ is the structure's
+fundamental period), ``amax`` (g), ``vmax`` (m/s), ``dmax`` (m), ``lin`` and
 ``log`` (period grids, s), ``rsa`` (g on ``lin``), ``rsa_esa`` (g on ``lin``, plateau to
 T = 0, or None), ``rsv_log`` (m/s on ``log``), ``rsd`` (m on ``lin``), ``adrs`` (RSD m, RSA g
 along the spectrum), optional ``compare`` (Table 6.4 curves when the paper's construct is
@@ -33,6 +34,9 @@ from actions_cli.report.figures import (
 
 IMPACT = "#8e44ad"
 
+#: Labels of the corner periods (mathtext): T_c1, T_c2 (the paper's T1, T2).
+CORNER_LABELS = (r"$T_{c1}$", r"$T_{c2}$")
+
 
 def _label(c: dict) -> str:
     if c["standard"]:
@@ -41,7 +45,7 @@ def _label(c: dict) -> str:
 
 
 def _corners(ax, c: dict) -> None:
-    for name, t in (("T₁", c["t1"]), ("T₂", c["t2"])):
+    for name, t in zip(CORNER_LABELS, (c["t1"], c["t2"]), strict=True):
         ax.axvline(t, color=GREY, ls=":", lw=1.0)
         ax.annotate(
             f"{name} = {t:.4g} s",
@@ -53,6 +57,9 @@ def _corners(ax, c: dict) -> None:
             color=GREY,
             rotation=90,
             va="top",
+            # legible where the label crosses the spectrum (T_c1 runs across the plateau's end)
+            bbox={"boxstyle": "square,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.85},
+            zorder=5,
         )
 
 
@@ -145,7 +152,7 @@ def _radial(ax, period: float, x_end_m: float, color: str, label: str, ls: str =
 
 
 def action_diagram(c: dict) -> str:
-    """RSA (g) against RSD (mm) along the spectrum, with radial lines for T1, T2 (Figure 1d)."""
+    """RSA (g) against RSD (mm) along the spectrum, with radial lines for T_c1, T_c2 (Figure 1d)."""
     with styled():
         fig = new_figure(6.3, 3.9)
         ax = fig.add_subplot()
@@ -158,7 +165,7 @@ def action_diagram(c: dict) -> str:
             ax.plot(cmp["adrs"][0] * 1e3, cmp["adrs"][1], color=GREY, ls="--", lw=1.1, label=cmp["label"])
             x_max = max(x_max, 1.3 * float(np.nanmax(cmp["adrs"][0])))
             y_max = max(y_max, 1.25 * float(np.nanmax(cmp["adrs"][1])))
-        for name, t in (("T₁", c["t1"]), ("T₂", c["t2"])):
+        for name, t in zip(CORNER_LABELS, (c["t1"], c["t2"]), strict=True):
             end = min(x_max, y_max * G / (2 * np.pi / t) ** 2)
             _radial(ax, t, end, GREY, f"radial line {name} = {t:.4g} s", ls=":", lw=1.2)
         if "point" in c:
@@ -190,7 +197,8 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
         mass = unified["mass"]
         d_imp, a_imp = unified["design"]
         a_seis = acc_g * G
-        a_base = unified["base_shear"] / unified["seismic_mass"]
+        v_base = unified["base_shear"]  # None: importance level 1, no earthquake design
+        a_base = 0.0 if v_base is None else v_base / unified["seismic_mass"]
         th = unified.get("th")
         x_max = 1.6 * max(disp, d_imp, th[0] if th else 0.0)
         y_max = 1.5 * max(a_seis, a_imp, a_base, th[1] if th else 0.0)
@@ -209,18 +217,26 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
         )
         x = np.array([0.0, x_max])
         ax.plot(x * 1e3, (2 * np.pi / T) ** 2 * x, color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.4g} s")
-        ax.axhline(
-            a_base, color=DEMAND, ls="--", lw=1.0, label=f"design base shear V/M (Sp/μ = {performance:g}/{ductility:g})"
-        )
+        if v_base is not None:
+            ax.axhline(
+                a_base,
+                color=DEMAND,
+                ls="--",
+                lw=1.0,
+                label=f"design base shear V/M (Sp/μ = {performance:g}/{ductility:g})",
+            )
+        else:
+            ax.plot([], [], " ", label="no design base shear: importance level 1 (AS 1170.4, Section 1)")
         label_point(ax, disp * 1e3, a_seis, f"earthquake (elastic)\nΔ = {disp * 1e3:.4g} mm", DEMAND)
-        ax.annotate(
-            f"design base shear V = {unified['base_shear'] / 1e3:.4g} kN",
-            (0.0, a_base),
-            xytext=(4, 3),
-            textcoords="offset points",
-            fontsize=7.5,
-            color=DEMAND,
-        )
+        if v_base is not None:
+            ax.annotate(
+                f"design base shear V = {v_base / 1e3:.4g} kN",
+                (0.0, a_base),
+                xytext=(4, 3),
+                textcoords="offset points",
+                fontsize=7.5,
+                color=DEMAND,
+            )
         if not np.isclose(mass, unified["seismic_mass"], rtol=1e-9):
             ax.plot(
                 [],

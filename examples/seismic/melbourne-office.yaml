@@ -3,13 +3,13 @@
 # — a Table 6.5(A) combination). Equivalent static analysis, AS 1170.4–2007 Cl 6.2–6.3.
 #
 # Hand calculation (g = 9.80665 m/s²):
-#   Z     = 0.08 (Table 3.2, Melbourne); Amendment 2 minimum 0.08: unchanged
-#   P     = 1/500 (AS/NZS 1170.0 Table 3.3, IL2, 50 years) → kp = 1.0 (Table 3.1)
-#   kpZ   = 1.0 × 0.08 = 0.08 ≥ (kpZ)min = 0.08 (Table 3.3)
+#   Z     = 0.08 (Table 3.2 (2007), Melbourne); Amendment 2 minimum 0.08: unchanged
+#   P     = 1/500 (AS/NZS 1170.0 Appendix F, Table F2, IL2, 50 years) → kp = 1.0 (Table 3.1)
+#   kpZ   = 1.0 × 0.08 = 0.08 ≥ (kpZ)min = 0.08 (Amdt 2, Cl 3.3 and Table 3.3)
 #   Be    : Ch = min(2.94, 0.88/T) for 0.1 < T ≤ 1.5 s, 1.32/T² beyond (Table 6.4)
-#           T1 = 0.88/2.94 = 0.29932 s, T2 = 1.5 s
+#           corner periods T_c1 = 0.88/2.94 = 0.29932 s, T_c2 = 1.5 s
 #           Amax = 0.08 × 2.94 = 0.2352 g;  Vmax = 0.08 × 0.88 × 9.80665/2π = 0.10988 m/s
-#           Dmax = 0.08 × 1.32 × 9.80665/4π² = 26.232 mm   (provisions: 0.235 g, 110 mm/s, 26.2 mm)
+#           Dmax = 0.08 × 1.32 × 9.80665/4π² = 26.232 mm
 #           C1 = 0.2352 g, C2 = 0.08 × 0.88 = 0.0704 g·s, C3 = 0.08 × 1.32 = 0.1056 g·s²
 #   T     = 1.25 × 0.075 × 18^0.75 = 0.09375 × 8.73885 = 0.81927 s   (Cl 6.2.3, hn = 18 m)
 #   Ch(T) = 0.88/0.81927 = 1.07413   (velocity branch, 0.299 < T ≤ 1.5 s)

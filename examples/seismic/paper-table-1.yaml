@@ -1,15 +1,16 @@
 # The paper's Table 1 (Section 2): coefficients of the tri-linear model for Z = 0.08 (Melbourne,
 # Sydney, Canberra; P = 1/500, so kp = 1 and kpZ = Z) on rock (B) and soft soil (D), built by the
 # paper's construct, not by Table 6.4:
-#   Amax = 3·Z·Fa;  Vmax = 1.8 × (750·Z mm/s) × Fv;  Dmax = Vmax·T2/2π, T2 = 1.5 s;
-#   T1 = 2π·Vmax/(Amax·g);  C1 = Amax, C2 = C1·T1, C3 = C2·T2.
+#   Amax = 3·Z·Fa;  Vmax = 1.8 × (750·Z mm/s) × Fv;  Dmax = Vmax·T_c2/2π, T_c2 = 1.5 s;
+#   T_c1 = 2π·Vmax/(Amax·g);  C1 = Amax, C2 = C1·T_c1, C3 = C2·T_c2.
+#   (The sheet writes the corner periods T_c1, T_c2; the paper calls them T1, T2.)
 #
 # Paper Table 1 (printed):  B: C1 = 0.24, C2 = 0.069, C3 = 0.104;  D: 0.30, 0.242, 0.363.
 # Hand calculation (g = 9.80665 m/s²; the paper rounds g to 9.81):
 #   B (Fa = 1, Fv = 1):    Amax = 0.24 g; Vmax = 1.8 × 60 = 108 mm/s; Dmax = 0.108 × 1.5/2π = 25.783 mm
-#                          T1 = 2π × 0.108/(0.24 × 9.80665) = 0.28832 s; C2 = 0.069197; C3 = 0.103795
+#                          T_c1 = 2π × 0.108/(0.24 × 9.80665) = 0.28832 s; C2 = 0.069197; C3 = 0.103795
 #   D (Fa = 1.25, Fv = 3.5): Amax = 0.30 g; Vmax = 108 × 3.5 = 378 mm/s; Dmax = 0.378 × 1.5/2π = 90.241 mm
-#                          T1 = 2π × 0.378/(0.30 × 9.80665) = 0.80730 s; C2 = 0.24219; C3 = 0.36328
+#                          T_c1 = 2π × 0.378/(0.30 × 9.80665) = 0.80730 s; C2 = 0.24219; C3 = 0.36328
 # No structure is given: the sheets give the site spectrum only. The D case is stated as class
 # De for Table 6.4's comparison: the sheet says its Fv = 3.5 matches class Ee's velocity branch.
 command: seismic

@@ -5,9 +5,9 @@
 #
 # Earthquake (hand calculation, g = 9.80665 m/s²):
 #   Z = 0.08 (Melbourne), P = 1/500, kp = 1, kpZ = 0.08; Be: T = 0.4 s on the 0.88/T branch
-#   Ch = 0.88/0.4 = 2.2; RSA = 0.176 g; Cd = 0.08 × 2.2 × 0.77/2 = 0.06776 → ESA V = 20.328 kN
+#   Ch = 0.88/0.4 = 2.2; RSA = 0.176 g; ESA Cd = 0.08 × 2.2 × 0.77/2 = 0.06776 (for information)
 #   EDC: IL2, Be, kpZ = 0.08 ≤ 0.11, hn = 6 m ≤ 12 m → I: simplified method Fi = 0.1 Wi (Cl 5.3)
-#   → base shear V = 0.1 × 300 = 30.0 kN (the ESA value is shown for information)
+#   → design coefficient V/Wt = 0.1, base shear V = 0.1 × 300 = 30.0 kN
 #
 # Case 1 — a 4 t forklift at 10 km/h (2.7778 m/s), no rebound, hard (no contact stiffness);
 # effective mass of the shed by default Wt/g = 300 000/9.80665 = 30 591.5 kg:
@@ -44,7 +44,7 @@ cases:
       projectile: {mass: 4000 kg, velocity: 10 km/h, restitution: 0}
     expect:
       spectral_acceleration: 0.176 g0
-      design_coefficient: 0.06776
+      design_coefficient: 0.1                # EDC I: V/Wt of Cl 5.3 (the ESA Cd 0.06776 is for information)
       earthquake_design_category: I
       base_shear: 30.0 kN ± 0.1%
       impact_reaction_force: 154.35 kN ± 0.1%

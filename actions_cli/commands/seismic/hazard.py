@@ -1,9 +1,10 @@
 """Step 1, the site hazard: Z, the annual probability P, kp and kpZ.
 
-AS 1170.4–2007 Cl 3.2 and Table 3.2 (Z by location, or as given), Amendment 2 (2018) Cl 3.2
-(the minimum Z = 0.08), AS/NZS 1170.0 Table 3.3 (Appendix F, Table F2: P from the importance
-level and design working life, or as given), AS 1170.4 Cl 3.1 and Table 3.1 (kp, or as
-given), Amendment 2 Table 3.3 (the minimum kpZ for P).
+AS 1170.4–2007 Cl 3.2 and Table 3.2 in its 2007 form (Z by location, or as given),
+Amendment 2 (2018) (the minimum Z = 0.08; it did not amend Cl 3.2), AS/NZS 1170.0 Appendix F,
+Table F2 (P from the importance level and design working life, or as given), AS 1170.4
+Cl 3.1 and Table 3.1 (kp, or as given), Amendment 2 Cl 3.3 and Table 3.3 (the minimum kpZ
+for P).
 """
 
 from __future__ import annotations
@@ -13,19 +14,28 @@ from actions_cli.commands.seismic._common import STD, dimless, num, probability_
 from actions_cli.provisions import as1170_0, as1170_4
 from actions_cli.sheet import CaseSheet
 
+TABLE_3_2 = f"AS 1170.4 {as1170_4.TABLE_3_2}"
+AMDT_2 = as1170_4.AMENDMENT_2
+TABLE_F2 = as1170_0.TABLE_F2
+
 
 def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
     site = case.site
     if site.location is not None:
         name, z_table = as1170_4.hazard_factor_for(site.location)
         note = "" if name == site.location else f"'{site.location}' read as the Table 3.2 entry '{name}'"
-        sheet.given("Z", f"hazard design factor, {name}", z_table, "", "AS 1170.4 Table 3.2")
+        sheet.given("Z", f"hazard design factor, {name}", z_table, "", TABLE_3_2)
         sheet.record(
             f"Hazard design factor of the site ({name})",
-            f"{STD} Cl 3.2, Table 3.2",
+            f"{STD} Cl 3.2, {as1170_4.TABLE_3_2}",
             rf"Z = Z_{{\text{{Table 3.2}}}}(\text{{{name}}})",
             dimless(z_table),
             note=note,
+        )
+        sheet.notes.append(
+            f"Z = {z_table:g} for {name} is the value of {TABLE_3_2}. Amendment 2 amended Table 3.2 "
+            "(some entries were removed): check the value against the current table, and state "
+            "site.hazard_factor in the case to override it."
         )
     else:
         z_table = site.hazard_factor
@@ -37,7 +47,7 @@ def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
         zmin = as1170_4.MINIMUM_HAZARD_FACTOR
         sheet.record(
             "Amendment 2 minimum hazard design factor",
-            f"{STD} Amendment 2 (2018), Cl 3.2",
+            AMDT_2,
             r"Z = \max(Z, Z_{min})",
             dimless(z),
             substituted=rf"\max({num(z_table, 3)}, {num(zmin, 3)})",
@@ -49,7 +59,7 @@ def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
         z = z_table
         sheet.record(
             "Amendment 2 minimum hazard design factor: not applied (by user)",
-            f"{STD} Amendment 2 (2018), Cl 3.2 (not applied: site.minimum_hazard_factor is false)",
+            f"{AMDT_2} (not applied: site.minimum_hazard_factor is false)",
             "Z",
             dimless(z),
         )
@@ -67,7 +77,7 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
         note = "overrides the importance level" if case.importance_level is not None else ""
         sheet.record(
             "Annual probability of exceedance: value given by user",
-            "AS/NZS 1170.0 Table 3.3 (value given by user)",
+            f"{TABLE_F2} (value given by user)",
             "P",
             f"{probability_text(p)} ({p:.6g})",
             note=note,
@@ -76,12 +86,10 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
     if case.importance_level is not None:
         il, life = case.importance_level, case.design_working_life
         p = as1170_0.earthquake_annual_probability(il, life)
-        sheet.given_text(
-            "P", "annual probability of exceedance", f"{probability_text(p)} ({p:.6g})", "AS/NZS 1170.0 Table 3.3"
-        )
+        sheet.given_text("P", "annual probability of exceedance", f"{probability_text(p)} ({p:.6g})", TABLE_F2)
         sheet.record(
             f"Annual probability of exceedance for importance level {il}",
-            "AS/NZS 1170.0 Table 3.3 (Appendix F, Table F2), Australia",
+            f"{TABLE_F2} (Australia)",
             rf"P = P(\text{{IL}}\,{il},\ {life:g}\ \text{{years}})",
             f"{probability_text(p)} ({p:.6g})",
         )
@@ -89,7 +97,9 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
     return None
 
 
-def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -> float:
+def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -> tuple[float, float | None]:
+    """kpZ with the Table 3.3 minimum; returns (kpZ, the least kpZ the Amendment 2 minimum
+    values allow for this case, or None)."""
     if case.probability_factor is not None:
         kp = case.probability_factor
         sheet.record(
@@ -107,7 +117,7 @@ def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -
     sheet.result("probability_factor", "Probability factor kp", dimless(kp))
     kpz_raw = sheet.step("Hazard: kp times Z", as1170_4.kpz_product, kp=kp, z=z)
     kpz, floor, raised = as1170_4.kpz_with_minimum(kpz_raw, p)
-    ref = f"{STD} Amendment 2 (2018), Cl 3.1, Table 3.3"
+    ref = f"{AMDT_2}, Cl 3.3 and Table 3.3"
     if floor is None:
         why = (
             "P is not known (kp given without annual_probability or importance_level)"
@@ -134,4 +144,4 @@ def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -
                 f"kpZ = {kpz_raw:.4g} raised to the Table 3.3 minimum {floor:g} for P = {probability_text(p)}."
             )
     sheet.result("kpz", "kpZ", dimless(kpz))
-    return kpz
+    return kpz, as1170_4.minimum_kpz_allowed(kp, p, case.site.minimum_hazard_factor)

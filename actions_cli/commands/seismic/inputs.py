@@ -1,6 +1,6 @@
 """The sheet's list of given inputs for a seismic case (what the user stated, and the defaults).
 
-Site (AS 1170.4 Table 3.2 location or Z, sub-soil class, Amendment 2 minimum), importance
+Site (AS 1170.4 Table 3.2 (2007) location or Z, sub-soil class, Amendment 2 minimum), importance
 level, design working life and P (AS/NZS 1170.0), kp, EDC, spectrum model (Table 6.4 or the
 paper's Fa, Fv), structure (T1, hn, system, μ, Sp, Wt, levels) and the impact's projectile.
 """
@@ -16,7 +16,7 @@ from actions_cli.sheet import CaseSheet
 def record_inputs(sheet: CaseSheet, case: SeismicCase) -> None:
     site = case.site
     if site.location is not None:
-        sheet.given_text(r"\text{site}", "site location (AS 1170.4 Table 3.2)", site.location)
+        sheet.given_text(r"\text{site}", "site location for AS 1170.4 Table 3.2 (2007)", site.location)
     else:
         sheet.given("Z", "hazard design factor", site.hazard_factor, "")
     sheet.given_text(r"\text{class}", "site sub-soil class", site.subsoil_class)

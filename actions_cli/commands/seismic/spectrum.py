@@ -2,9 +2,10 @@
 
 AS 1170.4–2007 Cl 6.4 and Table 6.4 (Ch(T) by site class, with the 0–0.1 s ramp for the
 spectra and without it for the equivalent static analysis of Cl 6.2), or the unified model's
-tri-linear construct (Sec. 2: Amax = 3·Z·Fa, Vmax = 1.8·750·Z·Fv mm/s, T2 = 1.5 s) with its
-comparison against Table 6.4; Amax, Vmax, Dmax, T1, T2 and C1–C3 (Eq. 1a–1c); RSA, RSV and
-RSD (Eq. 2a–2c) at the structure's period and at listed periods.
+tri-linear construct (Sec. 2: Amax = 3·Z·Fa, Vmax = 1.8·750·Z·Fv mm/s, T_c2 = 1.5 s) with its
+comparison against Table 6.4; Amax, Vmax, Dmax, the corner periods T_c1 and T_c2 (the paper's
+T1 and T2) and C1–C3 (Eq. 1a–1c); RSA, RSV and RSD (Eq. 2a–2c) at the structure's period T1
+and at listed periods.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands.seismic._common import STD, check, dimless, num
+from actions_cli.commands.seismic._common import STD, check, dimless, num, with_corner_symbols
 from actions_cli.mechanics import spectrum as avd
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity, Table
@@ -36,12 +37,14 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
         f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
     )
     t1 = sheet.step("First corner period (end of the plateau)", as1170_4.first_corner_period, c2=b.c2, cap=b.cap)
-    sheet.record("Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_2", Quantity(b.t2, "s"))
+    sheet.record(
+        "Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_{c2}", Quantity(b.t2, "s")
+    )
     amax = sheet.step("Maximum spectral acceleration (plateau)", avd.standard_max_acceleration, kpz=kpz, cap=b.cap)
     vmax = sheet.step("Maximum spectral velocity (c2/T branch)", avd.standard_max_velocity, kpz=kpz, c2=b.c2)
     dmax = sheet.step("Maximum spectral displacement (c3/T² branch)", avd.standard_max_displacement, kpz=kpz, c3=b.c3)
     sheet.record("Coefficient C1 of Eq. (1a)", "Unified model, Eq. (1a)", r"C_1 = A_{max}", Quantity(amax, "g0"))
-    c2 = sheet.step("Coefficient C2 of Eq. (1b)", avd.coefficient_c2, c1=amax, t1=t1)
+    c2 = sheet.step("Coefficient C2 of Eq. (1b)", with_corner_symbols(avd.coefficient_c2), c1=amax, t1=t1)
     c3 = sheet.step("Coefficient C3 of Eq. (1c)", avd.standard_coefficient_c3, kpz=kpz, c3=b.c3)
     spec = avd.standard_spectrum(kpz, cls)
     for name, got in (("amax", amax), ("vmax", vmax), ("dmax", dmax), ("t1", t1), ("c2", c2), ("c3", c3)):
@@ -66,17 +69,25 @@ def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.TrilinearSpec
     sheet.record(
         "Second corner period (paper's construct)",
         "Unified model, Sec. 2 (iii)",
-        r"T_2",
+        r"T_{c2}",
         Quantity(t2, "s"),
         note="1.5 s for all subsoil classes in Australia",
     )
-    dmax = sheet.step("Maximum spectral displacement (paper's construct)", avd.paper_max_displacement, vmax=vmax, t2=t2)
+    dmax = sheet.step(
+        "Maximum spectral displacement (paper's construct)",
+        with_corner_symbols(avd.paper_max_displacement),
+        vmax=vmax,
+        t2=t2,
+    )
     t1 = sheet.step(
-        "First corner period (plateau meets the constant-velocity branch)", avd.corner_period_1, vmax=vmax, amax=amax
+        "First corner period (plateau meets the constant-velocity branch)",
+        with_corner_symbols(avd.corner_period_1),
+        vmax=vmax,
+        amax=amax,
     )
     sheet.record("Coefficient C1 of Eq. (1a)", "Unified model, Eq. (1a)", r"C_1 = A_{max}", Quantity(amax, "g0"))
-    c2 = sheet.step("Coefficient C2 of Eq. (1b)", avd.coefficient_c2, c1=amax, t1=t1)
-    c3 = sheet.step("Coefficient C3 of Eq. (1c)", avd.coefficient_c3, c2=c2, t2=t2)
+    c2 = sheet.step("Coefficient C2 of Eq. (1b)", with_corner_symbols(avd.coefficient_c2), c1=amax, t1=t1)
+    c3 = sheet.step("Coefficient C3 of Eq. (1c)", with_corner_symbols(avd.coefficient_c3), c2=c2, t2=t2)
     spec = avd.paper_spectrum(kpz, fa, fv)
     for name, got in (("amax", amax), ("vmax", vmax), ("dmax", dmax), ("t1", t1), ("c2", c2), ("c3", c3)):
         check(got, getattr(spec, name), f"paper spectrum {name}")
@@ -94,8 +105,8 @@ def _compare_with_table_6_4(
         ("Amax = C1 (g)", "amax", 1.0),
         ("Vmax (mm/s)", "vmax", 1e3),
         ("Dmax (mm)", "dmax", 1e3),
-        ("T1 (s)", "t1", 1.0),
-        ("T2 (s)", "t2", 1.0),
+        ("T_c1 (s)", "t1", 1.0),
+        ("T_c2 (s)", "t2", 1.0),
         ("C2 (g·s)", "c2", 1.0),
         ("C3 (g·s²)", "c3", 1.0),
     ):
@@ -117,7 +128,7 @@ def _compare_with_table_6_4(
     b = as1170_4.spectral_shape_coefficients(cls)
     sheet.notes.append(
         f"Model used: the paper's tri-linear construct (Amax = 3·Z·Fa, Vmax = 1.8·750·Z·Fv mm/s, "
-        f"Dmax = Vmax·T2/2π, T2 = 1.5 s), not AS 1170.4 Table 6.4. Differences from Table 6.4: "
+        f"Dmax = Vmax·T_c2/2π, T_c2 = 1.5 s), not AS 1170.4 Table 6.4. Differences from Table 6.4: "
         f"C1 = 3·Z·Fa = {3 * fa:g}·kpZ against the table's plateau cap {b.cap:g}·kpZ for class {cls}; "
         "no 0–0.1 s ramp (the plateau runs to T = 0); the velocity branch follows Fv."
     )
@@ -143,8 +154,8 @@ def _record_results(sheet: CaseSheet, spec: avd.TrilinearSpectrum) -> None:
     sheet.result("max_acceleration", "Maximum spectral acceleration Amax", spec.amax, "g0")
     sheet.result("max_velocity", "Maximum spectral velocity Vmax", spec.vmax, "m/s", "mm/s")
     sheet.result("max_displacement", "Maximum spectral displacement Dmax", spec.dmax, "m", "mm")
-    sheet.result("corner_period_1", "First corner period T1", spec.t1, "s")
-    sheet.result("corner_period_2", "Second corner period T2", spec.t2, "s")
+    sheet.result("corner_period_1", "First corner period T_c1", spec.t1, "s")
+    sheet.result("corner_period_2", "Second corner period T_c2", spec.t2, "s")
     sheet.result("c1", "Coefficient C1", spec.c1, "g0")
     sheet.result("c2", "Coefficient C2", spec.c2, "g0*s")
     sheet.result("c3", "Coefficient C3", spec.c3, "g0*s**2")
@@ -243,7 +254,7 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
     region = avd.trilinear_region(t, spec.t1, spec.t2)
     sheet.notes.append(
         f"T1 = {t:.3g} s lies on the {region}-controlled segment of the spectrum "
-        f"(T1 = {spec.t1:.3g} s, T2 = {spec.t2:.3g} s; Unified model, Sec. 2)."
+        f"(corner periods T_c1 = {spec.t1:.3g} s, T_c2 = {spec.t2:.3g} s; Unified model, Sec. 2)."
     )
     label = (
         "Spectral shape factor Ch(T1)"

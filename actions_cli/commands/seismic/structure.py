@@ -1,9 +1,10 @@
 """Step 3, the structure: period, Sp/μ, EDC, seismic weight, base shear and level forces.
 
-AS 1170.4–2007 Cl 6.2.3 (T1 = 1.25·kt·hn^0.75, or as given), Table 6.5(A) (Sp/μ for steel and
-concrete), Table 2.1 (EDC, 2007 form, or as stated), Cl 6.2 (Wt = Σ Wi, the design
-coefficient kpZ·Ch(T1)·Sp/μ and V), Cl 6.3 (Fi = kF,i·V with k from T1), Cl 5.3 (EDC I:
-Fi = 0.1 Wi) and statics (storey shears and overturning moments).
+AS 1170.4–2007 Cl 6.2.3 (T1 = 1.25·kt·hn^0.75, or as given), Section 1 (scope: importance
+level 1 is exempt from earthquake design), Table 6.5(A) (Sp/μ for steel and concrete),
+Table 2.1 (EDC, 2007 form, or as stated), Cl 6.2 (Wt = Σ Wi, the design coefficient
+kpZ·Ch(T1)·Sp/μ and V), Cl 6.3 (Fi = kF,i·V with k from T1), Cl 5.3 (EDC I: Fi = 0.1 Wi, so
+the design coefficient is 0.1) and statics (storey shears and overturning moments).
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from actions_cli.sheet import CaseSheet, Quantity, Table
 from actions_cli.units import format_number
 
 NOT_DETERMINED = "not determined"
+#: Text of the design results of an importance level 1 structure (exempt by Section 1).
+NOT_REQUIRED = "not required (IL1)"
 
 
 def _record_vector(
@@ -101,27 +104,53 @@ def _sp_mu(sheet: CaseSheet, case: SeismicCase) -> None:
         )
 
 
-def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None) -> str | None:
-    """EDC from Table 2.1 and/or as stated; returns "I", "II", "III" or None (not determined)."""
+def il1_exempt(case: SeismicCase) -> bool:
+    """Importance level 1 with no category stated: exempt from earthquake design (Section 1)."""
+    il = case.importance_level
+    return il is not None and as1170_4.exempt_from_earthquake_design(il) and case.earthquake_design_category is None
+
+
+def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_floor: float | None) -> str | None:
+    """EDC from Table 2.1 and/or as stated; returns "I", "II", "III" or None (not determined).
+
+    Importance level 1 is exempt by the standard's scope (Section 1): recorded as such, with
+    no category unless one is stated.
+    """
     il = case.importance_level
     cls = case.site.subsoil_class
     computed, reason = None, ""
-    if il is not None and hn is not None:
+    if il is not None and as1170_4.exempt_from_earthquake_design(il):
+        sheet.record(
+            "Earthquake design: importance level 1",
+            as1170_4.SCOPE,
+            r"\text{IL} = 1",
+            NOT_REQUIRED,
+            note="importance level 1 structures are exempt from earthquake design",
+        )
+    elif il is not None and hn is not None:
         cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
-        shown = cat if cat is not None else "not required (IL1)"
         sheet.record(
             "Earthquake design category",
-            f"{STD} Table 2.1 (2007 form)",
+            f"{STD} {as1170_4.TABLE_2_1}",
             r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
-            shown,
-            note=rule,
+            cat,
+            note=rule.removeprefix(f"{STD} {as1170_4.TABLE_2_1}: "),
         )
         computed = cat
-        if cat is None:
-            sheet.warn(
-                "Importance level 1: AS 1170.4 Table 2.1 does not require design for earthquake "
-                "actions; the values are shown for information."
+        rows = as1170_4.unreachable_edc_rows(il, kpz_floor)
+        lost = ""
+        if rows:
+            which = "one band" if len(rows) == 1 else f"{len(rows)} bands"
+            lost = (
+                f" With kpZ ≥ {kpz_floor:.3g} in this case, {which} of the 2007 table can no longer be "
+                f"reached ({'; '.join(rows)})."
             )
+        sheet.notes.append(
+            f"The earthquake design category is looked up in {as1170_4.TABLE_2_1}: Amendment 2 amended "
+            "Table 2.1 and the amended table is not built in, while the Amendment 2 minimum values of Z "
+            f"and kpZ are applied.{lost} Check the category against the current Table 2.1, and state "
+            "earthquake_design_category in the case to override it."
+        )
     else:
         reason = "no structure height hn" if hn is None else "no importance level"
         if hn is None and il is None:
@@ -134,15 +163,20 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None) -> s
             r"\text{EDC}",
             stated,
         )
-        if computed is not None and stated != computed:
+        if il is not None and as1170_4.exempt_from_earthquake_design(il):
+            sheet.warn(
+                f"Importance level 1 is exempt from earthquake design ({as1170_4.SCOPE}); the stated "
+                f"EDC {stated} is used, so the structure is designed for earthquake actions by choice."
+            )
+        elif computed is not None and stated != computed:
             sheet.warn(f"The stated EDC {stated} differs from Table 2.1's EDC {computed}; the stated EDC is used.")
         edc = stated
     else:
         edc = computed
     if edc is not None:
         sheet.result("earthquake_design_category", "Earthquake design category", edc)
-    elif il == 1 and hn is not None:
-        sheet.result("earthquake_design_category", "Earthquake design category", "not required (IL1)")
+    elif il1_exempt(case):
+        sheet.result("earthquake_design_category", "Earthquake design category", NOT_REQUIRED)
     else:
         sheet.result("earthquake_design_category", "Earthquake design category", NOT_DETERMINED)
         sheet.notes.append(
@@ -211,13 +245,6 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
             "shear and level forces are not computed."
         )
         return None
-    v_esa = sheet.step(
-        "Equivalent static base shear",
-        as1170_4.base_shear,
-        coefficient=cd,
-        wt=wt,
-        note="for information: EDC I uses Cl 5.3" if edc == "I" else "",
-    )
     heights = weights = None
     if st.levels is not None:
         heights = np.array([lv.height for lv in st.levels])
@@ -250,14 +277,10 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
                 forces,
             )
         else:
-            v = sheet.step(
-                "EDC I: total horizontal force (simplified method)",
-                as1170_4.edc1_level_force,
-                weight=wt,
-                note="0.1 Wi summed over the levels = 0.1 Wt",
-            )
+            v = sheet.step("EDC I: total horizontal force (simplified method)", as1170_4.edc1_base_shear, wt=wt)
         sheet.result("base_shear", "Base shear V", v, "N", "kN")
         return v
+    v_esa = sheet.step("Equivalent static base shear", as1170_4.base_shear, coefficient=cd, wt=wt)
     sheet.result("base_shear", "Base shear V", v_esa, "N", "kN")
     if weights is not None:
         k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
@@ -280,23 +303,9 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
     return v_esa
 
 
-def analyse(
-    sheet: CaseSheet, case: SeismicCase, spec: avd.TrilinearSpectrum, kpz: float
-) -> tuple[float, str | None, float | None]:
-    """The structure's steps in order; returns T1, the EDC (or None) and the base shear (or None)."""
+def _height(sheet: CaseSheet, case: SeismicCase) -> float | None:
+    """The structure height hn: given, or the height of the top level (recorded), or None."""
     st = case.structure
-    t = _period(sheet, case)
-    ch, _ = at_period(sheet, case, spec, kpz, t)
-    _sp_mu(sheet, case)
-    cd = sheet.step(
-        "Design coefficient (horizontal design action coefficient)",
-        as1170_4.base_shear_coefficient,
-        kpz=kpz,
-        ch=ch,
-        sp=st.performance_factor,
-        mu=st.ductility,
-    )
-    sheet.result("design_coefficient", "Design coefficient kpZ·Ch(T1)·Sp/μ", dimless(cd))
     hn = st.height
     if hn is None and st.levels is not None:
         hn = st.levels[-1].height
@@ -312,7 +321,60 @@ def analyse(
             f"The top level ({st.levels[-1].height:g} m) is above the structure height "
             f"hn = {hn:g} m: check the heights."
         )
-    edc = _edc(sheet, case, kpz, hn)
+    return hn
+
+
+def _design_coefficient(sheet: CaseSheet, case: SeismicCase, kpz: float, ch: float, edc: str | None) -> float:
+    """The Cl 6.2.1 coefficient (returned) and the design coefficient result: in EDC I the
+    Cl 5.3 one (0.1), which produces the base shear, the Cl 6.2.1 one otherwise."""
+    st = case.structure
+    edc1 = edc == "I"
+    cd = sheet.step(
+        "Equivalent static design coefficient (for information: EDC I uses Cl 5.3)"
+        if edc1
+        else "Design coefficient (horizontal design action coefficient)",
+        as1170_4.base_shear_coefficient,
+        kpz=kpz,
+        ch=ch,
+        sp=st.performance_factor,
+        mu=st.ductility,
+    )
+    if not edc1:
+        sheet.result("design_coefficient", "Design coefficient kpZ·Ch(T1)·Sp/μ", dimless(cd))
+        return cd
+    c1 = as1170_4.EDC1_FORCE_COEFFICIENT
+    sheet.record(
+        "EDC I: design coefficient of the simplified method",
+        f"{STD} Cl 5.3 (EDC I: Fi = 0.1 Wi)",
+        r"\frac{V}{W_t} = \frac{\sum_i F_i}{\sum_i W_i}",
+        dimless(c1),
+        substituted=r"\frac{\sum_i 0.1\,W_i}{\sum_i W_i}",
+        note="the coefficient that gives the base shear; the equivalent static C_d above is for information only",
+    )
+    sheet.result("design_coefficient", "Design coefficient V/Wt (EDC I, Cl 5.3)", dimless(c1))
+    return cd
+
+
+def analyse(
+    sheet: CaseSheet, case: SeismicCase, spec: avd.TrilinearSpectrum, kpz: float, kpz_floor: float | None = None
+) -> tuple[float, str | None, float | None]:
+    """The structure's steps in order; returns T1, the EDC (or None) and the base shear (or None).
+
+    ``kpz_floor`` is the least kpZ the Amendment 2 minimum values allow (for the Table 2.1
+    note). An importance level 1 structure with no stated category is exempt from earthquake
+    design (Section 1): its period and spectral values are given, its design coefficient and
+    base shear are the text "not required (IL1)", and it has no level forces.
+    """
+    t = _period(sheet, case)
+    ch, _ = at_period(sheet, case, spec, kpz, t)
+    if il1_exempt(case):
+        _edc(sheet, case, kpz, None, kpz_floor)
+        sheet.result("design_coefficient", "Design coefficient", NOT_REQUIRED)
+        sheet.result("base_shear", "Base shear V", NOT_REQUIRED)
+        return t, None, None
+    _sp_mu(sheet, case)
+    edc = _edc(sheet, case, kpz, _height(sheet, case), kpz_floor)
+    cd = _design_coefficient(sheet, case, kpz, ch, edc)
     if edc == "III":
         sheet.warn(
             "EDC III: check when the standard requires a dynamic analysis (Section 7); this "

@@ -15,6 +15,7 @@ from actions_cli.cases.impact import ImpactCase
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.formula import formula
 from actions_cli.mechanics import spectrum as avd
+from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity
 
 G = avd.G
@@ -33,7 +34,12 @@ def mass_from_weight(wt):
     return wt / G
 
 
-def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float) -> dict:
+def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | None) -> dict:
+    """The impact on the structure, compared with the base shear V.
+
+    ``v_base`` is None for an importance level 1 structure (exempt from earthquake design):
+    the impact is then the only design action of the two.
+    """
     from actions_cli.commands import impact as impact_command
 
     imp = case.impact
@@ -106,24 +112,35 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float) ->
     force = _si(force_q, "N")
     sheet.result("impact_reaction_force", "Impact reaction force F", force_q)
     sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
-    if math.isclose(force, v_base, rel_tol=1e-9):
-        governing = "earthquake and impact (equal)"
+    if v_base is None:
+        governing = "impact (no earthquake design: importance level 1)"
+        sheet.record(
+            "Governing action: the impact (importance level 1 is exempt from earthquake design)",
+            f"Unified model, Sec. 6, Table 2; {as1170_4.SCOPE}",
+            r"F",
+            governing,
+            note=f"the impact force ({source}) is the only design action of the two",
+        )
+        compared = f"The impact reaction F = {force / 1e3:.4g} kN is the only design action of the two"
     else:
-        governing = "impact" if force > v_base else "earthquake"
-    sheet.record(
-        "Governing action: base shear against the impact reaction force",
-        "Unified model, Sec. 6, Table 2 (one action diagram for both)",
-        r"\max(V,\ F)",
-        governing,
-        substituted=rf"\max({Quantity.from_si(v_base, 'N').latex()},\ {force_q.latex()})",
-        note=f"V includes Sp/μ; the impact force ({source}) is elastic",
-    )
+        if math.isclose(force, v_base, rel_tol=1e-9):
+            governing = "earthquake and impact (equal)"
+        else:
+            governing = "impact" if force > v_base else "earthquake"
+        sheet.record(
+            "Governing action: base shear against the impact reaction force",
+            "Unified model, Sec. 6, Table 2 (one action diagram for both)",
+            r"\max(V,\ F)",
+            governing,
+            substituted=rf"\max({Quantity.from_si(v_base, 'N').latex()},\ {force_q.latex()})",
+            note=f"V includes Sp/μ; the impact force ({source}) is elastic",
+        )
+        compared = (
+            f"The base shear V = {v_base / 1e3:.4g} kN and the impact reaction F = {force / 1e3:.4g} kN act on "
+            f"the same structure (T = {t:.3g} s): {governing} governs"
+        )
     sheet.result("governing_action", "Governing action", governing)
-    sheet.notes.append(
-        f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. The base "
-        f"shear V = {v_base / 1e3:.4g} kN and the impact reaction F = {force / 1e3:.4g} kN act on "
-        f"the same structure (T = {t:.3g} s): {governing} governs."
-    )
+    sheet.notes.append(f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. {compared}.")
     tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
     return {
         "mass": mass,
