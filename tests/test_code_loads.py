@@ -1,5 +1,5 @@
 """Built-in code collision loads and design-vehicle presets (actions_cli.provisions.code_loads,
-.vehicles, .aashto_lrfd, .as5100_2). Expected numbers from provisions.md or hand conversion."""
+.vehicles, .aashto_lrfd, .as5100_2). Expected numbers from the codes cited or hand conversion."""
 
 from __future__ import annotations
 
@@ -75,7 +75,7 @@ def test_en_table_4_1_heights():
 def test_as5100_2004():
     load = code_load("as5100.2-2004")
     assert load.force == 2000e3
-    assert load.height is None  # not stated in the provisions: the user must state it
+    assert load.height is None  # not verified: the user must state it
     assert load.confidence == "Medium"
     assert "10.2" in load.reference
     assert as5100_2.COLLISION_HEIGHT is None
@@ -125,7 +125,7 @@ def test_en_vehicle_presets():
 
 
 def test_courtyard_car_preset_gives_worked_force():
-    # 1500 kg at 20 km/h, 300 kN/m → 117.9 kN (provisions' worked example)
+    # 1500 kg at 20 km/h, 300 kN/m → (20/3.6)·√(300e3·1500) = 117.9 kN (Annex C, Eq. (C.1))
     v = vehicle_preset("en1991-1-7:courtyard-car")
     assert en1991_1_7.annex_c_force(v.speed, v.stiffness, v.mass) / 1e3 == pytest.approx(117.9, abs=0.05)
 
@@ -135,7 +135,7 @@ def test_aashto_test_vehicle():
     v = vehicle_preset("aashto:test-vehicle")
     assert v.mass == pytest.approx(36_287.39, abs=0.01)
     assert v.speed == pytest.approx(22.352, abs=1e-9)
-    assert v.stiffness is None  # not given in the provisions: the user must state it
+    assert v.stiffness is None  # not published with Art. 3.6.5: the user must state it
 
 
 def test_unknown_vehicle_lists_valid_ids():

@@ -1,6 +1,6 @@
 """EN 1991-1-7:2006 Annex C and Table 4.1 (actions_cli.provisions.en1991_1_7).
 
-Expected numbers are from shared/reference/provisions.md or hand-computed in the comments.
+Expected numbers are restated from the standard's tables or hand-computed in the comments.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from actions_cli.provisions import en1991_1_7 as en
 
 
 def test_annex_c_worked_lorry():
-    # provisions.md: 30 t, 25 m/s, 300 kN/m → F = 2372 kN, Δt = 0.316 s
+    # Annex C: 30 t, 25 m/s, 300 kN/m → F = 25·√(9e9) = 2372 kN, Δt = √(30e3/300e3) = 0.316 s
     # (25·√(3e5·3e4) = 25·94 868.33 = 2 371 708 N; √(3e4/3e5) = √0.1 = 0.31623 s)
     assert en.annex_c_force(25.0, 300e3, 30_000.0) == pytest.approx(2_371_708, rel=1e-6)
     assert en.annex_c_force(25.0, 300e3, 30_000.0) / 1e3 == pytest.approx(2372, abs=0.5)
@@ -25,7 +25,7 @@ def test_annex_c_worked_lorry():
 
 
 def test_annex_c_worked_courtyard_car():
-    # provisions/brief: 1500 kg at 20 km/h (5.5556 m/s), 300 kN/m → 5.5556·√(4.5e8) = 117.85 kN
+    # Annex C: 1500 kg at 20 km/h (5.5556 m/s), 300 kN/m → 5.5556·√(4.5e8) = 117.85 kN
     assert en.annex_c_force(20 / 3.6, 300e3, 1500.0) / 1e3 == pytest.approx(117.9, abs=0.05)
 
 
@@ -85,7 +85,7 @@ def test_lorry_stiffness():
 
 
 def test_table_c1():
-    # provisions.md Table C.1: motorway lorry 30 000 kg at 90 km/h (25 m/s); urban lorry
+    # Table C.1: motorway lorry 30 000 kg at 90 km/h (25 m/s); urban lorry
     # 30 000 kg at 50 km/h; courtyard car 1500 kg at 20 km/h; parking car 1500 kg at 10 km/h;
     # deceleration 3 m/s²
     expected = {
@@ -104,7 +104,7 @@ def test_table_c1():
 
 
 def test_table_4_1():
-    # provisions.md: Fdx/Fdy motorway 1000/500 kN, country 750/375, urban 500/250,
+    # Table 4.1: Fdx/Fdy motorway 1000/500 kN, country 750/375, urban 500/250,
     # courtyard-cars 50/25, courtyard-lorries 150/75
     expected = {
         "motorway": (1000e3, 500e3, "lorry"),
@@ -121,7 +121,7 @@ def test_table_4_1():
 
 
 def test_impact_heights():
-    # provisions.md: lorries between 0.5 and 1.5 m above the carriageway; cars at 0.5 m
+    # Cl 4.3.1: lorries between 0.5 and 1.5 m above the carriageway; cars at 0.5 m
     assert en.impact_height("car") == 0.5
     lo, hi = en.LORRY_IMPACT_HEIGHT_RANGE
     assert (lo, hi) == (0.5, 1.5)

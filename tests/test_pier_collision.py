@@ -1,7 +1,7 @@
 """`actions pier-collision` (issue 5): case validation, the demand models, code loads, the CLI.
 
-Expected numbers are the worked values of shared/reference/provisions.md (EN 1991-1-7 Annex C,
-the applicability example), hand calculations shown next to each assertion, or an
+Expected numbers are worked values of EN 1991-1-7:2006 Annex C, Eq. (C.1) and of the unified
+model's Section 5 (computed by hand), hand calculations shown next to each assertion, or an
 independent scipy.integrate.solve_ivp 2DOF run noted where used — never numbers read back
 from the code under test.
 """
@@ -68,7 +68,7 @@ def invoke(*args):
 
 
 def test_en_annex_c_worked_lorry(tmp_path):
-    # provisions: 30 t, 25 m/s, 300 kN/m → F = 25·√(300e3·30e3) = 2371.7 kN, Δt = √(0.1) = 0.3162 s
+    # Annex C: 30 t, 25 m/s, 300 kN/m → F = 25·√(300e3·30e3) = 2371.7 kN, Δt = √(0.1) = 0.3162 s
     (s,) = sheets(write(tmp_path, APPLICABILITY))
     assert value(s, "en_annex_c_force", "kN") == pytest.approx(2372, abs=0.5)
     assert value(s, "en_annex_c_duration", "s") == pytest.approx(0.316, abs=0.0005)
@@ -76,7 +76,7 @@ def test_en_annex_c_worked_lorry(tmp_path):
 
 
 def test_en_annex_c_worked_car_through_preset(tmp_path):
-    # provisions: 1500 kg at 20 km/h, k = 300 kN/m → (20/3.6)·√(300e3·1500) = 117.85 kN
+    # Annex C: 1500 kg at 20 km/h, k = 300 kN/m → (20/3.6)·√(300e3·1500) = 117.85 kN
     path = write(
         tmp_path,
         """\
@@ -100,10 +100,10 @@ def test_en_annex_c_worked_car_through_preset(tmp_path):
 def test_applicability_example(tmp_path):
     (s,) = sheets(write(tmp_path, APPLICABILITY))
     # V = 30·25/50 = 15 m/s; Tm = 2π√0.1 = 1.987 s; T = 2π√(2e-4) = 0.0889 s ≤ Tm;
-    # cap = 20e3·15·2π/1.987 = 948.7 kN (provisions: 949 kN)
+    # cap = 20e3·15·2π/1.987 = 948.7 kN
     assert value(s, "target_velocity", "m/s") == pytest.approx(15.0)
     assert value(s, "generalised_force", "kN") == pytest.approx(949, abs=0.5)
-    # independent solve_ivp (DOP853, rtol 1e-11, ζ = 5 %): 2388.68 kN; provisions: about 2.39 MN
+    # independent solve_ivp (DOP853, rtol 1e-11, ζ = 5 %): 2388.68 kN
     assert value(s, "th_reaction_force", "kN") == pytest.approx(2389, rel=0.005)
     assert s.results["governing_model"].value in (pc.GOVERNING["th"], pc.GOVERNING["en"])
     F_d = value(s, "design_force", "kN")

@@ -5,8 +5,8 @@ bridge piers and abutments.
   5 ft (1.52 m) above ground, at 0–15° to the edge of pavement, Medium.
 - Earlier editions (2007): 400 kip, High; at 4 ft above ground, Medium.
 - Background crash-test vehicle: 80 000 lb tractor-trailer at 50 mph. Its equivalent
-  crushing stiffness is not given in the project's provisions, so none is built in: the
-  user states it.
+  crushing stiffness is not published with the article, so none is built in: the user
+  states it.
 
 Exact unit conversions: 1 kip = 4448.2216152605 N, 1 ft = 0.3048 m, 1 lb = 0.45359237 kg,
 1 mile = 1609.344 m.
@@ -42,5 +42,5 @@ TEST_VEHICLE_MASS = 80_000.0 * POUND
 TEST_VEHICLE_SPEED = 50.0 * MPH
 """Background test vehicle speed: 50 mph (22.352 m/s), in m/s."""
 TEST_VEHICLE_STIFFNESS = None
-"""Crushing stiffness of the test vehicle: not given in the provisions; the user states it."""
+"""Crushing stiffness of the test vehicle: not published with Art. 3.6.5; the user states it."""
 TEST_VEHICLE_REFERENCE = "AASHTO LRFD 3.6.5 (2012) background: 80 000 lb tractor-trailer at 50 mph"

@@ -2,9 +2,9 @@
 bridge supports.
 
 Supports not protected by appropriate barriers take a minimum equivalent static ultimate
-load of 2000 kN, combined with the ultimate dead load (Medium). The height of application
-is not given in the project's provisions, so none is built in (``COLLISION_HEIGHT = None``):
-the user states it.
+load of 2000 kN, combined with the ultimate dead load. The height of application could not
+be verified from public sources, so none is built in (``COLLISION_HEIGHT = None``): the user
+states it.
 
 AS 5100.2:2017 Clause 11 value: not verified (Low) — never built in; the user states it.
 """
@@ -14,7 +14,7 @@ from __future__ import annotations
 COLLISION_LOAD = 2000e3
 """AS 5100.2-2004 Cl 10.2 minimum equivalent static ultimate collision load, in N. Medium."""
 COLLISION_HEIGHT = None
-"""Height of application: not stated in the provisions (None); the user states it."""
+"""Height of application: not verified (None); the user states it."""
 REFERENCE = "AS 5100.2-2004 Cl 10.2"
 CONFIDENCE = "Medium"
 NOTE = (

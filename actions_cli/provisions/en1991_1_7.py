@@ -1,16 +1,17 @@
 """EN 1991-1-7:2006 (incorporating corrigendum February 2010), Eurocode 1 Part 1-7:
 accidental actions — impact by road vehicles on supporting structures.
 
-- Annex C, C.2.1 hard impact: F = vr·√(k·m) (C.1), duration Δt = √(m/k) (C.2). Medium.
+- Annex C hard impact: F = vr·√(k·m), Eq. (C.1); duration Δt = √(m/k) (Annex C: its
+  equation number could not be verified, so it is cited as "Annex C" only).
 - Annex C, C.3 aberrant road vehicles: speed at the structure vr = √(v0² − 2·a·s); Table C.1
-  design vehicles; equivalent vehicle stiffness k = 300 kN/m for lorries (Medium; the JCSS
-  Probabilistic Model Code gives k = 300 ± 60 kN/m, High).
+  design vehicles; equivalent vehicle stiffness k = 300 kN/m for lorries (the JCSS
+  Probabilistic Model Code gives k = 300 ± 60 kN/m).
 - Cl 4.3.1, Table 4.1: indicative equivalent static forces Fdx (direction of normal travel)
-  and Fdy (perpendicular) on supporting structures. Medium.
+  and Fdy (perpendicular) on supporting structures.
 
-Pure functions on SI floats / numpy arrays. Equation numbers (C.1) and (C.2) are from the
-standard's Annex C, C.2.1 as recalled, not checked against a copy here; the approach speed is
-cited by clause only.
+Pure functions on SI floats / numpy arrays. References were checked against secondary public
+sources (the standard itself was not available): Eq. (C.1) for the force; the duration and
+the approach speed are cited by annex and clause only.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ KMH = 1.0 / 3.6
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C, C.2.1, Eq. (C.1)",
+    ref="EN 1991-1-7:2006 Annex C, Eq. (C.1)",
     latex=r"F = v_r\sqrt{k\,m}",
     subst=r"<vr> \sqrt{<k> \cdot <m>}",
     units={"vr": "m/s", "k": "N/m", "m": "kg"},
@@ -42,7 +43,7 @@ def annex_c_force(vr, k, m):
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C, C.2.1, Eq. (C.2)",
+    ref="EN 1991-1-7:2006 Annex C",
     latex=r"\Delta t = \sqrt{m/k}",
     subst=r"\sqrt{<m> / <k>}",
     units={"m": "kg", "k": "N/m"},
@@ -214,7 +215,7 @@ def impact_height(vehicle: str) -> float | None:
 
     'car' → 0.5 m. 'lorry' → None: the force acts between 0.5 m and 1.5 m
     (``LORRY_IMPACT_HEIGHT_RANGE``). A single recommended height (a Note to Cl 4.3.1) is not
-    verified in the project's provisions, so none is built in: the designer checks the most
+    verified from public sources, so none is built in: the designer checks the most
     onerous height in the range, or states one.
     """
     heights = {"car": CAR_IMPACT_HEIGHT, "lorry": None}

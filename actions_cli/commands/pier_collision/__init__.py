@@ -13,8 +13,9 @@ Turns a validated :class:`~actions_cli.cases.pier_collision.PierCollisionCase` i
    time history (Section 5, Figure 9);
 4. the design force, the largest of the generalised model, EN Annex C and the 2DOF support
    reaction, and the model that gives it;
-5. each code load: utilisation and the impact speed this vehicle may have for its demand to
-   equal the load.
+5. each code load: the demand / code-load ratio F_d / F_code (above 1: the code load does not
+   cover the first-principles demand; JSON key ``utilisation:<id>``) and the impact speed this
+   vehicle may have for its demand to equal the load.
 
 Result keys (DESIGN.md): ``impact_speed``, ``vehicle_period``, ``pier_period``,
 ``pier_mass``, ``pier_stiffness``, ``target_velocity``, ``generalised_force``,
@@ -37,7 +38,7 @@ Additions to DESIGN.md's contract (issue 5):
 
 When the vehicle stops before the pier: ``impact_speed`` and ``design_force`` are 0,
 ``governing_model`` says so, a warning is given, no demand model or 2DOF run is made, and
-each code load has utilisation 0.
+each code load has a demand / code-load ratio of 0.
 
 Layout: :mod:`.vehicle` (vehicle inputs, speed at the pier), :mod:`.pier` (the lumped pier,
 given or from a column), :mod:`.demands` (the demand models and the design force),

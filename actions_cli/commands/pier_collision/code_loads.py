@@ -1,8 +1,9 @@
 """Code loads against the design force: the loads compared (built-in EN 1991-1-7 and national
-values, overridden or custom, with their sources and heights of application), utilisation
-F_d / F_code, the impact speed each load covers (every model linear in the speed, checked by
-re-running them all, 2DOF included), the speed on leaving the carriageway that it allows
-(EN 1991-1-7:2006 Annex C, C.3), and the comparison table and its notes."""
+values, overridden or custom, with their sources and heights of application), the demand /
+code-load ratio F_d / F_code (JSON key ``utilisation:<id>``), the impact speed each load
+covers (every model linear in the speed, checked by re-running them all, 2DOF included), the
+speed on leaving the carriageway that it allows (EN 1991-1-7:2006 Annex C, C.3), and the
+comparison table and its notes."""
 
 from __future__ import annotations
 
@@ -25,15 +26,31 @@ COVERED_SPEED_RTOL = 1e-9
 
 
 @formula(
-    ref="Code load comparison",
-    latex=r"u = \frac{F_d}{F_{code}}",
+    ref="Code load comparison (first-principles demand over the code's equivalent static load)",
+    latex=r"\frac{F_d}{F_{code}}",
     subst=r"\frac{<Fd>}{<Fc>}",
     units={"Fd": "N", "Fc": "N"},
     result_unit="",
 )
 def utilisation(Fd, Fc):
-    """Design force as a fraction of a code load (> 1: the code load does not cover it)."""
+    """Demand / code-load ratio: the design force as a multiple of a code load.
+
+    Above 1 the code load does not cover the first-principles demand; it is not a member
+    utilisation (no resistance is checked). The name follows the JSON key ``utilisation:<id>``.
+    """
     return Fd / Fc
+
+
+def ratio_label(key: str) -> str:
+    """Label of the ``utilisation:<key>`` result on the sheet."""
+    return f"Demand / code-load ratio F_d / F_code for {key}"
+
+
+RATIO_NOTE = (
+    "Demand / code-load ratio = F_d / F_code: this vehicle's first-principles design force over the "
+    "code's equivalent static load. Above 1, the code load does not cover the first-principles "
+    "demand; it is not a member utilisation (no resistance is checked on this sheet)."
+)
 
 
 @formula(
@@ -169,21 +186,23 @@ def compare_code_loads(
 
 
 def _utilisations(sheet: CaseSheet, loads: list[CodeLoadRow], *, F_d, vr) -> list[float]:
-    """Utilisation and covered speed (v_r·F_code/F_d) of each load, with a warning where it is exceeded."""
+    """Demand / code-load ratio and covered speed (v_r·F_code/F_d) of each load, with a warning
+    where the ratio is above 1."""
+    sheet.notes.append(RATIO_NOTE)
     speeds_ratio = []
     for r in loads:
-        u = sheet.step(f"Utilisation of {r.key}", utilisation, Fd=F_d, Fc=r.force)
+        u = sheet.step(f"Demand / code-load ratio for {r.key}", utilisation, Fd=F_d, Fc=r.force)
         vc = sheet.step(
             f"Impact speed at which the design force equals {r.key}", covered_speed, vr=vr, Fc=r.force, Fd=F_d
         )
         speeds_ratio.append(vc)
         sheet.result(f"code_load:{r.key}", f"Code load: {r.name}", r.force, "N")
-        sheet.result(f"utilisation:{r.key}", f"Utilisation F_d / F_code of {r.key}", u, "")
+        sheet.result(f"utilisation:{r.key}", ratio_label(r.key), u, "")
         if u > 1.0:
             sheet.warn(
-                f"The design force {q(F_d, 'N')} exceeds the code load {r.key} ({q(r.force, 'N')}), "
-                f"utilisation {u:.3g}: the code load covers this vehicle only up to an impact speed of "
-                f"{q(vc, 'm/s', 'km/h')}."
+                f"The design force {q(F_d, 'N')} exceeds the code load {r.key} ({q(r.force, 'N')}): "
+                f"demand / code-load ratio {u:.3g}, so the code load does not cover this first-principles "
+                f"demand; it covers this vehicle only up to an impact speed of {q(vc, 'm/s', 'km/h')}."
             )
     return speeds_ratio
 
@@ -212,7 +231,7 @@ def _table(
     sheet: CaseSheet, loads: list[CodeLoadRow], speeds, before: list[float], *, F_d, pier: PierModel, default: bool
 ) -> None:
     """The table of the code loads compared with the design force."""
-    header = ["Code load", "Force", "Applied at", "Impact at", "F_d / F_code", "Impact speed covered"]
+    header = ["Code load", "Force", "Applied at", "Impact at", "Demand / code-load ratio", "Impact speed covered"]
     if before:
         header.append("Speed on leaving the carriageway")
     rows = []
@@ -265,15 +284,15 @@ def _height_notes(sheet: CaseSheet, loads: list[CodeLoadRow], pier: PierModel) -
 
 
 def no_impact_code_loads(sheet: CaseSheet, loads: list[CodeLoadRow]) -> None:
-    """The code loads when the vehicle stops before the pier: each with utilisation 0."""
+    """The code loads when the vehicle stops before the pier: each with a demand / code-load ratio of 0."""
     for r in loads:
         sheet.result(f"code_load:{r.key}", f"Code load: {r.name}", r.force, "N")
-        sheet.result(f"utilisation:{r.key}", f"Utilisation of {r.key}", 0.0, "")
+        sheet.result(f"utilisation:{r.key}", ratio_label(r.key), 0.0, "")
     sheet.tables.append(
         Table(
             "Code loads (no impact)",
             "see the inputs for each load's source",
-            ["Code load", "Force", "Applied at", "F_d / F_code"],
+            ["Code load", "Force", "Applied at", "Demand / code-load ratio"],
             [[r.name, q(r.force, "N"), r.height_text(), "0"] for r in loads],
         )
     )

@@ -1,6 +1,6 @@
 """The demand models side by side and the design force: momentum transfer (Unified model,
 Eq. 4a), the hard model (Section 4, for reference only), the generalised model (Section 5,
-Figure 13), EN 1991-1-7:2006 Annex C (C.2.1 force and duration), the 2DOF time history
+Figure 13), EN 1991-1-7:2006 Annex C (force, Eq. (C.1), and duration), the 2DOF time history
 (Section 5, Figure 9); the design force, the largest of the generalised model, Annex C and the
 2DOF support reaction, and the model that governs it; no impact when the vehicle stops
 before the pier (Annex C, C.3)."""
@@ -231,7 +231,7 @@ def models_table(sheet: CaseSheet, d: Demands, pier: PierModel) -> None:
     rows = [
         ["Hard model (rigid vehicle)", "Unified model, Section 4", q(d.F_h, "N"), hard_why],
         ["Generalised model", "Unified model, Section 5", q(d.F_gen, "N"), used["generalised"]],
-        ["EN 1991-1-7 Annex C", "EN 1991-1-7 Annex C, C.2.1", q(d.F_en, "N"), used["en"]],
+        ["EN 1991-1-7 Annex C", "EN 1991-1-7 Annex C, Eq. (C.1)", q(d.F_en, "N"), used["en"]],
         ["2DOF support reaction", "Unified model, Section 5 (2DOF)", q(d.F_th, "N"), used["th"]],
         [
             "2DOF contact force",
@@ -257,8 +257,7 @@ def model_warnings(sheet: CaseSheet, d: Demands, pier: PierModel, *, m, nu, damp
             why = (
                 f"{heavy} (m/M = {m / M:.3g}, T = {T:.3g} s ≤ T_m = {Tm:.3g} s). Its cap (1+ν)·v·√(k·m)·M/(m+M) "
                 "comes from 2DOF analyses of light projectiles and is unconservative here, where the vehicle "
-                "crushes against an almost immobile pier as EN 1991-1-7 Annex C assumes (provisions: "
-                "applicability of the generalised model)."
+                "crushes against an almost immobile pier as EN 1991-1-7 Annex C assumes."
             )
         else:
             why = (
