@@ -14,7 +14,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLES, ROOT
+from conftest import EXAMPLES, ROOT, assert_rejected
 
 from actions_cli import runner as rn
 from actions_cli.commands.pier_collision import code_loads as pier_code_loads
@@ -170,6 +170,14 @@ def test_a_stated_edc_without_a_lookup_has_no_table_2_1_note(tmp_path):
     )
     assert s.results["earthquake_design_category"].value == "II"
     assert not [n for n in s.notes if "Table 2.1 (2007 form)" in n]
+
+
+def test_the_category_override_is_validated(cli, case_file, tmp_path):
+    # the override the Table 2.1 note points to: only I, II or III, reported with file:line
+    path = case_file(_case(f"{MELBOURNE}\nimportance_level: 2\nearthquake_design_category: IV"))
+    out = tmp_path / "out"
+    result = cli("seismic", path, "-o", out)
+    assert_rejected(result, path, out, [":6: cases[0].earthquake_design_category:", "'I', 'II' or 'III'", "'IV'"])
 
 
 @pytest.mark.parametrize(
