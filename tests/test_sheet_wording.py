@@ -392,14 +392,16 @@ def test_pier_sheet_calls_it_a_demand_code_load_ratio(tmp_path, cli):
     (s,) = _sheets(tmp_path, PIER, "pier-collision")
     key = "utilisation:en1991-1-7-table-4.1:motorway"  # JSON key kept
     assert s.results[key].label == "Demand / code-load ratio F_d / F_code for en1991-1-7-table-4.1:motorway"
-    # design force: the 2DOF reaction ≈ 2389 kN (independent solve_ivp 2388.68 kN) over 1000 kN
+    # design force: the 2DOF reaction ≈ 2389 kN (independent solve_ivp 2388.68 kN for elastic contact;
+    # the vehicle's ν = 0 unloads rigidly and gives 0.3 % less) over 1000 kN
     assert _num(s, key) == pytest.approx(2.389, rel=0.005)
     step = _step(s, "Demand / code-load ratio for en1991-1-7-table-4.1:motorway")
     assert step.latex == r"\frac{F_d}{F_{code}}"
     (note,) = [n for n in s.notes if n.startswith("Demand / code-load ratio")]
     assert "Above 1, the code load does not cover the first-principles demand" in note
     (warning,) = [w for w in s.warnings if "exceeds the code load" in w]
-    assert "demand / code-load ratio 2.39" in warning and "utilisation" not in warning.lower()
+    ratio = _num(s, key)
+    assert f"demand / code-load ratio {ratio:.3g}" in warning and "utilisation" not in warning.lower()
     (table,) = [t for t in s.tables if t.title.startswith("Code loads compared")]
     assert "Demand / code-load ratio" in table.header
     out = tmp_path / "r"

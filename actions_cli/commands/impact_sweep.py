@@ -64,14 +64,18 @@ def projectile_grid(case: ImpactCase) -> tuple[np.ndarray, np.ndarray]:
 
 
 def compute(case: ImpactCase, v0: float) -> SweepData:
-    """Run every analysis of the sweep in one vectorised 2DOF call."""
-    from actions_cli.mechanics import twodof
+    """Run every analysis of the sweep: one vectorised call for elastic contact (ν = 1), else case by case.
+
+    The contact honours the case's restitution ν (:func:`contact.soft_peaks`); a point whose
+    run could not finish is NaN.
+    """
+    from actions_cli.mechanics import contact
 
     p, t = case.projectile, case.target
     T = periods(case)
     Tm, k = projectile_grid(case)
     K = mech.stiffness_from_period(t.mass, T)[None, :]
-    peaks = twodof.peaks(p.mass, k[:, None], t.mass, K, t.damping, v0)
+    peaks = contact.soft_peaks(p.mass, k[:, None], t.mass, K, t.damping, v0, p.restitution)
     V = float(mech.target_velocity(p.mass, p.restitution, v0, t.mass))
     A, D = mech.generalised_response(V, T[None, :], Tm[:, None])
     return SweepData(
@@ -116,7 +120,7 @@ def to_csv(data: SweepData) -> str:
                 data.generalised_displacement[i, j],
                 data.reaction[i, j] / data.contact[i, j],
             )
-            out.write(",".join(f"{x:.10g}" for x in row) + "\n")
+            out.write(",".join("" if x != x else f"{x:.10g}" for x in row) + "\n")  # NaN: a run that failed
     return out.getvalue()
 
 
@@ -124,6 +128,12 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
     """Run the sweep and put its table, figures and CSV on the sheet."""
     data = compute(case, v0)
     n = data.reaction.size
+    failed = int(np.isnan(data.reaction).sum())
+    if failed:
+        sheet.warn(
+            f"Sweep: {failed} of {n} analyses could not run to their end condition; they are left out of the "
+            "summary and the charts and are empty in the CSV."
+        )
     r = case.sweep.target_period  # type: ignore[union-attr]
     sheet.record(
         "Design-chart sweep of the 2DOF model",
@@ -131,11 +141,12 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
         r"K_j = M\left(\frac{2\pi}{T_j}\right)^2,\; k_i = m\left(\frac{2\pi}{T_{m,i}}\right)^2",
         f"{n} analyses",
         note=f"{len(data.Tm)} projectile periods × {len(data.T)} target periods from {r.start:g} s to "
-        f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %",
+        f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %, contact with "
+        f"restitution ν = {case.projectile.restitution:g}",
     )
     rows = []
     for i, tm in enumerate(data.Tm):
-        j = int(np.argmax(data.reaction[i]))
+        j = int(np.nanargmax(data.reaction[i]))
         ratio = data.generalised_force[i] / data.reaction[i]
         rows.append(
             [
@@ -143,15 +154,15 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
                 f"{data.k[i] / 1e3:.4g}",
                 f"{data.reaction[i, j] / 1e3:.4g}",
                 f"{data.T[j]:.4g}",
-                f"{data.displacement[i].max() * 1e3:.4g}",
-                f"{ratio.min():.3g}",
-                f"{ratio.max():.3g}",
+                f"{np.nanmax(data.displacement[i]) * 1e3:.4g}",
+                f"{np.nanmin(ratio):.3g}",
+                f"{np.nanmax(ratio):.3g}",
             ]
         )
-        if ratio.min() < 1.0:
+        if np.nanmin(ratio) < 1.0:
             sheet.warn(
                 f"Sweep, Tm = {tm:.4g} s: the generalised model is below the 2DOF reaction for some "
-                f"target periods (smallest ratio {ratio.min():.3g})."
+                f"target periods (smallest ratio {np.nanmin(ratio):.3g})."
             )
     sheet.tables.append(
         Table(

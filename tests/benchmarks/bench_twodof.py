@@ -4,7 +4,8 @@
 
 Prints timings and ratios; no asserts (machines are noisy). Targets: one analysis < 1 ms,
 10^4 analyses in one vectorised call < 1 s, and ≥ 100× faster than solve_ivp (RK45,
-rtol 1e-8) on the same cases. Every ratio is against a baseline timed in this process.
+rtol 1e-8) on the same cases; the contact engines that honour ν (``contact``): the
+rigid-contact limit < 1 ms a case. Every ratio is against a baseline timed in this process.
 solve_ivp is timed on a subsample (``--ivp-cases``) and scaled per case.
 """
 
@@ -22,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from test_twodof import case_from_ratios, reference_peaks
 
-from actions_cli.mechanics import twodof
+from actions_cli.mechanics import contact, twodof
 
 PAPER = (10.0, 25.0e3, 100.0, 100.0 * (2.0 * math.pi / 0.28) ** 2, 0.005, 10.0)
 
@@ -63,6 +64,19 @@ def main():
         f"one analysis (paper Section 5 case): {single * 1e3:.3f} ms  (target < 1 ms)"
         f"  = {single / numpy_op:.0f} small numpy calls;"
         f"  solve_ivp RK45 rtol 1e-8: {ivp_single * 1e3:.2f} ms, ratio {ivp_single / single:.0f}×"
+    )
+
+    elastic = best_time(lambda: contact.hysteretic_contact(*PAPER, 1.0), repeat=7, number=20)
+    plastic = best_time(lambda: contact.hysteretic_contact(*PAPER, 0.5), repeat=7, number=20)
+    bollard = (1200.0, 80.0, 2.4e6, 0.0, 12.0 / 3.6, 0.0)
+    rigid = best_time(lambda: contact.rigid_contact(*bollard), repeat=7, number=50)
+    section4 = (10.0, 100.0, 100.0 * (2.0 * math.pi / 0.28) ** 2, 0.005, 10.0, 1.0)
+    rigid4 = best_time(lambda: contact.rigid_contact(*section4), repeat=7, number=50)
+    print(
+        f"contact engines, one case: hysteretic ν = 1 {elastic * 1e3:.3f} ms ({elastic / single:.1f}× the "
+        f"vectorised engine's single call), ν = 0.5 {plastic * 1e3:.3f} ms; rigid contact (target < 1 ms): "
+        f"bollard ν = 0 {rigid * 1e3:.3f} ms, Section 4 ν = 1 {rigid4 * 1e3:.3f} ms "
+        f"= {rigid4 / numpy_op:.0f} small numpy calls"
     )
 
     cases, columns = sweep(args.cases)

@@ -91,24 +91,11 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     for w in sub.warnings:
         sheet.warn("Impact: " + w)
     r = sub.results
+    # the impact sheet's design values: the envelope of its simplified model and its time history
     force_q, disp_q = r["reaction_force"].value, r["displacement"].value
-    gen = (_si(disp_q, "m"), _si(force_q, "N"))
-    th = None
-    if "th_reaction_force" in r:
-        th = (_si(r["th_displacement"].value, "m"), _si(r["th_reaction_force"].value, "N"))
-    if th is not None and th[1] > gen[1]:
-        force_q, disp_q = r["th_reaction_force"].value, r["th_displacement"].value
-        sheet.record(
-            "Impact design force: the 2DOF peak reaction exceeds the generalised model's",
-            "Unified model, Sec. 5 (2DOF model, Figure 9) against the generalised model (Figure 13)",
-            r"F = \max(F_{gen},\ F_{2DOF})",
-            force_q,
-            substituted=rf"\max({Quantity.from_si(gen[1], 'N').latex()},\ {force_q.latex()})",
-            note="the larger (the 2DOF time history) is compared with the base shear",
-        )
-        source = "2DOF time history"
-    else:
-        source = "generalised model" if th is None else "generalised model (≥ the 2DOF peak reaction)"
+    source = r["governing_model"].value
+    design = (_si(disp_q, "m"), _si(force_q, "N"))
+    th = (_si(r["th_displacement"].value, "m"), _si(r["th_reaction_force"].value, "N"))
     force = _si(force_q, "N")
     sheet.result("impact_reaction_force", "Impact reaction force F", force_q)
     sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
@@ -147,9 +134,9 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
         "seismic_mass": wt / G,
         "V": _si(r["target_velocity"].value, "m/s"),
         "Tm": tm,
-        "design": (gen[0], gen[1] / mass),
-        "force": gen[1],
-        "th": None if th is None else (th[0], th[1] / mass, th[1]),
+        "design": (design[0], design[1] / mass),
+        "force": design[1],
+        "th": (th[0], th[1] / mass, th[1]),
         "base_shear": v_base,
         "governing": governing,
     }
