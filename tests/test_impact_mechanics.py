@@ -15,7 +15,7 @@ TWO_PI = 2 * math.pi
 
 
 class TestPaperSection4:
-    """m = 10 kg, M = 100 kg, V0 = 10 m/s, ν = 1, T = 0.28 s (paper Section 4; provisions.md)."""
+    """m = 10 kg, M = 100 kg, V0 = 10 m/s, ν = 1, T = 0.28 s (paper Section 4, hand-checked)."""
 
     V = mech.target_velocity(10.0, 1.0, 10.0, 100.0)
 
@@ -26,8 +26,8 @@ class TestPaperSection4:
     def test_acceleration_displacement_force(self):
         A = mech.hard_acceleration(self.V, 0.28)
         D = mech.hard_displacement(self.V, 0.28)
-        assert A == pytest.approx(40.8, rel=1e-3)  # provisions: 40.8 m/s²
-        assert D == pytest.approx(0.0810, rel=1e-3)  # provisions: 81.0 mm
+        assert A == pytest.approx(40.8, rel=1e-3)  # 2π × 1.818 / 0.28 = 40.8 m/s²
+        assert D == pytest.approx(0.0810, rel=1e-3)  # 1.818 × 0.28 / 2π = 81.0 mm
         assert mech.inertia_force(100.0, A) == pytest.approx(4080, rel=1e-3)  # 4.08 kN
 
     def test_energy_equality(self):
@@ -36,11 +36,11 @@ class TestPaperSection4:
         assert 0.5 * 100.0 * self.V**2 == pytest.approx(0.5 * 100.0 * A * D, rel=1e-12)
 
     def test_section5_projectile_period(self):
-        # provisions: k = 25 kN/m → Tm = 0.1257 s; paper prints 0.12 s
+        # hand calculation: k = 25 kN/m → Tm = 0.1257 s; paper prints 0.12 s
         assert mech.projectile_period(10.0, 25e3) == pytest.approx(0.1257, abs=5e-5)
 
     def test_section5_force_cap(self):
-        # provisions: the generalised cap M·V·2π/Tm is 9.1 kN
+        # hand calculation: the generalised cap M·V·2π/Tm is 9.1 kN
         Tm = mech.projectile_period(10.0, 25e3)
         assert mech.peak_force_cap(100.0, self.V, Tm) == pytest.approx(9.1e3, rel=5e-3)
 

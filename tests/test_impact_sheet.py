@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 from conftest import EXAMPLES, SECTION4
@@ -155,3 +156,24 @@ def test_duration_before_the_first_peak_warns(cli, case_file):
     text = SECTION4 + "    time_history: {duration: 1e-9 s}\n"
     case = _results(cli, case_file(text))
     assert any("before the target's first displacement peak" in w for w in case["warnings"])
+
+
+def test_toolbox_on_a_canopy_beam_is_designed_for_the_envelope(cli, case_file):
+    # 20 kg dropped 15 m onto a canopy beam (M = 183.3 kg, K = 3840 kN/m, k = 200 kN/m, ν = 0).
+    # Generalised model: V0 = √(2·9.80665·15) = 17.153 m/s, V = 20·17.153/203.3 = 1.6875 m/s,
+    # T = 2π√(183.3/3.84e6) = 0.04341 s < Tm = 2π√(20/2e5) = 0.06283 s: F = M·2πV/Tm = 30.93 kN.
+    text = (
+        "command: impact\ncases:\n  - name: toolbox\n"
+        "    projectile: {mass: 20 kg, drop_height: 15 m, restitution: 0, stiffness: 200 kN/m}\n"
+        "    target: {mass: 183.3 kg, stiffness: 3840 kN/m, damping: 2 %}\n"
+    )
+    case = _results(cli, case_file(text))
+    r = case["results"]
+    assert r["simplified_force"]["value"] == pytest.approx(30.93, rel=1e-3)
+    design = max(r["simplified_force"]["value"], r["th_reaction_force"]["value"])
+    assert r["reaction_force"]["value"] == design
+    # capped displacement (F/M)/(2π/T)² = (30.93e3/183.3)/(2π/0.04341)² = 8.054 mm; the design
+    # displacement is the larger of it and the time history's
+    simplified_displacement = 30.93e3 / 183.3 / (2 * math.pi / 0.04341) ** 2 * 1e3
+    expected = max(simplified_displacement, r["th_displacement"]["value"])
+    assert r["displacement"]["value"] == pytest.approx(expected, rel=2e-3)

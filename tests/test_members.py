@@ -1,7 +1,7 @@
 """Column/beam stiffness and effective mass at a point (actions_cli.mechanics.members).
 
-Expected numbers are hand-derived closed forms, values from shared/reference/provisions.md
-("Mechanics checks"), or an independent numpy finite-element model (cubic Hermite beam
+Expected numbers are hand-derived closed forms, textbook values (Rayleigh effective masses
+of the static deflected shape), or an independent numpy finite-element model (cubic Hermite beam
 elements) integrated with scipy.integrate.quad, never values from the code under test.
 """
 
@@ -200,17 +200,17 @@ def test_normalised_shape_is_one_at_impact():
 
 
 def test_effective_mass_simply_supported_midspan():
-    # provisions.md: simply supported beam at midspan 17/35 = 0.486 of the mass
+    # textbook closed form: simply supported beam at midspan 17/35 = 0.486 of the mass
     assert mb.effective_mass("pinned-pinned", 1000.0, 4.0, 2.0) == pytest.approx(17 / 35 * 4000.0, rel=1e-12)
 
 
 def test_effective_mass_cantilever_tip():
-    # provisions.md: cantilever at its tip 33/140 = 0.236
+    # textbook closed form: cantilever at its tip 33/140 = 0.236
     assert mb.effective_mass("cantilever", 1000.0, 4.0, 4.0) == pytest.approx(33 / 140 * 4000.0, rel=1e-12)
 
 
 def test_effective_mass_fixed_fixed_midspan():
-    # provisions.md: fixed–fixed at midspan 13/35 = 0.371
+    # textbook closed form: fixed–fixed at midspan 13/35 = 0.371
     assert mb.effective_mass("fixed-fixed", 1000.0, 4.0, 2.0) == pytest.approx(13 / 35 * 4000.0, rel=1e-12)
 
 

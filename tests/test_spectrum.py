@@ -1,6 +1,6 @@
 """A–V–D spectrum model (unified model, Sec. 2).
 
-Expected numbers come from the paper, from reference/provisions.md, or are hand-computed in
+Expected numbers come from the paper, from AS 1170.4–2007 Table 6.4, or are hand-computed in
 the comments (g = 9.80665 m/s²); none is produced by the code under test.
 """
 
@@ -19,7 +19,7 @@ from actions_cli.mechanics import spectrum as sp
 G = 9.80665
 PI = math.pi
 
-#: Table 6.4 restated from provisions.md: cap, c2, c3
+#: AS 1170.4–2007 Table 6.4 restated: cap, c2, c3
 TABLE_6_4 = {
     "Ae": (2.35, 0.704, 1.056),
     "Be": (2.94, 0.88, 1.32),
@@ -79,7 +79,7 @@ def test_demand_hyperbola_hand_value():
 
 
 def test_hyperbola_si_form_paper_section_4():
-    # Paper Sec. 4 (provisions.md): V = 1.818 m/s, Δ = 81.0 mm -> A = 40.8 m/s²
+    # Paper Sec. 4 (hand-checked): V = 1.818 m/s, Δ = 81.0 mm -> A = 40.8 m/s²
     assert sp.hyperbola_acceleration(1.818, 0.0810) == pytest.approx(40.8, abs=0.05)
     assert sp.hyperbola_displacement(1.818, 40.8) == pytest.approx(0.0810, abs=0.0001)
 
@@ -99,7 +99,7 @@ def test_formula_metadata():
 
 
 def test_standard_avd_be_provisions_check():
-    # provisions.md: Be, kpZ = 0.08 -> Amax 0.235 g, Vmax 110 mm/s, Dmax 26.2 mm
+    # hand calculation (paper Section 2): Be, kpZ = 0.08 -> Amax 0.235 g, Vmax 110 mm/s, Dmax 26.2 mm
     s = sp.standard_spectrum(0.08, "Be")
     assert s.model == "as1170.4"
     assert round(s.amax, 3) == 0.235

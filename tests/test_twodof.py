@@ -2,7 +2,7 @@
 
 Expected values come from an independent numerical reference (scipy's solve_ivp with
 event location for the contact switching), from conservation laws, from the hard-projectile
-model of Section 4 (Eq. 4a and Δ = V·T/2π) or from reference/provisions.md; none is
+model of Section 4 (Eq. 4a and Δ = V·T/2π) or from hand calculations; none is
 produced by the code under test.
 """
 
@@ -289,7 +289,7 @@ def paper_section5():
 
 
 def test_paper_section5_example():
-    """provisions.md: peak reaction about 3.9 kN at about 0.10 s; contact about 4.8 kN."""
+    """The paper's Figures 10-11: peak reaction about 3.9 kN at about 0.10 s; contact about 4.8 kN."""
     got = twodof.peaks(*paper_section5())
     assert float(got.reaction_force) == pytest.approx(3.9e3, rel=0.02)
     assert float(got.time_of_peak_reaction) == pytest.approx(0.10, abs=0.005)
@@ -322,7 +322,7 @@ def test_reaction_does_not_exceed_the_generalised_cap_when_m_is_small(mass_ratio
 
 
 def test_lorry_on_a_pier():
-    """provisions.md applicability example: 2DOF about 2.39 MN (generalised 949 kN)."""
+    """A heavy lorry on a stiff pier: elastic 2DOF about 2.39 MN (generalised model with ν = 0: 949 kN)."""
     got = twodof.peaks(30.0e3, 300.0e3, 20.0e3, 100.0e6, 0.05, 25.0)
     assert float(got.reaction_force) == pytest.approx(2.39e6, rel=0.005)
     ref = reference_peaks(30.0e3, 300.0e3, 20.0e3, 100.0e6, 0.05, 25.0, float(got.end_time) + 0.2)

@@ -234,6 +234,12 @@ def _signal_fun(phase, row, offset=0.0, order=0, quotient=False):
     return fun
 
 
+def _denoise(values):
+    """Grid values below 1e-12 of the largest set to zero: round-off must not look like a sign change."""
+    scale = float(np.abs(values).max(initial=0.0))
+    return np.where(np.abs(values) <= 1e-12 * scale, 0.0, values)
+
+
 def _values(tau, y, yd, ydd, exit_):
     """Signal and its slope on the grid, as quotients s/τ for an exit that starts at zero."""
     s, ds = y @ exit_.row + exit_.offset, yd @ exit_.row
@@ -250,6 +256,7 @@ def _values(tau, y, yd, ydd, exit_):
 def _first_crossing(phase, tau, y, yd, ydd, exit_):
     """Earliest time in the window where ``exit_``'s signal crosses (inf if none)."""
     s, ds = _values(tau, y, yd, ydd, exit_)
+    s, ds = _denoise(s), _denoise(ds)
     u, du = exit_.sense * s, exit_.sense * ds  # u < 0 inside the phase, crossing where u ≥ 0
     cross = (u[:-1] < 0) & (u[1:] >= 0)
     first = int(np.argmax(cross)) if cross.any() else None
@@ -271,7 +278,7 @@ def _first_crossing(phase, tau, y, yd, ydd, exit_):
 
 def _extrema(phase, tau, y, yd, row, t_end):
     """Times of the maxima and minima of the signal ``row·y`` in the window up to ``t_end``."""
-    ds = yd @ row
+    ds = _denoise(yd @ row)
     maxima, minima = [], []
     for cells, bucket in (
         (np.flatnonzero((ds[:-1] > 0) & (ds[1:] <= 0)), maxima),

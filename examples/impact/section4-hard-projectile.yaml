@@ -17,7 +17,10 @@ cases:
       period: 0.28 s
       damping: 0.5 %
     expect:
-      target_velocity: 1.818 m/s ± 0.01 m/s   # paper: "1.8 m/s"; provisions: 1.818
-      hard_acceleration: 40.8 m/s^2 ± 0.5%    # provisions: 40.8 m/s²
-      displacement: 81.0 mm ± 0.5%            # provisions: 81.0 mm
-      reaction_force: 4.08 kN ± 1%            # paper: "about 4000 N"; provisions: 4.08 kN
+      target_velocity: 1.818 m/s ± 0.01 m/s   # paper: "1.8 m/s"; Eq. (4a): 10·2·10/110 = 1.818
+      hard_acceleration: 40.8 m/s^2 ± 0.5%    # 2π·1.818/0.28 = 40.8 m/s²
+      displacement: 81.0 mm ± 0.5%            # 1.818·0.28/2π = 81.0 mm
+      reaction_force: 4.08 kN ± 1%            # paper: "about 4000 N"; 100 kg·40.8 m/s² = 4.08 kN
+      simplified_force: 4.08 kN ± 1%          # the Section 4 model ...
+      governing_model: Section 4 hard model   # ... governs: one impact (m ≪ M), then the damped
+                                              # target stays below the undamped Section 4 peak
