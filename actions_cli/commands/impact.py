@@ -318,7 +318,7 @@ def _time_history(sheet: CaseSheet, case: ImpactCase, *, v0: float, K: float):
         else:
             run = contact.rigid_contact(p.mass, t.mass, K, t.damping, v0, p.restitution, duration)
     except contact.IncompleteRunError as exc:
-        raise CalculationError(f"case '{case.name}': {exc}; no peak is reported") from None
+        raise CalculationError(f"{exc}; no peak is reported") from None
     name, law = _contact_note(case)
     ref = "Unified model, Section 5, Figure 9: 2DOF model solved exactly phase by phase"
     run_text = f"m = {p.mass:g} kg, M = {t.mass:g} kg, K = {K / 1e3:.4g} kN/m, ζ = {t.damping * 100:.3g} %, "
