@@ -36,3 +36,23 @@ class InputError(Exception):
     def __init__(self, problems: list[Problem]):
         self.problems = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
+
+
+MAX_ECHO = 80
+"""Most characters of the user's input a message repeats (longer values are cut)."""
+
+
+def shown(value: object) -> str:
+    """``value`` as a message shows it: text quoted, at most MAX_ECHO characters of it; YAML's
+    true, false and null as YAML writes them."""
+    if isinstance(value, bool) or value is None:
+        return {True: "true", False: "false", None: "null"}[value]
+    if isinstance(value, str):
+        if len(value) <= MAX_ECHO:
+            return repr(value)
+        return repr(value[: MAX_ECHO - 20] + "…") + f" ({len(value)} characters)"
+    try:
+        text = repr(value)
+    except ValueError:  # an int beyond Python's int-to-string limit
+        return "a number too long to show"
+    return text if len(text) <= MAX_ECHO else text[: MAX_ECHO - 20] + f"… ({len(text)} characters)"

@@ -7,12 +7,15 @@ shown again in the units engineers read (kN, mm, t, ...).
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
 from dataclasses import dataclass
 from functools import lru_cache
 
 import pint
+
+from actions_cli.errors import shown
 
 
 @lru_cache(maxsize=1)
@@ -77,23 +80,218 @@ DISPLAY_FOR_SI = {
     "": "",
 }
 
-_KNM = re.compile(r"(?<![A-Za-z])[kKM]?Nm(?![A-Za-z])")
-
 
 class QuantityError(ValueError):
     """A field's text is not a quantity of the expected kind (message is user-facing)."""
 
 
+# --- reading "one number, one unit" ---------------------------------------------------
+#
+# pint evaluates a quantity string as arithmetic: "1 500 kg" is 1 × 500 kg, "10,5 kg" is
+# 105 kg, "10**10**10 kg" never returns. So the text is split here into ONE decimal
+# number and ONE unit expression, and pint only ever sees the unit expression.
+
+MAX_QUANTITY_CHARS = 64
+"""Longest quantity string read (the longest in the examples is about 20 characters)."""
+
+MAX_MAGNITUDE = 1e15
+MIN_MAGNITUDE = 1e-12
+"""Accepted range of a non-zero value in SI units: far beyond any structure, and far from
+the limits of floating point (1e308), so that squares and products of inputs stay finite."""
+
+ACCEPTED_FORM = "one number and one unit, such as '1500 kg', '10.5 kg', '1.5e3 kg' or '36 km/h'"
+
+NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
+"""A decimal number as quantity strings write it: 10, 10.5, .5, 1.5e3 (no digit groups)."""
+_SPLIT = re.compile(rf"^(?P<num>{NUMBER})(?:\s*/\s*(?P<den>{NUMBER})(?![\w.]))?\s*(?P<unit>.*)$", re.S)
+_NONFINITE = re.compile(r"^[-+]?(?:inf(?:inity)?|nan)(?![A-Za-z])", re.I)
+_DIGIT_GROUPS = re.compile(r"^[-+]?\d{1,3}(?:[ \u00a0\u202f']\d{3})+(?!\d)|^[-+]?\d+[_']\d")
+_EXPONENT_ON_NUMBER = re.compile(rf"^{NUMBER}\s*(?:\*\*|\^)")
+# a unit expression: names (g0 and g_0 included), powers, and the operators * / · . ( )
+_UNIT_NAME = re.compile(r"[^\W\d]\w*|%|‰")
+_UNIT_POWER = re.compile(r"(?:\*\*|\^)\s*\(?\s*[-+]?\d+(?:\.\d+)?\s*\)?|[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+")
+_UNIT_OPERATORS = re.compile(r"^[\s*/·.()]*$")
+_KNM = re.compile(r"(?<![A-Za-z])[kKM]?Nm(?![A-Za-z])")
+
+
+def _malformed(text: str, why: str) -> QuantityError:
+    return QuantityError(f"{shown(text)}: {why}; write {ACCEPTED_FORM}")
+
+
+def read(text: str) -> tuple[float, pint.Unit]:
+    """Split quantity text into one finite number and one pint unit (dimensionless if none).
+
+    Accepted: a decimal number (``10``, ``10.5``, ``.5``, ``1.5e3``), or a fraction of two
+    (``1/500``) with no unit, then at most one unit expression (``kg``, ``km/h``, ``kN*m``,
+    ``kg/m^3``, ``%``). Refused with a message naming the accepted form: digit groups
+    (``1 500 kg``), commas (``10,5 kg``, ``1,500 kg``), a second number (``10 kg 5``),
+    arithmetic or exponent operators on numbers (``2*5 kg``, ``10**3 kg``), text longer than
+    MAX_QUANTITY_CHARS, infinity, NaN, and units that are traps (see :data:`TRAPS`).
+    """
+    text = text.strip()
+    if len(text) > MAX_QUANTITY_CHARS:
+        raise QuantityError(f"{shown(text)} is longer than {MAX_QUANTITY_CHARS} characters; write {ACCEPTED_FORM}")
+    if _NONFINITE.match(text):
+        raise QuantityError(f"expected a finite number, got {shown(text)}")
+    if "," in text:
+        raise _malformed(text, "commas are not read (write the decimal point as '.' and no thousands separator)")
+    if _DIGIT_GROUPS.match(text):
+        raise _malformed(text, "digit groups are not read (write '1500', not '1 500' or '1_500')")
+    if _EXPONENT_ON_NUMBER.match(text):
+        raise _malformed(text, "powers of numbers are not read (write '1e10', not '10**10')")
+    m = _SPLIT.match(text)
+    if not m:
+        raise _malformed(text, "it does not start with a number")
+    magnitude = float(m["num"])
+    if m["den"] is not None:
+        if m["unit"]:
+            raise _malformed(text, "a fraction such as '1/500' is read only without a unit")
+        denominator = float(m["den"])
+        if denominator == 0:
+            raise QuantityError(f"{shown(text)}: division by zero")
+        magnitude /= denominator
+    if not math.isfinite(magnitude):
+        raise QuantityError(f"expected a finite number, got {shown(text)}")
+    return magnitude, _unit(m["unit"], text)
+
+
+def _unit(expression: str, text: str) -> pint.Unit:
+    ureg = registry()
+    if not expression:
+        return ureg.dimensionless
+    if _KNM.search(expression):
+        raise QuantityError(f"{shown(text)}: write 'kN*m' (or 'kN m') for kilonewton-metres; 'kNm' is not kN·m")
+    if not _UNIT_NAME.match(expression) and not expression.startswith("("):
+        raise _malformed(text, "only one number is read, followed by a unit")
+    rest = _UNIT_POWER.sub(" ", _UNIT_NAME.sub(" ", expression))
+    if any(c.isdigit() for c in rest):
+        raise _malformed(text, "only one number is read, followed by a unit")
+    if not _UNIT_OPERATORS.match(rest):
+        bad = next(c for c in rest if not _UNIT_OPERATORS.match(c))
+        raise _malformed(
+            text, f"{bad!r} is not read in a unit (join units with '*' or a space, divide with '/', powers with '^')"
+        )
+    for name in _UNIT_NAME.findall(expression):
+        message = trap(name)
+        if message:
+            raise QuantityError(f"{shown(text)}: {message}")
+    try:
+        return ureg.parse_units(expression)
+    except pint.errors.UndefinedUnitError as exc:
+        names = exc.args[0] if exc.args else ""
+        name = names if isinstance(names, str) else ", ".join(names)
+        raise QuantityError(f"{shown(text)}: unknown unit {shown(name)}{_unknown_hint(name)}") from None
+    except Exception:  # noqa: BLE001 - pint's unit parser raises assorted errors on malformed text
+        raise _malformed(text, f"{shown(expression)} is not a unit expression") from None
+
+
+@dataclass(frozen=True)
+class Trap:
+    """A unit pint knows but that an engineer probably does not mean: refused with a message.
+
+    ``names`` are pint's canonical names (as ``parse_unit_name`` gives them); ``allowed`` are
+    the explicit spellings that are accepted (the user said exactly which unit they mean);
+    ``prefixed`` limits the trap to names written with an SI prefix.
+    """
+
+    names: frozenset[str]
+    message: str
+    allowed: frozenset[str] = frozenset()
+    prefixed: bool = False
+
+
+TRAPS: tuple[Trap, ...] = (
+    Trap(
+        frozenset({"ton"}),
+        "'ton' is pint's US short ton (907.18 kg): write 't' or 'tonne' for the metric tonne "
+        "(1000 kg), or 'short_ton' / 'long_ton' (1016.05 kg) if you mean those",
+        frozenset({"short_ton", "short_tons"}),
+    ),
+    Trap(
+        frozenset({"force_ton"}),
+        "'ton_force' is the US short ton-force (8.896 kN): write 'tf' for the tonne-force "
+        "(9.807 kN), 'kN', or 'short_ton_force' / 'long_ton_force' if you mean those",
+        frozenset({"short_ton_force"}),
+    ),
+    Trap(
+        frozenset({"hundredweight"}),
+        "'cwt' is pint's US hundredweight (45.36 kg; the UK hundredweight is 50.80 kg): write "
+        "'short_hundredweight' or 'long_hundredweight', or give the mass in kg",
+        frozenset({"short_hundredweight", "short_hundredweights"}),
+    ),
+    Trap(
+        frozenset({"mil"}),
+        "'mil' is read by pint as a milliradian (elsewhere it is a thousandth of an inch): "
+        "write 'mm', or 'thou' for 0.001 in",
+    ),
+    Trap(
+        frozenset({"mile_per_hour"}),
+        "a prefix on 'mph' multiplies miles per hour ('kmph' is 1000 mph): write 'km/h' or 'kph'",
+        prefixed=True,
+    ),
+    Trap(
+        frozenset({"metric_ton"}),
+        "a prefixed tonne such as 'Mt' (megatonne, 10⁹ kg) is not a structural mass: write 't' for the tonne",
+        frozenset({"kilotonne", "kilotonnes"}),
+        prefixed=True,
+    ),
+)
+
+
+def trap(name: str) -> str | None:
+    """The message refusing unit name ``name``, if it is one of :data:`TRAPS`."""
+    try:
+        candidates = registry().parse_unit_name(name)
+    except Exception:  # noqa: BLE001 - an unknown name is reported by the unit parser
+        return None
+    if not candidates:
+        return None
+    prefix, canonical, _ = candidates[0]
+    for t in TRAPS:
+        if canonical in t.names and name not in t.allowed and (bool(prefix) or not t.prefixed):
+            return t.message
+    return None
+
+
+_COMMON_UNITS = (
+    "kg", "t", "lb", "N", "kN", "MN", "kip", "lbf", "kgf", "tf", "m", "mm", "cm", "km", "ft", "in",
+    "s", "ms", "min", "h", "km/h", "mph", "kph", "Pa", "kPa", "MPa", "GPa", "psi", "ksi", "g0", "year",
+)  # fmt: skip
+_UNKNOWN_HINTS = {"kmh": "km/h", "kmhr": "km/h", "tonf": "tf", "tonnef": "tf", "lbm": "lb", "sec": "s"}
+
+
+def _known(name: str) -> bool:
+    try:
+        registry().parse_units(name)
+    except Exception:  # noqa: BLE001
+        return False
+    return True
+
+
+def _unknown_hint(name: str) -> str:
+    if name in _UNKNOWN_HINTS:
+        return f" (did you mean '{_UNKNOWN_HINTS[name]}'?)"
+    if re.fullmatch(r"[^\W\d]+\d", name) and trap(name[:-1]) is None and _known(name[:-1]):
+        return f" (write powers with '^', for example '{name[:-1]}^{name[-1]}')"
+    folded = [u for u in _COMMON_UNITS if u.casefold() == name.casefold()]
+    close = folded or difflib.get_close_matches(name, _COMMON_UNITS, n=1, cutoff=0.75)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+# --- checking the dimension -------------------------------------------------------------
+
+
 def _describe(value: object) -> str:
-    return repr(value) if isinstance(value, str) else str(value)
+    return shown(value)
 
 
 def parse(value: object, kind: str) -> float:
     """Parse a YAML value as a quantity of ``kind`` and return it in SI units.
 
     Dimensional kinds need a unit ("10 kg"); a bare number is accepted only for the
-    dimensionless kind "ratio" (which also takes "0.5 %" or "1/500"). NaN and infinity are
-    rejected. Raises :class:`QuantityError` with a message naming what was expected.
+    dimensionless kind "ratio" (which also takes "0.5 %" or "1/500"). NaN, infinity and
+    non-zero values outside MIN_MAGNITUDE..MAX_MAGNITUDE (in SI) are rejected. Raises
+    :class:`QuantityError` with a message naming what was expected.
     """
     spec = KINDS[kind]
     article = "an" if spec.name[0] in "aeiou" else "a"
@@ -105,57 +303,115 @@ def parse(value: object, kind: str) -> float:
                 f"expected {article} {spec.name} with a unit, such as '{spec.example}'; got the bare number {value}"
             )
         si = float(value)
+        if not math.isfinite(si):
+            raise QuantityError(f"expected a finite {spec.name}, got {_describe(value)}")
     else:
-        si = _parse_text(value.strip(), spec, article)
-    if not math.isfinite(si):
-        raise QuantityError(f"expected a finite {spec.name}, got {_describe(value)}")
+        magnitude, unit = read(value)
+        si = to_si(magnitude, unit, spec.si, f"{article} {spec.name}", f"'{spec.example}'", value)
+    check_range(si, spec.si, value)
     return si
 
 
-def _parse_text(text: str, spec: Kind, article: str) -> float:
-    ureg = registry()
-    if _KNM.search(text):
-        raise QuantityError(f"'{text}': write 'kN*m' (or 'kN m') for kilonewton-metres; 'kNm' is not kN·m")
-    try:
-        q = ureg.Quantity(text)
-    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as exc:
-        raise QuantityError(f"expected {article} {spec.name} such as '{spec.example}', got '{text}' ({exc})") from None
-    except Exception:  # noqa: BLE001 - pint's parser raises assorted errors on malformed text
-        raise QuantityError(f"expected {article} {spec.name} such as '{spec.example}', got '{text}'") from None
-    if not isinstance(q, pint.Quantity):  # a bare number written as text
-        q = ureg.Quantity(float(q))
-    if spec.dimension == "":
-        if not q.dimensionless:
-            raise QuantityError(f"expected a dimensionless {spec.name}, got '{text}' ({q.dimensionality})")
-        return float(q.to("").magnitude)
-    if q.dimensionless and q.units == ureg.dimensionless:
-        raise QuantityError(f"expected {article} {spec.name} with a unit, such as '{spec.example}'; got '{text}'")
-    if not q.check(spec.dimension):
-        hint = ""
-        if spec.name == "acceleration" and q.check("[mass]"):
-            hint = "; 'g' is grams: write standard gravity as 'g0' (for example '0.3 g0')"
+def check_range(si: float, si_unit: str, given: object) -> None:
+    """Refuse a value outside the range the tool computes with (see MAX_MAGNITUDE)."""
+    if si != 0 and not MIN_MAGNITUDE <= abs(si) <= MAX_MAGNITUDE:
+        unit = f" {si_unit}" if si_unit else ""
         raise QuantityError(
-            f"expected {article} {spec.name} such as '{spec.example}', got '{text}' (a {_dimension_name(q)}){hint}"
+            f"{_describe(given)} is outside the range this tool computes with: non-zero values "
+            f"from {MIN_MAGNITUDE:g} to {MAX_MAGNITUDE:g}{unit} (in SI units)"
         )
-    return float(q.to(spec.si).magnitude)
+
+
+_RATIO_UNITS = ("dimensionless", "percent", "permille", "ppm")
+
+
+def to_si(magnitude: float, unit: pint.Unit, si_unit: str, what: str, example: str, given: object) -> float:
+    """``magnitude`` in ``unit`` converted to ``si_unit``, after checking the dimension.
+
+    ``what`` names the expected kind in messages ("a force"), ``example`` shows one ("'2.5 kN'").
+    A dimensionless target takes a bare number or %, ‰, ppm (not angles such as 'rad').
+    """
+    ureg = registry()
+    target = ureg.parse_units(si_unit) if si_unit else ureg.dimensionless
+    if target.dimensionless:
+        if not unit.dimensionless or not any(unit == ureg.Unit(u) for u in _RATIO_UNITS):
+            raise QuantityError(
+                f"expected {what}: a dimensionless number (plain, or with '%'), "
+                f"got {_describe(given)}{_dimension_in(unit)}"
+            )
+    elif unit.dimensionless:
+        raise QuantityError(f"expected {what} with a unit, such as {example}; got {_describe(given)}")
+    elif unit.dimensionality != target.dimensionality:
+        raise QuantityError(
+            f"expected {what} such as {example}, got {_describe(given)}{_dimension_in(unit)}"
+            f"{_dimension_hint(unit, target, given)}"
+        )
+    si = float(ureg.Quantity(magnitude, unit).to(target).magnitude)
+    if not math.isfinite(si):
+        raise QuantityError(f"expected a finite value, got {_describe(given)}")
+    return si
+
+
+def _dimension_in(unit: pint.Unit) -> str:
+    return f" (a {dimension_name(unit)})" if not unit.dimensionless else ""
+
+
+def _dimension_hint(unit: pint.Unit, target: pint.Unit, given: object) -> str:
+    """A hint for the likely slips behind a wrong dimension (grams for g, lb for lbf, ...)."""
+    got, want = dimension_name(unit), dimension_name(target)
+    names = set(_UNIT_NAME.findall(str(given))) if isinstance(given, str) else set()
+    if want == "acceleration" and got == "mass" and "g" in names:
+        return "; 'g' is grams: write standard gravity as 'g0' (for example '0.3 g0')"
+    if want == "acceleration" and "gal" in names:
+        return "; 'gal' is the gallon: the galileo (1 cm/s²) is 'Gal'"
+    if want == "acceleration" and "G" in names:
+        return "; 'G' is the gauss: write standard gravity as 'g0'"
+    if want == "force" and got == "mass":
+        return "; give a force (kN), or the weight of a mass as 'kgf', 'tf' or 'lbf' ('lb' is pound-mass)"
+    if want == "force" and "kn" in names:
+        return "; 'kn' is the knot: the kilonewton is 'kN'"
+    if want == "mass" and got == "force":
+        return "; give a mass ('t', 'kg', 'lb'), not a weight"
+    if want == "mass" and "T" in names:
+        return "; 'T' is the tesla: the tonne is 't'"
+    if want == "time" and got == "frequency":
+        return "; give the period T = 1/f (for example '0.5 s' for 2 Hz)"
+    return ""
 
 
 _DIMENSION_NAMES = {
-    "[mass]": "mass",
-    "[length]": "length",
-    "[time]": "time",
-    "[length] / [time]": "velocity",
-    "[length] / [time] ** 2": "acceleration",
-    "[length] * [mass] / [time] ** 2": "force",
-    "[mass] / [time] ** 2": "stiffness (force per length)",
-    "[mass] / [length] / [time] ** 2": "pressure",
-    "[length] ** 2 * [mass] / [time] ** 2": "energy or moment",
-}
+    "kg": "mass",
+    "m": "length",
+    "s": "time",
+    "m/s": "velocity",
+    "m/s^2": "acceleration",
+    "N": "force",
+    "N/m": "stiffness (force per length)",
+    "Pa": "pressure",
+    "J": "energy or moment",
+    "kg/m^3": "density",
+    "kg/m": "mass per length",
+    "m^2": "area",
+    "m^3": "volume",
+    "m^4": "second moment of area",
+    "Hz": "frequency",
+    "K": "temperature",
+    "N*s/m": "damping coefficient (force per velocity)",
+    "T": "magnetic flux density",
+}  # a representative unit of each dimension → its name in messages
 
 
-def _dimension_name(q: pint.Quantity) -> str:
-    dim = str(q.dimensionality)
-    return _DIMENSION_NAMES.get(dim, dim)
+@lru_cache(maxsize=1)
+def _dimension_names() -> dict[object, str]:
+    ureg = registry()
+    return {ureg.parse_units(u).dimensionality: name for u, name in _DIMENSION_NAMES.items()}
+
+
+def dimension_name(unit: pint.Unit) -> str:
+    """A dimension in words for messages ("force", "velocity"), or pint's notation."""
+    if unit.dimensionless:
+        return "dimensionless number"
+    return _dimension_names().get(unit.dimensionality, str(unit.dimensionality))
 
 
 def convert(value: float, from_unit: str, to_unit: str) -> float:

@@ -48,9 +48,9 @@ def test_parse_to_si(text, kind, si):
         (True, "ratio", "expected"),
         (None, "mass", "expected"),
         ([1, 2], "mass", "expected"),
-        ("10 furlongz", "length", "expected a length"),
+        ("10 furlongz", "length", "unknown unit 'furlongz'"),
         ("5 kg", "ratio", "dimensionless"),
-        ("3 m/", "length", "expected a length"),
+        ("3 m/", "length", "'m/' is not a unit expression"),
     ],
 )
 def test_parse_errors_are_clear(value, kind, fragment):
@@ -70,3 +70,78 @@ def test_format_number():
     assert units.format_number(81.0243) == "81.02"
     assert units.format_number(10.0, 6, trim=True) == "10"
     assert units.format_number(0.0) == "0"
+
+
+# --- one number and one unit (issue 9): traps refused, engineers' units accepted
+
+
+@pytest.mark.parametrize(
+    "text, kind, si",
+    [
+        ("1.2 t", "mass", 1200.0),
+        ("1.2 tonne", "mass", 1200.0),
+        ("1 short_ton", "mass", 907.18474),  # 2000 lb
+        ("1 long_ton", "mass", 1016.0469088),  # 2240 lb
+        ("1 long_hundredweight", "mass", 50.80234544),  # 112 lb
+        ("2 kilotonne", "mass", 2e6),
+        ("2000 lb", "mass", 907.18474),
+        ("3 kips", "force", 3 * 4448.2216152605),
+        ("10 lbf", "force", 44.482216152605),
+        ("100 kgf", "force", 980.665),
+        ("2 tf", "force", 2 * 9806.65),
+        ("29000 ksi", "modulus", 29000 * 6894757.293168361),
+        ("40 kph", "velocity", 40 / 3.6),
+        ("10 knot", "velocity", 18520 / 3600),
+        ("300 Gal", "acceleration", 3.0),
+        ("40 thou", "displacement", 40 * 25.4e-6),
+        ("1.5e3 kg", "mass", 1500.0),
+        ("1.5E+3kg", "mass", 1500.0),
+        (".5 kg", "mass", 0.5),
+        ("+10 kg", "mass", 10.0),
+        ("3 m/s²", "acceleration", 3.0),
+        ("3 m/s**2", "acceleration", 3.0),
+        ("2.5 t/m^3", "density", 2500.0),
+        ("0 kg", "mass", 0.0),
+        ("1e15 kg", "mass", 1e15),
+        ("5 ‰", "ratio", 0.005),
+    ],
+)
+def test_engineers_units_are_read(text, kind, si):
+    assert units.parse(text, kind) == pytest.approx(si, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    "text, kind, fragment",
+    [
+        ("1 500 kg", "mass", "digit groups"),
+        ("10,5 kg", "mass", "commas"),
+        ("10 kg 5", "mass", "only one number"),
+        ("10**10**10 kg", "mass", "powers of numbers"),
+        ("9**9**9 kg", "mass", "powers of numbers"),
+        ("1" * 65, "ratio", "longer than 64"),
+        ("1 ton", "mass", "short ton"),
+        ("1 tons", "mass", "short ton"),
+        ("1 ton_force", "force", "short ton-force"),
+        ("1 cwt", "mass", "hundredweight"),
+        ("1 hundredweight", "mass", "hundredweight"),
+        ("1 mil", "displacement", "milliradian"),
+        ("1 kmph", "velocity", "'km/h'"),
+        ("1 Mt", "mass", "megatonne"),
+        ("5 rad", "ratio", "dimensionless number"),
+        ("1e308 kg", "mass", "outside the range"),
+        ("1e-13 m", "length", "outside the range"),
+        (1e16, "ratio", "outside the range"),
+        ("1/0", "ratio", "division by zero"),
+    ],
+)
+def test_traps_and_malformed_quantities_are_refused(text, kind, fragment):
+    with pytest.raises(units.QuantityError) as err:
+        units.parse(text, kind)
+    assert fragment in str(err.value)
+
+
+def test_read_never_hands_numbers_to_pint():
+    """A quantity is split before pint sees it: the magnitude is the written number."""
+    magnitude, unit = units.read("1.5e3 kN*m/s^2")
+    assert magnitude == 1500.0 and unit == units.registry().parse_units("kN*m/s^2")
+    assert units.read("1/500") == (0.002, units.registry().dimensionless)
