@@ -16,12 +16,10 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-from actions_cli import commands, expect, yamlio
-from actions_cli.cases.base import CaseFile, validate_file
-from actions_cli.errors import CalculationError, InputError, Problem
+from actions_cli import commands, yamlio
+from actions_cli.cases.base import CaseFile, file_command, validate_file
+from actions_cli.errors import CalculationError, InputError, Problem, shown
 from actions_cli.sheet import CaseSheet
-
-FORMATS = ("md", "html")
 
 
 @dataclass
@@ -36,62 +34,14 @@ class LoadedFile:
     expectations: dict[int, dict[str, Any]]
 
 
-def _expectations(module: ModuleType, data: CaseFile, file: str, lines: dict) -> dict[int, dict[str, Any]]:
-    import difflib
-
-    out: dict[int, dict[str, Any]] = {}
-    problems: list[Problem] = []
-    for i, case in enumerate(data.cases):
-        parsed: dict[str, Any] = {}
-        for key, raw in (case.expect or {}).items():
-            path = ("cases", i, "expect", key)
-            if not commands.is_result_key(module, key):
-                close = difflib.get_close_matches(key, module.RESULT_KEYS, n=1, cutoff=0.6)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                problems.append(
-                    Problem(file, lines.get(path), yamlio.format_path(path), f"unknown result key '{key}'{hint}")
-                )
-                continue
-            try:
-                parsed[key] = expect.parse(raw)
-            except expect.ExpectError as exc:
-                problems.append(Problem(file, lines.get(path), yamlio.format_path(path), str(exc)))
-        out[i] = parsed
-    if problems:
-        raise InputError(problems)
-    return out
-
-
 def load_file(path: Path, command: str | None) -> LoadedFile:
     """Read and validate one case file; ``command`` None means take it from the file."""
     raw, lines = yamlio.load(path)
     file = str(path)
-    name = command or raw.get("command")
-    if name is None:
-        raise InputError(
-            [
-                Problem(
-                    file,
-                    1,
-                    "command",
-                    f"required key is missing: say which command the file is for ({', '.join(commands.MODULES)})",
-                )
-            ]
-        )
-    if name not in commands.MODULES:
-        raise InputError(
-            [
-                Problem(
-                    file,
-                    lines.get(("command",)),
-                    "command",
-                    f"expected one of {', '.join(commands.MODULES)}, got {name!r}",
-                )
-            ]
-        )
+    name = file_command(raw, lines, file, command)
     module = commands.load(name)
-    data = validate_file(raw, lines, file, module.CASE_MODEL, command)
-    return LoadedFile(path, name, module, data, lines, _expectations(module, data, file, lines))
+    data, expectations = validate_file(raw, lines, file, module.CASE_MODEL, commands.result_units(module))
+    return LoadedFile(path, name, module, data, lines, expectations)
 
 
 def load_files(paths: list[Path], command: str | None) -> list[LoadedFile]:
@@ -112,11 +62,13 @@ def compute(loaded: LoadedFile) -> list[CaseSheet]:
     sheets = []
     for case in loaded.data.cases:
         try:
-            sheets.append(loaded.module.build(case))
+            sheet = loaded.module.build(case)
+            sheet.warnings[:0] = [w for w in case.input_warnings if w not in sheet.warnings]
+            sheets.append(sheet)
         except CalculationError as exc:
-            raise CalculationError(f"{loaded.path}: case '{case.name}': {exc}") from None
+            raise CalculationError(f"{loaded.path}: case {shown(case.name)}: {exc}") from None
         except (ValueError, ZeroDivisionError, FloatingPointError) as exc:
-            raise CalculationError(f"{loaded.path}: case '{case.name}': {exc}") from None
+            raise CalculationError(f"{loaded.path}: case {shown(case.name)}: {exc}") from None
     return sheets
 
 

@@ -8,37 +8,75 @@ together as ``FILE:LINE: key.path: message``.
 
 from __future__ import annotations
 
-import datetime as _dt
 import difflib
-from typing import Annotated, Any, Generic, Literal, TypeVar, get_args
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 from pydantic_core import PydanticCustomError
 
-from actions_cli import units, yamlio
-from actions_cli.errors import InputError, Problem, ProvisionLookupError
+from actions_cli import expect, units, yamlio
+from actions_cli.errors import MAX_ECHO, InputError, Problem, ProvisionLookupError, shown
 
 COMMANDS = ("impact", "seismic", "pier-collision")
+
+MAX_CASES = yamlio.MAX_CASES
+
+
+@dataclass(frozen=True)
+class OneOf:
+    """An either/or rule between fields: at most one of ``names``; with ``required``, exactly
+    one (unless the field ``unless`` is given). ``hint`` is added to the message.
+
+    Declared on a model as ``RULES``, checked on the validated model and, when other fields
+    are invalid, on the raw mapping too, so that every problem of a case is reported at once.
+    """
+
+    names: tuple[str, ...]
+    required: bool = False
+    unless: str | None = None
+    hint: str = ""
+
+    def problem(self, given: Callable[[str], bool]) -> str | None:
+        present = [n for n in self.names if given(n)]
+        quoted = " or ".join(f"'{n}'" for n in self.names)
+        if len(present) > 1:
+            return f"give either {quoted}, not both{self.hint}"
+        if not present and self.required and not (self.unless and given(self.unless)):
+            return f"give {quoted}{self.hint}"
+        return None
 
 
 class Strict(BaseModel):
     """Base of every case model: unknown keys are errors, values are not coerced silently."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+    RULES: ClassVar[tuple[OneOf, ...]] = ()
 
     def given(self, name: str) -> bool:
         """Whether the user wrote this field (as opposed to its default)."""
         return name in self.model_fields_set
+
+    @model_validator(mode="after")
+    def _either_or(self):
+        for rule in self.RULES:
+            message = rule.problem(lambda n: getattr(self, n) is not None)
+            if message:
+                raise ValueError(message)
+        return self
 
 
 def _bounds_message(kind: str, value: float, given: Any, gt, ge, lt, le) -> str | None:
     spec = units.KINDS[kind]
 
     def lim(x: float) -> str:
-        shown = f"{units.convert(x, spec.si, spec.display):g}"
-        return f"{shown} {units.pretty_unit(spec.display)}" if spec.display else shown
+        text = f"{units.convert(x, spec.si, spec.display):g}"
+        return f"{text} {units.pretty_unit(spec.display)}" if spec.display else text
 
-    got = f"got {given!r}" if isinstance(given, str) else f"got {given}"
+    got = f"got {shown(given)}"
+    if kind == "ratio" and (lt == 1 or le == 1) and 1 < value <= 100 and _bare(given):
+        got += f" (for {value:g} per cent write '{value:g} %')"
     if gt is not None and not value > gt:
         return f"must be greater than {lim(gt)}, {got}"
     if ge is not None and not value >= ge:
@@ -50,6 +88,43 @@ def _bounds_message(kind: str, value: float, given: Any, gt, ge, lt, le) -> str 
     return None
 
 
+def _bare(given: Any) -> bool:
+    """Whether a ratio was written as a bare number (0.5, "0.5"), not with % or as a fraction."""
+    if isinstance(given, bool):
+        return False
+    if isinstance(given, (int, float)):
+        return True
+    return isinstance(given, str) and given.strip().replace(".", "", 1).isdigit()
+
+
+@dataclass(frozen=True)
+class UsualAtMost:
+    """Field metadata: a bare ratio above ``limit`` is probably a per-cent slip ("0.5" for 0.5 %).
+
+    The case is computed as written, with a warning on its sheet naming the key.
+    """
+
+    limit: float
+    what: str
+
+    def warning(self, key: str, given: Any) -> str | None:
+        if not _bare(given):
+            return None
+        value = float(given)
+        if not self.limit < value < 1:
+            return None
+        percent, limit = f"{value * 100:g} %", f"{self.limit * 100:g} %"
+        return (
+            f"{key}: the bare number {value:g} is read as a {self.what} of {percent}, which is unusually "
+            f"high (above {limit}): if you meant {value:g} %, write '{value:g} %'; write "
+            f"'{percent}' to keep {percent} and silence this warning"
+        )
+
+
+DAMPING_USUAL = UsualAtMost(0.2, "damping ratio")
+"""Damping ratios of structures are a few per cent: a bare 0.5 is probably a slip for "0.5 %"."""
+
+
 def quantity(
     kind: str,
     *,
@@ -58,8 +133,12 @@ def quantity(
     lt: float | None = None,
     le: float | None = None,
     optional: bool = False,
+    usual: UsualAtMost | None = None,
 ):
-    """An annotated float field holding a quantity of ``kind`` in SI, with range checks."""
+    """An annotated float field holding a quantity of ``kind`` in SI, with range checks.
+
+    ``usual`` flags a bare ratio that is probably a per-cent slip (a warning, not an error).
+    """
 
     def parse(value: Any) -> float | None:
         if value is None and optional:
@@ -74,6 +153,8 @@ def quantity(
         return si
 
     base = float | None if optional else float
+    if usual is not None:
+        return Annotated[base, BeforeValidator(parse), usual]
     return Annotated[base, BeforeValidator(parse)]
 
 
@@ -83,16 +164,28 @@ def lookup(call, *args):
     try:
         return call(*args)
     except ProvisionLookupError as exc:
-        raise ValueError(str(exc)) from None
+        message = str(exc)
+        for arg in args:  # the tables quote the value asked for: show at most MAX_ECHO characters of it
+            if isinstance(arg, str) and len(arg) > MAX_ECHO:
+                message = message.replace(repr(arg), shown(arg)).replace(arg, shown(arg).strip("'"))
+        raise ValueError(message) from None
 
 
 def _text(value: Any) -> str:
     if isinstance(value, bool) or value is None or isinstance(value, (list, dict)):
-        raise PydanticCustomError("text", f"expected text, got {value!r}")
+        raise PydanticCustomError("text", f"expected text, got {shown(value)}")
     return str(value)
 
 
+def _name(value: Any) -> str:
+    text = _text(value)
+    if not text.strip():
+        raise PydanticCustomError("text", "a case name cannot be empty (it names the case's section and figures)")
+    return text
+
+
 Text = Annotated[str, BeforeValidator(_text)]
+Name = Annotated[str, BeforeValidator(_name)]
 
 
 class Project(Strict):
@@ -103,18 +196,25 @@ class Project(Strict):
     client: Text | None = None
     engineer: Text | None = None
     checker: Text | None = None
-    date: _dt.date | Text | None = None
+    date: Text | None = None  # a YAML date (2026-12-12) is kept as its ISO text
     revision: Text | None = None
 
 
-ExpectValue = str | float | int | list[str | float | int]
-
-
 class CaseBase(Strict):
-    """Fields every case has: a name and optional expected results for `actions check`."""
+    """Fields every case has: a name and optional expected results for `actions check`.
 
-    name: Text
-    expect: dict[str, ExpectValue] | None = None
+    The ``expect:`` values are read by :mod:`actions_cli.expect` against the command's result
+    units (see :func:`validate_file`). ``input_warnings`` are remarks on the inputs (a
+    probable per-cent slip, say) that the runner puts on the case's sheet.
+    """
+
+    name: Name
+    expect: dict[str, Any] | None = None
+    _input_warnings: tuple[str, ...] = PrivateAttr(default=())
+
+    @property
+    def input_warnings(self) -> tuple[str, ...]:
+        return self._input_warnings
 
 
 CaseT = TypeVar("CaseT", bound=CaseBase)
@@ -123,9 +223,9 @@ CaseT = TypeVar("CaseT", bound=CaseBase)
 class CaseFile(Strict, Generic[CaseT]):
     """A whole case file: the command, the title block and one or more cases."""
 
-    command: Literal["impact", "seismic", "pier-collision"] | None = None
+    command: Literal[COMMANDS] | None = None  # type: ignore[valid-type]
     project: Project = Field(default_factory=Project)
-    cases: list[CaseT] = Field(min_length=1)
+    cases: list[CaseT] = Field(min_length=1, max_length=MAX_CASES)
 
 
 # --- error messages -------------------------------------------------------------------
@@ -176,13 +276,8 @@ def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
 
 
 def _clean_loc(loc: tuple) -> tuple:
-    """Drop pydantic's internal union/validator labels from an error location."""
-    out = []
-    for part in loc:
-        if isinstance(part, str) and ("[" in part or part in {"str", "float", "int", "list", "date"}):
-            continue
-        out.append(part)
-    return tuple(out)
+    """Drop pydantic's internal validator labels ("function-before[...]") from an error location."""
+    return tuple(part for part in loc if not (isinstance(part, str) and "[" in part))
 
 
 def _message(model: type[BaseModel], err: dict, loc: tuple) -> tuple[tuple, str]:
@@ -193,58 +288,185 @@ def _message(model: type[BaseModel], err: dict, loc: tuple) -> tuple[tuple, str]
         allowed = sorted(parent.model_fields) if parent else []
         close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
         hint = f" (did you mean '{close[0]}'?)" if close else (f" (allowed: {', '.join(allowed)})" if allowed else "")
-        return loc, f"unknown key '{key}'{hint}"
+        return loc, f"unknown key {shown(key)}{hint}"
     if kind == "missing":
         return loc, "required key is missing"
     if kind == "literal_error":
         expected = err.get("ctx", {}).get("expected", "")
-        return loc, f"expected one of {expected}, got {err.get('input')!r}"
+        return loc, f"expected one of {expected}, got {shown(err.get('input'))}"
+    if kind == "too_long":
+        limit = err.get("ctx", {}).get("max_length")
+        if loc == ("cases",):
+            return (
+                loc,
+                f"{len(err.get('input') or ())} cases: a file holds at most {MAX_CASES} (split it into several files)",
+            )
+        return loc, f"expected at most {limit} entries"
     if kind in _SIMPLE:
         return loc, _SIMPLE[kind]
     if kind in _TYPED:
-        return loc, f"expected {_TYPED[kind]}, got {err.get('input')!r}"
+        return loc, f"expected {_TYPED[kind]}, got {shown(err.get('input'))}"
     msg = err["msg"]
     for prefix in ("Value error, ", "Assertion failed, "):
         msg = msg.removeprefix(prefix)
     return loc, msg
 
 
+def _line(lines: dict[tuple, int], loc: tuple) -> int | None:
+    """The line of ``loc``, or of its nearest parent that has one."""
+    for depth in range(len(loc), -1, -1):
+        line = lines.get(loc[:depth])
+        if line is not None:
+            return line
+    return None
+
+
 def problems_from(error: ValidationError, model: type[BaseModel], file: str, lines: dict[tuple, int]) -> list[Problem]:
-    """Turn a pydantic ValidationError into located, deduplicated problems."""
-    seen: set[tuple[tuple, str]] = set()
+    """Turn a pydantic ValidationError into located problems."""
     out: list[Problem] = []
     for err in error.errors():
         loc, message = _message(model, err, _clean_loc(tuple(err["loc"])))
-        if (loc, message) in seen:
-            continue
-        seen.add((loc, message))
-        line = None
-        for depth in range(len(loc), -1, -1):
-            line = lines.get(loc[:depth])
-            if line is not None:
-                break
-        out.append(Problem(file, line, yamlio.format_path(loc), message))
+        out.append(Problem(file, _line(lines, loc), yamlio.format_path(loc), message))
     return out
 
 
-def validate_file(
-    data: dict, lines: dict[tuple, int], file: str, case_model: type[CaseT], command: str | None
-) -> CaseFile[CaseT]:
-    """Validate loaded YAML as a case file of ``case_model`` (raises InputError)."""
-    given = data.get("command")
-    if command is not None and given is not None and given != command:
-        raise InputError(
-            [
+# --- checks on the raw mapping (reported together with the field errors) ------------------
+
+
+def _raw_models(model: type[BaseModel], data: Any, path: tuple = ()) -> Iterator[tuple[type[BaseModel], dict, tuple]]:
+    """Every mapping of the raw data that ``model`` (or one of its sub-models) validates."""
+    if not isinstance(data, dict):
+        return
+    yield model, data, path
+    for name, field in model.model_fields.items():
+        key = field.alias or name
+        sub = _annotation_model(field.annotation)
+        if sub is None or key not in data:
+            continue
+        value = data[key]
+        if isinstance(value, list):
+            for i, item in enumerate(value):
+                yield from _raw_models(sub, item, path + (key, i))
+        else:
+            yield from _raw_models(sub, value, path + (key,))
+
+
+def _raw_key(model: type[BaseModel], name: str) -> str:
+    return model.model_fields[name].alias or name
+
+
+def _rule_problems(model: type[BaseModel], data: Any, file: str, lines: dict[tuple, int]) -> list[Problem]:
+    """The either/or rules (OneOf) of every mapping, judged by which keys are written."""
+    out = []
+    for cls, raw, path in _raw_models(model, data):
+        for rule in getattr(cls, "RULES", ()):
+            message = rule.problem(lambda n, cls=cls, raw=raw: raw.get(_raw_key(cls, n)) is not None)
+            if message:
+                out.append(Problem(file, _line(lines, path), yamlio.format_path(path), message))
+    return out
+
+
+def _input_warnings(model: type[BaseModel], data: Any) -> dict[int, list[str]]:
+    """Warnings on probable slips (UsualAtMost), by case index, naming the key in the case."""
+    out: dict[int, list[str]] = {}
+    for cls, raw, path in _raw_models(model, data):
+        if len(path) < 2 or path[0] != "cases":
+            continue
+        for name, field in cls.model_fields.items():
+            key = _raw_key(cls, name)
+            for meta in field.metadata:
+                if isinstance(meta, UsualAtMost) and key in raw:
+                    warning = meta.warning(yamlio.format_path(path[2:] + (key,)), raw[key])
+                    if warning:
+                        out.setdefault(path[1], []).append(warning)
+    return out
+
+
+def _name_problems(data: Any, file: str, lines: dict[tuple, int]) -> list[Problem]:
+    """Case names must be unique: they title the sheet's sections and name the figure files."""
+    cases = data.get("cases") if isinstance(data, dict) else None
+    if not isinstance(cases, list):
+        return []
+    first: dict[str, int] = {}
+    out = []
+    for i, case in enumerate(cases):
+        name = case.get("name") if isinstance(case, dict) else None
+        if not isinstance(name, str) or not name.strip():
+            continue
+        folded = " ".join(name.split()).casefold()
+        if folded in first:
+            path = ("cases", i, "name")
+            out.append(
                 Problem(
                     file,
-                    lines.get(("command",)),
-                    "command",
-                    f"this file is for 'actions {given}', not 'actions {command}'",
+                    _line(lines, path),
+                    yamlio.format_path(path),
+                    f"the case name {shown(name)} is already used by cases[{first[folded]}]: "
+                    "give every case its own name (it titles the case's section and names its figures)",
                 )
-            ]
+            )
+        else:
+            first[folded] = i
+    return out
+
+
+def file_command(data: dict, lines: dict[tuple, int], file: str, command: str | None) -> str:
+    """The command a file is for: the subcommand given and/or the file's ``command:``."""
+    given = data.get("command")
+    line = lines.get(("command",))
+    expected = ", ".join(COMMANDS)
+    if given is not None and given not in COMMANDS:
+        raise InputError(
+            [Problem(file, line, "command", f"unknown command {shown(given)}, expected one of {expected}")]
         )
+    if command is not None and given is not None and given != command:
+        raise InputError(
+            [Problem(file, line, "command", f"this file is for 'actions {given}', not 'actions {command}'")]
+        )
+    name = command or given
+    if name is None:
+        raise InputError(
+            [Problem(file, 1, "command", f"required key is missing: say which command the file is for ({expected})")]
+        )
+    return name
+
+
+def _in_order(problems: list[Problem]) -> list[Problem]:
+    """Problems by line (stable), each once."""
+    unique = list(dict.fromkeys(problems))
+    return sorted(unique, key=lambda p: p.line or 0)
+
+
+def validate_file(
+    data: dict,
+    lines: dict[tuple, int],
+    file: str,
+    case_model: type[CaseT],
+    results: expect.ResultUnits | None = None,
+) -> tuple[CaseFile[CaseT], dict[int, dict[str, expect.Expectation]]]:
+    """Validate loaded YAML as a case file of ``case_model``, with its ``expect:`` blocks.
+
+    Every problem of the file is reported together (raises InputError): field errors, the
+    either/or rules of every mapping, duplicate case names, and ``expect:`` values that do
+    not match their result (``results``: the command's result units). Returns the file and,
+    per case index, its parsed expectations.
+    """
     model = CaseFile[case_model]  # type: ignore[valid-type]
+    problems: list[Problem] = []
+    validated = None
     try:
-        return model.model_validate(data)
+        validated = model.model_validate(data)
     except ValidationError as exc:
-        raise InputError(problems_from(exc, model, file, lines)) from None
+        problems += problems_from(exc, model, file, lines)
+        problems += _rule_problems(model, data, file, lines)
+    problems += _name_problems(data, file, lines)
+    expectations: dict[int, dict[str, expect.Expectation]] = {}
+    if results is not None:
+        expectations, expect_problems = expect.read_blocks(data, results, file, lines)
+        problems += expect_problems
+    if problems or validated is None:
+        raise InputError(_in_order(problems))
+    warnings = _input_warnings(model, data)
+    for i, case in enumerate(validated.cases):
+        case._input_warnings = tuple(warnings.get(i, ()))
+    return validated, expectations

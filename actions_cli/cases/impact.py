@@ -7,7 +7,7 @@ from typing import Literal
 
 from pydantic import ConfigDict, Field, model_validator
 
-from actions_cli.cases.base import CaseBase, Strict, quantity
+from actions_cli.cases.base import DAMPING_USUAL, CaseBase, OneOf, Strict, quantity
 
 Mass = quantity("mass", gt=0)
 Ratio01 = quantity("ratio", ge=0, le=1)
@@ -15,17 +15,9 @@ OptVelocity = quantity("velocity", gt=0, optional=True)
 OptLength = quantity("length", gt=0, optional=True)
 OptStiffness = quantity("stiffness", gt=0, optional=True)
 OptPeriod = quantity("period", gt=0, optional=True)
-Damping = quantity("ratio", ge=0, lt=1)
+Damping = quantity("ratio", ge=0, lt=1, usual=DAMPING_USUAL)
 Displacement = quantity("displacement", ge=0)
 Force = quantity("force", ge=0)
-
-
-def _exactly_one(model: Strict, names: tuple[str, str], required: bool) -> None:
-    given = [n for n in names if getattr(model, n) is not None]
-    if len(given) > 1:
-        raise ValueError(f"give either '{names[0]}' or '{names[1]}', not both")
-    if required and not given:
-        raise ValueError(f"give '{names[0]}' or '{names[1]}'")
 
 
 class Projectile(Strict):
@@ -38,11 +30,7 @@ class Projectile(Strict):
     stiffness: OptStiffness = None
     period: OptPeriod = None
 
-    @model_validator(mode="after")
-    def _one_speed_one_softness(self):
-        _exactly_one(self, ("velocity", "drop_height"), required=True)
-        _exactly_one(self, ("stiffness", "period"), required=False)
-        return self
+    RULES = (OneOf(("velocity", "drop_height"), required=True), OneOf(("stiffness", "period")))
 
     @property
     def is_soft(self) -> bool:
@@ -58,9 +46,10 @@ class Target(Strict):
     damping: Damping = 0.05
     capacity: list[tuple[Displacement, Force]] | None = Field(default=None, min_length=2)
 
+    RULES = (OneOf(("period", "stiffness"), required=True, unless="capacity"),)
+
     @model_validator(mode="after")
     def _stiffness_and_curve(self):
-        _exactly_one(self, ("period", "stiffness"), required=self.capacity is None)
         if self.capacity is not None:
             d = [p[0] for p in self.capacity]
             f = [p[1] for p in self.capacity]
@@ -109,10 +98,7 @@ class Sweep(Strict):
         default=None, min_length=1, max_length=12
     )
 
-    @model_validator(mode="after")
-    def _one_list(self):
-        _exactly_one(self, ("projectile_period", "projectile_stiffness"), required=False)
-        return self
+    RULES = (OneOf(("projectile_period", "projectile_stiffness")),)
 
 
 class ImpactCase(CaseBase):

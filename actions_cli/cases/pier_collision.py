@@ -26,7 +26,8 @@ from typing import Any, Literal
 
 from pydantic import field_validator, model_validator
 
-from actions_cli.cases.base import CaseBase, Strict, Text, lookup, quantity
+from actions_cli.cases.base import DAMPING_USUAL, CaseBase, OneOf, Strict, Text, lookup, quantity
+from actions_cli.errors import shown
 from actions_cli.mechanics import members
 from actions_cli.provisions import code_loads as cl
 from actions_cli.provisions import vehicles
@@ -44,7 +45,7 @@ OptLength = quantity("length", gt=0, optional=True)
 OptForce = quantity("force", gt=0, optional=True)
 OptDeceleration = quantity("acceleration", ge=0, optional=True)
 Ratio01 = quantity("ratio", ge=0, le=1)
-Damping = quantity("ratio", ge=0, lt=1)
+Damping = quantity("ratio", ge=0, lt=1, usual=DAMPING_USUAL)
 Length = quantity("length", gt=0)
 Distance = quantity("length", ge=0)
 Modulus = quantity("modulus", gt=0)
@@ -172,6 +173,8 @@ class Pier(Strict):
     damping: Damping = 0.05
     impact_height: OptLength = None  # lumped pier only: to compare with the code loads' heights
 
+    RULES = (OneOf(("stiffness", "period")),)
+
     @model_validator(mode="after")
     def _one_description(self):
         lumped = [n for n in ("mass", "stiffness", "period", "impact_height") if getattr(self, n) is not None]
@@ -186,8 +189,6 @@ class Pier(Strict):
             return self
         if self.mass is None:
             raise ValueError("give 'mass' with 'stiffness' (or 'period'), or a 'column'")
-        if self.stiffness is not None and self.period is not None:
-            raise ValueError("give either 'stiffness' or 'period', not both")
         if self.stiffness is None and self.period is None:
             raise ValueError("give 'stiffness' or 'period' with 'mass'")
         return self
@@ -262,7 +263,7 @@ class PierCollisionCase(CaseBase):
             seen: set[str] = set()
             for entry in value:
                 if entry.key in seen:
-                    raise ValueError(f"code load '{entry.key}' is listed twice (its result keys would clash)")
+                    raise ValueError(f"code load {shown(entry.key)} is listed twice (its result keys would clash)")
                 seen.add(entry.key)
         return value
 

@@ -28,8 +28,9 @@ from pydantic import BeforeValidator, Field, ValidationInfo, field_validator, mo
 from pydantic_core import PydanticCustomError
 
 from actions_cli import units
-from actions_cli.cases.base import CaseBase, Strict, Text, lookup, quantity
+from actions_cli.cases.base import CaseBase, OneOf, Strict, Text, lookup, quantity
 from actions_cli.cases.impact import Projectile
+from actions_cli.errors import shown
 from actions_cli.provisions import as1170_0, as1170_4
 
 #: Tolerance on Σ levels' weights against seismic_weight (the issue: agree within 1 %).
@@ -58,10 +59,10 @@ def _working_life(value: Any) -> float:
         seconds = units.parse(value, "duration")
     except units.QuantityError:
         raise PydanticCustomError(
-            "quantity", f"expected a design working life with a unit, such as '50 years'; got {value!r}"
+            "quantity", f"expected a design working life with a unit, such as '50 years'; got {shown(value)}"
         ) from None
     if not seconds > 0:
-        raise PydanticCustomError("quantity_range", f"must be greater than 0 years, got {value!r}")
+        raise PydanticCustomError("quantity_range", f"must be greater than 0 years, got {shown(value)}")
     return seconds / SECONDS_PER_YEAR
 
 
@@ -88,13 +89,7 @@ class Site(Strict):
     def _known_class(cls, v: str) -> str:
         return lookup(as1170_4.site_class_name, v)
 
-    @model_validator(mode="after")
-    def _one_hazard(self):
-        if self.location is not None and self.hazard_factor is not None:
-            raise ValueError("give either 'location' (Table 3.2) or 'hazard_factor', not both")
-        if self.location is None and self.hazard_factor is None:
-            raise ValueError("give 'location' (AS 1170.4 Table 3.2) or 'hazard_factor'")
-        return self
+    RULES = (OneOf(("location", "hazard_factor"), required=True, hint=" (location: AS 1170.4 Table 3.2)"),)
 
 
 class Level(Strict):

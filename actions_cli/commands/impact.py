@@ -16,26 +16,26 @@ from actions_cli.sheet import CaseSheet, FigureSpec, Quantity
 
 COMMAND = "impact"
 
-RESULT_KEYS = (
-    "impact_velocity",
-    "target_velocity",
-    "target_period",
-    "projectile_period",
-    "hard_acceleration",
-    "hard_displacement",
-    "hard_force",
-    "peak_force_cap",
-    "acceleration",
-    "displacement",
-    "reaction_force",
-    "nonlinear_displacement",
-    "nonlinear_force",
-    "energy_displacement",
-    "th_reaction_force",
-    "th_displacement",
-    "th_contact_force",
-    "th_time_of_peak_reaction",
-)
+RESULT_KEYS = {  # result key → the unit it is reported in (commands.RESULT_KEYS_DOC)
+    "impact_velocity": "m/s",
+    "target_velocity": "m/s",
+    "target_period": "s",
+    "projectile_period": "s",
+    "hard_acceleration": "m/s^2",
+    "hard_displacement": "mm",
+    "hard_force": "kN",
+    "peak_force_cap": "kN",
+    "acceleration": "m/s^2",
+    "displacement": "mm",
+    "reaction_force": "kN",
+    "nonlinear_displacement": "mm",
+    "nonlinear_force": "kN",
+    "energy_displacement": "mm",
+    "th_reaction_force": "kN",
+    "th_displacement": "mm",
+    "th_contact_force": "kN",
+    "th_time_of_peak_reaction": "s",
+}
 
 SUMMARY_KEYS = ("target_velocity", "acceleration", "displacement", "reaction_force")
 
@@ -427,7 +427,7 @@ def _nonlinear(sheet: CaseSheet, case: ImpactCase, V: float) -> tuple[float, flo
     D_e = float(mech.backbone_energy_displacement(d, f, t.mass, V))
     if math.isnan(D_nl) or math.isnan(D_e):
         raise CalculationError(
-            f"case '{case.name}': the demand (½MV² = {0.5 * t.mass * V**2:.4g} J) exceeds the capacity "
+            f"the demand (½MV² = {0.5 * t.mass * V**2:.4g} J) exceeds the capacity "
             f"backbone, which ends at {d[-1] * 1e3:.4g} mm, {f[-1] / 1e3:.4g} kN: extend the curve, or the "
             "target does not survive the impact"
         )

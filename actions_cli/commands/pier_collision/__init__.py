@@ -48,6 +48,7 @@ and :func:`build`, which runs them in order.
 
 from __future__ import annotations
 
+from actions_cli.commands import TEXT
 from actions_cli.cases.pier_collision import PierCollisionCase
 from actions_cli.sheet import CaseSheet
 
@@ -95,23 +96,23 @@ __all__ = [
 
 COMMAND = "pier-collision"
 
-RESULT_KEYS = (
-    "impact_speed",
-    "vehicle_period",
-    "pier_period",
-    "pier_mass",
-    "pier_stiffness",
-    "target_velocity",
-    "generalised_force",
-    "en_annex_c_force",
-    "en_annex_c_duration",
-    "th_reaction_force",
-    "th_contact_force",
-    "design_force",
-    "governing_model",
-)
+RESULT_KEYS = {  # result key → the unit it is reported in (commands.RESULT_KEYS_DOC)
+    "impact_speed": "km/h",
+    "vehicle_period": "s",
+    "pier_period": "s",
+    "pier_mass": "t",
+    "pier_stiffness": "MN/m",
+    "target_velocity": "m/s",
+    "generalised_force": "kN",
+    "en_annex_c_force": "kN",
+    "en_annex_c_duration": "s",
+    "th_reaction_force": "kN",
+    "th_contact_force": "kN",
+    "design_force": "kN",
+    "governing_model": TEXT,
+}
 
-RESULT_KEY_PREFIXES = ("code_load", "utilisation", "covered_speed")
+RESULT_KEY_PREFIXES = {"code_load": "kN", "utilisation": "", "covered_speed": "km/h"}  # "<prefix>:<code load id>"
 
 SUMMARY_KEYS = (
     "impact_speed",

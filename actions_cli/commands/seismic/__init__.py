@@ -33,6 +33,7 @@ module of its own:
 from __future__ import annotations
 
 from actions_cli.cases.seismic import SeismicCase
+from actions_cli.commands import TEXT
 from actions_cli.commands.seismic import hazard, spectrum
 from actions_cli.commands.seismic.figures import add_figures
 from actions_cli.commands.seismic.inputs import record_inputs
@@ -42,32 +43,32 @@ from actions_cli.sheet import CaseSheet
 
 COMMAND = "seismic"
 
-RESULT_KEYS = (
-    "probability_factor",
-    "hazard_factor",
-    "kpz",
-    "period",
-    "spectral_shape_factor",
-    "spectral_acceleration",
-    "spectral_velocity",
-    "spectral_displacement",
-    "max_acceleration",
-    "max_velocity",
-    "max_displacement",
-    "corner_period_1",
-    "corner_period_2",
-    "c1",
-    "c2",
-    "c3",
-    "earthquake_design_category",
-    "design_coefficient",
-    "base_shear",
-    "level_forces",
+RESULT_KEYS = {  # result key → the unit it is reported in (commands.RESULT_KEYS_DOC)
+    "probability_factor": "",
+    "hazard_factor": "",
+    "kpz": "",
+    "period": "s",
+    "spectral_shape_factor": "",
+    "spectral_acceleration": "g0",
+    "spectral_velocity": "mm/s",
+    "spectral_displacement": "mm",
+    "max_acceleration": "g0",
+    "max_velocity": "mm/s",
+    "max_displacement": "mm",
+    "corner_period_1": "s",
+    "corner_period_2": "s",
+    "c1": "g0",
+    "c2": "g0*s",
+    "c3": "g0*s**2",
+    "earthquake_design_category": TEXT,
+    "design_coefficient": "",
+    "base_shear": "kN",
+    "level_forces": ("kN",),
     # unified view (a case with `impact:`)
-    "impact_reaction_force",
-    "impact_displacement",
-    "governing_action",
-)
+    "impact_reaction_force": "kN",
+    "impact_displacement": "mm",
+    "governing_action": TEXT,
+}
 
 SUMMARY_KEYS = (
     "kpz",
