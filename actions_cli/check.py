@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import os
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from actions_cli import expect, runner
@@ -21,23 +22,45 @@ class Outcome:
     ok: bool
 
 
-def discover(paths: list[Path]) -> list[Path]:
-    """Case files under the given paths (*.yaml, *.yml), sorted, each once."""
+SKIPPED_FOLDERS = frozenset({"node_modules", "venv", "__pycache__", "site-packages"})
+"""Folders never searched for case files (besides hidden ones and virtual environments)."""
+
+
+def _skipped(folder: Path) -> bool:
+    """A hidden folder, a virtual environment (has pyvenv.cfg) or a package folder."""
+    return folder.name.startswith(".") or folder.name in SKIPPED_FOLDERS or (folder / "pyvenv.cfg").exists()
+
+
+def _case_files(folder: Path) -> list[Path]:
+    """*.yaml and *.yml files under ``folder``, not entering skipped folders (see _skipped)."""
+    found = []
+    for root, dirs, files in os.walk(folder):  # symbolic links to folders are not followed
+        dirs[:] = sorted(d for d in dirs if not _skipped(Path(root) / d))
+        found.extend(
+            Path(root) / f for f in sorted(files) if Path(f).suffix in (".yaml", ".yml") and not f.startswith(".")
+        )
+    return found
+
+
+def discover(paths: list[Path]) -> tuple[list[Path], list[Problem]]:
+    """Case files under the given paths, sorted, each once; and the paths that do not exist.
+
+    A folder named explicitly is searched even if it would be skipped inside another one; a
+    file named explicitly is read whatever its name (the loader refuses what is not a file).
+    """
     found: list[Path] = []
     problems = []
     for p in paths:
         if p.is_dir():
-            found.extend(sorted(q for q in p.rglob("*") if q.suffix in (".yaml", ".yml") and q.is_file()))
-        elif p.is_file():
+            found.extend(_case_files(p))
+        elif p.exists() or p.is_symlink():
             found.append(p)
         else:
             problems.append(Problem(str(p), None, "", "no such file or folder"))
-    if problems:
-        raise InputError(problems)
     unique = list(dict.fromkeys(found))
-    if not unique:
+    if not unique and not problems:
         raise InputError([Problem(", ".join(map(str, paths)), None, "", "no case files (*.yaml, *.yml) found")])
-    return unique
+    return unique, problems
 
 
 def _text(e: expect.Expected | list[expect.Expected]) -> str:
@@ -63,17 +86,33 @@ class Report:
     failures: list[str]
     files: int
     cases_without_expect: list[str]
+    files_without_expect: list[str] = field(default_factory=list)
+    allow_empty: bool = False
+
+    @property
+    def failed(self) -> bool:
+        """An expectation not met, a calculation failed, or a file without expectations."""
+        empty = bool(self.files_without_expect) and not self.allow_empty
+        return bool(self.failures) or empty or any(not o.ok for o in self.outcomes)
 
 
-def run(paths: list[Path]) -> Report:
-    """Check every case file found under ``paths`` (bad files are reported, not fatal)."""
-    files = discover(paths)
-    report = Report([], [], [], len(files), [])
+def run(paths: list[Path], allow_empty: bool = False) -> Report:
+    """Check every case file found under ``paths``.
+
+    A bad file is reported and the others are still checked. A file whose cases have no
+    ``expect:`` block at all fails the check (deleting a block must not pass CI) unless
+    ``allow_empty``.
+    """
+    files, missing = discover(paths)
+    report = Report([], list(missing), [], len(files), [], allow_empty=allow_empty)
     for path in files:
         try:
             loaded = runner.load_file(path, None)
             report.outcomes.extend(check_file(loaded))
-            report.cases_without_expect.extend(f"{path}: {c.name}" for c in loaded.data.cases if not c.expect)
+            if not any(loaded.expectations.values()):
+                report.files_without_expect.append(str(path))
+            else:
+                report.cases_without_expect.extend(f"{path}: {c.name}" for c in loaded.data.cases if not c.expect)
         except InputError as exc:
             report.problems.extend(exc.problems)
         except CalculationError as exc:

@@ -25,7 +25,13 @@ app = typer.Typer(
 
 FILES = typer.Argument(..., help="YAML case files.", show_default=False)
 OUT = typer.Option(Path("reports"), "-o", "--out", help="Folder for the reports.")
-FORMAT = typer.Option("md,html", "--format", help="Report formats: md, html, both (md,html) or none.")
+REPORT_FORMATS = ("md", "html")
+"""The report formats, in the order written; `--format` takes a comma-separated list or "none"."""
+FORMAT = typer.Option(
+    ",".join(REPORT_FORMATS),
+    "--format",
+    help=f"Report formats: a comma-separated list of {', '.join(REPORT_FORMATS)}; or none.",
+)
 JSON = typer.Option(False, "--json", help="Print machine-readable results on stdout (and nothing else).")
 QUIET = typer.Option(False, "--quiet", "-q", help="Print nothing but errors.")
 DEBUG = typer.Option(False, "--debug", help="Show Python tracebacks of internal errors.")
@@ -41,9 +47,12 @@ def _formats(text: str) -> tuple[str, ...]:
     parts = tuple(p.strip().lower() for p in text.split(",") if p.strip())
     if parts == ("none",):
         return ()
-    bad = [p for p in parts if p not in ("md", "html")]
+    bad = [p for p in parts if p not in REPORT_FORMATS]
     if bad or not parts:
-        raise typer.BadParameter(f"expected md, html, md,html or none; got {text!r}", param_hint="--format")
+        raise typer.BadParameter(
+            f"expected a comma-separated list of {', '.join(REPORT_FORMATS)}, or none; got {text!r}",
+            param_hint="--format",
+        )
     return parts
 
 
@@ -133,8 +142,15 @@ _register("pier-collision", "Vehicle collision with a bridge pier, from first pr
 
 @app.command()
 def check(
-    paths: list[Path] | None = typer.Argument(None, help="Case files or folders (default: examples/)."),
-    quiet: bool = QUIET,
+    paths: list[Path] | None = typer.Argument(
+        None,
+        help="Case files or folders (default: examples/). Hidden folders, virtual environments and "
+        "node_modules are not searched unless named.",
+    ),
+    allow_empty: bool = typer.Option(
+        False, "--allow-empty", help="Accept files without an expect: block (by default they fail the check)."
+    ),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing when every check passes."),
     debug: bool = DEBUG,
 ) -> None:
     """Re-run case files and compare their results with their `expect:` blocks."""
@@ -143,11 +159,11 @@ def check(
         from actions_cli import check as chk
         from actions_cli.report import terminal
 
-        report = chk.run(list(paths) if paths else [Path("examples")])
+        report = chk.run(list(paths) if paths else [Path("examples")], allow_empty)
         terminal.check_table(report, quiet)
         if report.problems:
             _fail_input(report.problems)
-        if report.failures or any(not o.ok for o in report.outcomes):
+        if report.failed:
             raise typer.Exit(EXIT_FAILED)
 
     _guard(debug, body)

@@ -49,7 +49,7 @@ def results_table(loaded, sheets) -> None:
 def check_table(report, quiet: bool) -> None:
     """The pass/fail table of `actions check` and its summary line."""
     out = Console(highlight=False)
-    err = Console(stderr=True, highlight=False)
+    err = Console(stderr=True, highlight=False, soft_wrap=True)
     if not quiet and report.outcomes:
         table = Table(title="actions check", title_justify="left")
         for col in ("file", "case", "result", "expected", "got", ""):
@@ -60,9 +60,14 @@ def check_table(report, quiet: bool) -> None:
         out.print(table)
     for f in report.failures:
         err.print(f"calculation failed: {f}", markup=False)
+    for f in report.files_without_expect:
+        if not report.allow_empty:
+            err.print(f"{f}: no expect: block (use --allow-empty to accept files without expectations)", markup=False)
     for c in report.cases_without_expect:
         if not quiet:
             err.print(f"note: no expect: block in {c}", markup=False)
+    if quiet and not report.failed and not report.problems:
+        return
     passed = sum(o.ok for o in report.outcomes)
     failed = len(report.outcomes) - passed + len(report.failures)
     out.print(
