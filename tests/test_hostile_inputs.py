@@ -409,6 +409,31 @@ CORPUS += [
         "cases[0].pier.damping",
         ["write '5 %'"],
     ),
+    # issue 8: the design-model choice is one of three words
+    (
+        "design-model-unknown",
+        "impact",
+        impact(extra="    design_model: largest\n"),
+        6,
+        "cases[0].design_model",
+        ["envelope", "simplified", "time-history"],
+    ),
+    (
+        "design-model-misspelt-key",
+        "impact",
+        impact(extra="    design_modle: envelope\n"),
+        6,
+        "cases[0].design_modle",
+        ["design_model"],
+    ),
+    (
+        "pier-design-model-unknown",
+        "pier-collision",
+        pier(extra="    design_model: 2dof\n"),
+        6,
+        "cases[0].design_model",
+        ["envelope", "simplified", "time-history"],
+    ),
 ]
 
 
