@@ -9,14 +9,13 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-from actions_cli import commands, yamlio
+from actions_cli import commands, slugs, yamlio
 from actions_cli.cases.base import CaseFile, file_command, validate_file
 from actions_cli.errors import CalculationError, InputError, Problem, shown
 from actions_cli.sheet import CaseSheet
@@ -78,8 +77,8 @@ def to_json(loaded: LoadedFile, sheets: list[CaseSheet]) -> dict[str, Any]:
 
 
 def slug(text: str) -> str:
-    s = re.sub(r"[^A-Za-z0-9]+", "-", text).strip("-").lower()
-    return s[:48] or "case"
+    """File-name fragment of a case name (figures)."""
+    return slugs.slug(text, max_length=48)
 
 
 def render(loaded: LoadedFile, sheets: list[CaseSheet], formats: tuple[str, ...]) -> dict[str, str]:

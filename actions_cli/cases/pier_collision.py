@@ -21,7 +21,6 @@ with its file, line and key path.
 
 from __future__ import annotations
 
-import re
 from typing import Any, Literal
 
 from pydantic import field_validator, model_validator
@@ -29,6 +28,7 @@ from pydantic import field_validator, model_validator
 from actions_cli.cases.base import DAMPING_USUAL, CaseBase, OneOf, Strict, Text, lookup, quantity
 from actions_cli.errors import shown
 from actions_cli.cases.impact import DesignModel
+from actions_cli import slugs
 from actions_cli.mechanics import members
 from actions_cli.provisions import code_loads as cl
 from actions_cli.provisions import vehicles
@@ -36,7 +36,7 @@ from actions_cli.provisions import vehicles
 DEFAULT_CODE_LOADS: tuple[str, ...] = ("aashto-lrfd-3.6.5", "en1991-1-7-table-4.1:motorway")
 """Code loads compared with when a case gives no `code_loads`."""
 
-SUPPORTS: tuple[str, ...] = ("cantilever", "propped", "fixed-fixed", "pinned-pinned")
+SUPPORTS = members.SUPPORTS
 
 OptMass = quantity("mass", gt=0, optional=True)
 OptVelocity = quantity("velocity", gt=0, optional=True)
@@ -55,8 +55,8 @@ TopMass = quantity("mass", ge=0)
 
 
 def slug(text: str) -> str:
-    """Result-key id of a custom code load: lower case, runs of other characters as '-'."""
-    return re.sub(r"[^a-z0-9.]+", "-", text.lower()).strip("-.") or "code-load"
+    """Result-key id of a custom code load: lower case, runs of other characters than '.' as '-'."""
+    return slugs.slug(text, keep=".", default="code-load")
 
 
 class Vehicle(Strict):
@@ -146,7 +146,7 @@ class Column(Strict):
 
     section: Section
     height: Length
-    support: Literal["cantilever", "propped", "fixed-fixed", "pinned-pinned"]
+    support: Literal[members.SUPPORTS]
     impact_height: Length
     elastic_modulus: Modulus
     density: Density

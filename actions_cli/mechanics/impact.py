@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
 
-STANDARD_GRAVITY = 9.80665  # m/s², CGPM 1901 (the paper rounds to 9.81)
 TWO_PI = 2.0 * np.pi
 
 

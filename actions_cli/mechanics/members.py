@@ -41,7 +41,7 @@ import numpy as np
 
 from actions_cli.formula import formula
 
-SUPPORTS: tuple[str, ...] = ("cantilever", "propped", "fixed-fixed", "pinned-pinned")
+SUPPORTS = ("cantilever", "propped", "fixed-fixed", "pinned-pinned")
 """Support conditions understood by this module."""
 
 _HELD_TOP = frozenset({"propped", "fixed-fixed", "pinned-pinned"})

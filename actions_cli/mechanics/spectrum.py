@@ -31,11 +31,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
 from actions_cli.provisions import as1170_4
 
 #: Standard gravity (m/s²), used wherever an acceleration in g is converted. The paper uses 9.81.
-G = 9.80665
+G = STANDARD_GRAVITY
 
 _2PI = 2.0 * math.pi
 
