@@ -25,12 +25,14 @@ function stays an ordinary callable on floats and numpy arrays.
 from __future__ import annotations
 
 import functools
+import inspect
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 _PLACEHOLDER = re.compile(r"<([A-Za-z_][A-Za-z0-9_]*)>")
+_POWERED = re.compile(r"(<[A-Za-z_][A-Za-z0-9_]*>)\^")
 
 
 @dataclass
@@ -56,8 +58,68 @@ class Formula:
         return _PLACEHOLDER.findall(self.subst)
 
     def substitute(self, rendered: dict[str, str]) -> str:
-        """Fill the substitution template with already-rendered LaTeX values."""
-        return _PLACEHOLDER.sub(lambda m: rendered[m.group(1)], self.subst)
+        """Fill the substitution template with already-rendered LaTeX values.
+
+        A value raised to a power is bracketed: ``<h>^{0.75}`` gives ``(18.00\\,m)^{0.75}``,
+        never ``18.00 m^{0.75}``, which reads as a power of the unit alone.
+        """
+        bracketed = _POWERED.sub(r"(\1)^", self.subst)
+        return _PLACEHOLDER.sub(lambda m: rendered[m.group(1)], bracketed)
+
+    def shown_unit(self, name: str) -> str | None:
+        """The unit argument ``name`` is shown in: ``show``, else its SI unit written with '^'."""
+        if name in self.show:
+            return self.show[name]
+        unit = self.units[name]
+        return unit.replace("**", "^") if "**" in unit else None
+
+    def arguments(self, values: dict[str, Any]) -> dict[str, Any]:
+        """The entries of ``values`` that this formula's function takes."""
+        return {name: values[name] for name in self.parameters if name in values}
+
+    @property
+    def parameters(self) -> tuple[str, ...]:
+        return tuple(inspect.signature(self.func).parameters)
+
+
+@dataclass(frozen=True)
+class Branch:
+    """One branch of a piecewise formula: where it applies and the formula that applies there."""
+
+    when: str  # LaTeX of the condition, e.g. r"T \le T_m"
+    test: Callable[..., Any]  # keyword arguments (SI) → bool, elementwise on arrays
+    formula: Formula
+
+
+@dataclass(frozen=True)
+class Piecewise:
+    """A formula with branches (a code table's ranges, a model's regimes), tried in order.
+
+    Calling it evaluates elementwise on numpy arrays (the first branch whose test holds);
+    :meth:`choose` gives the branch of scalar arguments, which the sheet records with its
+    condition, so the branch rule is written once.
+    """
+
+    name: str
+    ref: str
+    branches: tuple[Branch, ...]
+
+    def choose(self, **values: Any) -> Branch:
+        for branch in self.branches:
+            if bool(branch.test(**values)):
+                return branch
+        raise ValueError(f"{self.name}: no branch applies to {values}")
+
+    def __call__(self, **values: Any) -> Any:
+        import numpy as np
+
+        conditions = [np.asarray(b.test(**values), dtype=bool) for b in self.branches]
+        results = [b.formula(**b.formula.arguments(values)) for b in self.branches]
+        shape = np.broadcast_shapes(*(np.shape(x) for x in conditions + results))
+        if not np.all(np.logical_or.reduce([np.broadcast_to(c, shape) for c in conditions])):
+            raise ValueError(f"{self.name}: no branch applies to some of the values")
+        out = np.select([np.broadcast_to(c, shape) for c in conditions], [np.broadcast_to(r, shape) for r in results])
+        return float(out) if out.ndim == 0 else out
 
 
 def formula(

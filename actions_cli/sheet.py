@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from actions_cli import units
-from actions_cli.formula import Formula
+from actions_cli.formula import Formula, Piecewise
 
 
 @dataclass(frozen=True)
@@ -169,23 +169,58 @@ class CaseSheet:
     def step(
         self,
         title: str,
-        f: Formula,
+        f: Formula | Piecewise,
         *,
         display: str | None = None,
         note: str = "",
         ref: str | None = None,
         **kwargs: float,
     ) -> float:
-        """Evaluate formula ``f`` on SI keyword arguments and record the step; return SI."""
+        """Evaluate formula ``f`` on SI keyword arguments and record the step; return SI.
+
+        A :class:`~actions_cli.formula.Piecewise` formula records the branch that applies,
+        its condition written before it ("T ≤ T_m ⇒ F = …").
+        """
+        latex = None
+        if isinstance(f, Piecewise):
+            branch = f.choose(**kwargs)
+            f, kwargs = branch.formula, branch.formula.arguments(kwargs)
+            latex = rf"{branch.when} \;\Rightarrow\; {f.latex}"
         value = f(**kwargs)
-        rendered = {}
-        for name in f.placeholders:
-            si_unit = f.units[name]
-            rendered[name] = Quantity.from_si(float(kwargs[name]), si_unit, f.show.get(name)).latex()
-        shown = display or f.display
-        result = Quantity.from_si(float(value), f.result_unit, shown)
-        self._append(title, ref or f.ref, f.latex, f.substitute(rendered), result, note)
+        result = Quantity.from_si(float(value), f.result_unit, display or f.display)
+        self._append(title, ref or f.ref, latex or f.latex, self._substituted(f, kwargs), result, note)
         return float(value)
+
+    def step_vector(
+        self,
+        title: str,
+        f: Formula,
+        *,
+        display: str | None = None,
+        note: str = "",
+        substituted: str | None = None,
+        **kwargs: Any,
+    ) -> list[float]:
+        """Evaluate ``f`` elementwise (array arguments, e.g. one value per storey) and record one
+        step whose result is the list; ``substituted`` replaces the substituted formula, which
+        is otherwise written with the first element's values. Returns the SI values."""
+        import numpy as np
+
+        values = np.atleast_1d(np.asarray(f(**kwargs), dtype=float))
+        result = [Quantity.from_si(float(v), f.result_unit, display or f.display) for v in values]
+        if substituted is None:
+            first = {k: np.atleast_1d(np.asarray(v, dtype=float))[0] for k, v in kwargs.items()}
+            substituted = self._substituted(f, first)
+        self._append(title, f.ref, f.latex, substituted, result, note)
+        return [float(v) for v in values]
+
+    @staticmethod
+    def _substituted(f: Formula, kwargs: dict[str, Any]) -> str:
+        rendered = {
+            name: Quantity.from_si(float(kwargs[name]), f.units[name], f.shown_unit(name)).latex()
+            for name in f.placeholders
+        }
+        return f.substitute(rendered)
 
     def record(
         self,
