@@ -1,0 +1,217 @@
+"""Reading ground-acceleration records (actions_cli.records): columns files and PEER .AT2.
+
+The expected numbers are written into the test texts (or are those of the shipped synthetic
+record, read independently with numpy.loadtxt).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from actions_cli import records
+from actions_cli.records import RecordError
+
+DATA = Path(__file__).parent / "data"
+G = 9.80665
+
+
+def error(func, *args, **kwargs) -> RecordError:
+    with pytest.raises(RecordError) as caught:
+        func(*args, **kwargs)
+    return caught.value
+
+
+# ---------------------------------------------------------------------------------------
+# PEER NGA .AT2
+# ---------------------------------------------------------------------------------------
+
+
+def test_at2_file_matches_the_two_column_file():
+    rec = records.read_record(DATA / "synthetic_record.AT2")
+    _, a = np.loadtxt(DATA / "synthetic_record.txt").T
+    assert rec.format == "peer-at2"
+    assert rec.npts == 2001 and rec.time_step == 0.01
+    assert rec.units == "g0"
+    assert rec.header[2] == "ACCELERATION TIME SERIES IN UNITS OF G"
+    assert (rec.first_line, rec.last_line) == (5, 5 + 2001 // 5)
+    # 7 significant digits in the AT2 file
+    np.testing.assert_allclose(rec.values * G, a, rtol=1e-6, atol=1e-7 * np.max(np.abs(a)))
+
+
+AT2 = """\
+PEER NGA STRONG MOTION DATABASE RECORD
+TEST EVENT, STATION, 090
+ACCELERATION TIME SERIES IN UNITS OF G
+NPTS=    7, DT=   .0050 SEC
+  .1000000E-01 -.2000000E-01  .3000000E-01 -.4000000E-01  .5000000E-01
+  .6000000E-01 -.7000000D-01
+"""
+
+
+def test_at2_text():
+    rec = records.parse_peer_at2(AT2)
+    np.testing.assert_array_equal(rec.values, [0.01, -0.02, 0.03, -0.04, 0.05, 0.06, -0.07])
+    assert rec.time_step == 0.005 and rec.units == "g0"
+    assert (rec.first_line, rec.last_line) == (5, 6)
+
+
+def test_at2_old_header_and_cm_units():
+    text = AT2.replace("IN UNITS OF G", "IN UNITS OF CM/S/S").replace(
+        "NPTS=    7, DT=   .0050 SEC", "    7   .0050    NPTS, DT"
+    )
+    rec = records.parse_peer_at2(text)
+    assert rec.time_step == 0.005 and rec.units == "cm/s^2" and rec.npts == 7
+
+
+def test_at2_unknown_units_are_left_to_the_case():
+    rec = records.parse_peer_at2(AT2.replace("IN UNITS OF G", "IN UNITS OF FURLONGS"))
+    assert rec.units is None
+
+
+def test_at2_bad_header():
+    err = error(records.parse_peer_at2, AT2.replace("NPTS=    7, DT=   .0050 SEC", "SEVEN POINTS"))
+    assert err.line == 4 and "NPTS" in err.message
+    assert error(records.parse_peer_at2, "PEER\nONLY TWO LINES\n").line == 2
+
+
+def test_at2_count_must_match_npts():
+    err = error(records.parse_peer_at2, AT2.replace("NPTS=    7", "NPTS=    9"))
+    assert err.line == 6 and "7 values" in err.message and "NPTS = 9" in err.message
+    err = error(records.parse_peer_at2, AT2.replace("NPTS=    7", "NPTS=    5"))
+    assert err.line == 6 and "more values than NPTS = 5" in err.message
+
+
+def test_at2_nan_and_text_refused_with_the_line():
+    err = error(records.parse_peer_at2, AT2.replace("-.7000000D-01", "NaN"))
+    assert err.line == 6 and "'NaN' is not a finite number" in err.message
+    err = error(records.parse_peer_at2, AT2.replace("-.4000000E-01", "-.4000O00E-01"))
+    assert err.line == 5 and "is not a number" in err.message
+    assert str(err).startswith("line 5: ")
+
+
+# ---------------------------------------------------------------------------------------
+# columns
+# ---------------------------------------------------------------------------------------
+
+
+def test_two_column_csv_with_comments():
+    text = "# station X\n% exported\n! units cm/s^2\n\ntime,acc\n0.000,0.5\n0.005,-1.5e-1\n0.010, 2\n0.015 ,1E-2\n"
+    # 'time,acc' is a header without a comment mark: refused, with a hint, unless skipped
+    err = error(records.parse_columns, text, column=2, time_column=1)
+    assert err.line == 5 and "column 1: 'time' is not a number" in err.message and "skip_rows" in err.message
+    text = text.replace("time,acc\n", "")
+    rec = records.parse_columns(text, column=2, time_column=1)
+    np.testing.assert_array_equal(rec.values, [0.5, -0.15, 2.0, 0.01])
+    assert rec.time_step == pytest.approx(0.005, rel=1e-12)
+    assert rec.start_time == 0.0
+    assert rec.header == ("# station X", "% exported", "! units cm/s^2")
+    assert (rec.first_line, rec.last_line) == (5, 8)
+    assert rec.units is None
+
+
+def test_skip_rows():
+    text = "time acc\n(s) (g)\n0 1\n0.01 2\n0.02 3\n"
+    rec = records.parse_columns(text, column=2, time_column=1, skip_rows=2)
+    np.testing.assert_array_equal(rec.values, [1.0, 2.0, 3.0])
+    assert rec.header == ("time acc", "(s) (g)")
+    assert rec.first_line == 3
+
+
+def test_one_column_without_times():
+    rec = records.parse_columns("# one column, dt from the case\n0.1\n0.2\n-0.3\n")
+    np.testing.assert_array_equal(rec.values, [0.1, 0.2, -0.3])
+    assert rec.time_step is None
+
+
+def test_multi_column_picks_the_column():
+    rec = records.parse_columns("1 2 3\n4 5 6\n", column=3)
+    np.testing.assert_array_equal(rec.values, [3.0, 6.0])
+
+
+def test_time_column_may_start_late_and_carry_rounding():
+    # dt = 1/300 s printed with 7 decimals: off the grid by up to 5e-8 s, 1.5e-5 of a step
+    text = "".join(f"{2.0 + i / 300:.7f} {i}\n" for i in range(5))
+    rec = records.parse_columns(text, column=2, time_column=1)
+    assert rec.start_time == 2.0
+    assert rec.time_step == pytest.approx(1 / 300, rel=1e-5)
+
+
+def test_non_uniform_time_column_refused_with_the_line():
+    text = "0.00 1\n0.01 2\n0.02 3\n0.035 4\n0.04 5\n0.05 6\n"
+    err = error(records.parse_columns, text, column=2, time_column=1)
+    assert err.line == 4 and "uniform grid" in err.message and "0.035" in err.message
+
+
+def test_decreasing_time_refused_with_the_line():
+    err = error(records.parse_columns, "0 1\n0.02 2\n0.01 3\n0.03 4\n", column=2, time_column=1)
+    assert err.line == 3 and "does not increase" in err.message
+
+
+@pytest.mark.parametrize("bad", ["nan", "NaN", "inf", "-Infinity"])
+def test_nan_refused_with_the_line(bad):
+    err = error(records.parse_columns, f"# header\n0.1\n0.2\n{bad}\n0.3\n")
+    assert err.line == 4 and "is not a finite number" in err.message
+
+
+@pytest.mark.parametrize("bad", ["abc", "1,5;2", "0.1#", "1_000", "0x10", "0.1 STATION"])
+def test_text_refused_with_the_line(bad):
+    err = error(records.parse_columns, f"0.1\n{bad}\n0.3\n")
+    assert err.line == 2 and "is not a number" in err.message
+
+
+def test_decimal_comma_refused():
+    err = error(records.parse_columns, "0.1 0.2\n0,005 0,13\n", column=2, time_column=1)
+    assert err.line == 2 and "column 2: '005' looks like the decimals of a decimal comma" in err.message
+
+
+def test_missing_column_refused_with_the_line():
+    err = error(records.parse_columns, "1 2\n3 4\n5\n", column=2)
+    assert err.line == 3 and "column 2 was asked for" in err.message
+
+
+def test_too_few_samples_and_bad_options():
+    assert "at least 2 samples" in error(records.parse_columns, "# nothing\n0.1\n").message
+    assert error(records.parse_columns, "1\n2\n", column=0).line is None
+    assert "both 1" in error(records.parse_columns, "1 2\n3 4\n", column=1, time_column=1).message
+    assert "skip_rows" in error(records.parse_columns, "1\n2\n", skip_rows=-1).message
+
+
+# ---------------------------------------------------------------------------------------
+# files and paths
+# ---------------------------------------------------------------------------------------
+
+
+def test_format_from_the_extension(tmp_path):
+    assert records.format_for("quake.AT2") == "peer-at2"
+    assert records.format_for("quake.at2") == "peer-at2"
+    assert records.format_for("quake.csv") == "columns"
+    path = tmp_path / "record.csv"
+    path.write_text("0,1\n0.01,2\n", encoding="utf-8")
+    rec = records.read_record(path, column=2, time_column=1)
+    assert rec.time_step == pytest.approx(0.01) and rec.format == "columns"
+
+
+def test_missing_file_and_unknown_format(tmp_path):
+    err = error(records.read_record, tmp_path / "nope.txt")
+    assert err.line is None and "cannot read" in err.message
+    assert "unknown record format" in error(records.read_record, DATA / "synthetic_record.txt", "wav").message
+
+
+def test_paths_outside_the_case_folder_are_refused(tmp_path):
+    case_dir = tmp_path / "cases"
+    (case_dir / "records").mkdir(parents=True)
+    inside = case_dir / "records" / "a.txt"
+    inside.write_text("1\n2\n", encoding="utf-8")
+    (tmp_path / "secret.txt").write_text("1\n2\n", encoding="utf-8")
+    assert records.resolve_path(case_dir, "records/a.txt") == inside.resolve()
+    assert records.resolve_path(case_dir, "records/../records/a.txt") == inside.resolve()
+    for name in ("../secret.txt", str(tmp_path / "secret.txt"), "records/../../secret.txt"):
+        err = error(records.resolve_path, case_dir, name)
+        assert "inside the case file's folder" in err.message and err.line is None
+    if hasattr(os, "symlink"):
+        (case_dir / "link.txt").symlink_to(tmp_path / "secret.txt")
+        assert "inside" in error(records.resolve_path, case_dir, "link.txt").message
