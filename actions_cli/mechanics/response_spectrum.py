@@ -228,7 +228,8 @@ def _chunks(acc, dt: float, omega, zeta: float):
             yield p0, b0, outputs.reshape(group, 3, n, span), (last_valid if b0 + span == nblocks else None)
 
 
-def _validate(acceleration, time_step, periods):
+def _record(acceleration, time_step):
+    """The record as a float array and its time step, checked."""
     acc = np.asarray(acceleration, dtype=float)
     if acc.ndim != 1 or acc.size < 2:
         raise ValueError("the acceleration record must be a 1-D sequence of at least 2 samples")
@@ -237,6 +238,11 @@ def _validate(acceleration, time_step, periods):
     dt = float(time_step)
     if not (dt > 0.0 and math.isfinite(dt)):
         raise ValueError(f"time step must be > 0 s, got {time_step!r}")
+    return acc, dt
+
+
+def _validate(acceleration, time_step, periods):
+    acc, dt = _record(acceleration, time_step)
     t = np.atleast_1d(np.asarray(periods, dtype=float))
     if t.ndim != 1 or t.size == 0 or not np.all((t > 0.0) & np.isfinite(t)):
         raise ValueError("periods must be a non-empty 1-D sequence of finite periods > 0 s")
@@ -300,6 +306,8 @@ def subdivide(acceleration, factor: int):
     """The same piecewise-linear record sampled ``factor`` times more finely (exact: linear
     interpolation of a piecewise-linear function reproduces it)."""
     acc = np.asarray(acceleration, dtype=float)
+    if int(factor) != factor or factor < 1:
+        raise ValueError(f"subdivision factor must be an integer >= 1, got {factor!r}")
     if factor == 1:
         return acc
     frac = np.arange(factor) / factor
@@ -454,13 +462,13 @@ def baseline_correction(acceleration, time_step, method: str = "none"):
     * ``linear``: v_b = c1·t, i.e. a constant c1 subtracted from the acceleration;
     * ``quadratic``: v_b = c1·t + c2·t², i.e. c1 + 2·c2·t subtracted from the acceleration.
     """
-    acc = np.asarray(acceleration, dtype=float)
+    acc, dt = _record(acceleration, time_step)
     if method not in BASELINES:
         raise ValueError(f"baseline must be one of {', '.join(BASELINES)}, got {method!r}")
     if method == "none":
         return acc.copy(), ()
-    t = np.arange(acc.size) * float(time_step)
-    velocity = _velocity(acc, float(time_step))
+    t = np.arange(acc.size) * dt
+    velocity = _velocity(acc, dt)
     powers = 1 if method == "linear" else 2
     basis = np.stack([t**k for k in range(1, powers + 1)], axis=1)
     coefficients, *_ = np.linalg.lstsq(basis, velocity, rcond=None)
@@ -498,12 +506,7 @@ def ground_motion(acceleration, time_step) -> GroundMotion:
     (a_{n+1} − a_n)s³/(6Δt) (at s = Δt: d_n + v_nΔt + Δt²(2a_n + a_{n+1})/6). Peaks of |v|
     inside a step are where a changes sign, those of |d| at the roots of v(s) in (0, Δt).
     """
-    acc = np.asarray(acceleration, dtype=float)
-    dt = float(time_step)
-    if acc.ndim != 1 or acc.size < 2 or not np.all(np.isfinite(acc)):
-        raise ValueError("the acceleration record must be a finite 1-D sequence of at least 2 samples")
-    if not (dt > 0.0 and math.isfinite(dt)):
-        raise ValueError(f"time step must be > 0 s, got {time_step!r}")
+    acc, dt = _record(acceleration, time_step)
     a0, a1 = acc[:-1], acc[1:]
     v = _velocity(acc, dt)
     d = np.empty(acc.size)
