@@ -7,7 +7,9 @@ Prints timings, ratios and the agreement; no asserts (machines are noisy). Targe
 the same record and grid, at 1e-6 agreement; 60 000 steps × 500 periods in under 1 s. Every
 ratio is against a baseline timed in this process, interleaved with ours; wall time (best of
 N) and process CPU time are both shown, because on a shared machine the wall time also
-counts waiting for a core.
+counts waiting for a core. In each round ours runs right after eqsig, whose large arrays
+leave the caches cold, so the ratio is conservative; the call without free vibration runs
+second, warm, and shows the difference (the free-vibration peak itself costs microseconds).
 """
 
 from __future__ import annotations
