@@ -114,7 +114,8 @@ class Piecewise:
         import numpy as np
 
         conditions = [np.asarray(b.test(**values), dtype=bool) for b in self.branches]
-        results = [b.formula(**b.formula.arguments(values)) for b in self.branches]
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # branches not taken may not exist
+            results = [b.formula(**b.formula.arguments(values)) for b in self.branches]
         shape = np.broadcast_shapes(*(np.shape(x) for x in conditions + results))
         if not np.all(np.logical_or.reduce([np.broadcast_to(c, shape) for c in conditions])):
             raise ValueError(f"{self.name}: no branch applies to some of the values")

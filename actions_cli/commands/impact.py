@@ -243,23 +243,19 @@ def _simplified(sheet: CaseSheet, case: ImpactCase, *, V, T, Tm, hard) -> tuple[
             Tm=Tm,
         )
         sheet.result("peak_force_cap", "Force cap F_peak", F_cap, "N")
+        F = sheet.step(
+            "Generalised model: the force capped where T ≤ T_m, the hard-model force where T > T_m",
+            mech.generalised_force,
+            M=M,
+            V=V,
+            T=T,
+            Tm=Tm,
+        )
+        A = F / M
         if T <= Tm:
-            F, A = F_cap, F_cap / M
             D = sheet.step("Displacement under the capped force", mech.capped_displacement, F=F_cap, M=M, T=T)
-            sheet.record(
-                "Generalised model, branch T ≤ T_m: the force is capped",
-                "Unified model, Section 5, Figure 13",
-                r"F_s = F_{peak}",
-                Quantity.from_si(F, "N"),
-            )
             sheet.model = "Generalised model (Section 5, T ≤ Tm: flat cap) and the 2DOF time history"
         else:
-            sheet.record(
-                "Generalised model, branch T > T_m: the hard-projectile values apply",
-                "Unified model, Section 5, Figure 13",
-                r"F_s = M \frac{2\pi}{T} V",
-                Quantity.from_si(F, "N"),
-            )
             sheet.model = "Generalised model (Section 5, T > Tm: hard-model values) and the 2DOF time history"
     E = sheet.step("Kinetic energy delivered to the target", kinetic_energy, M=M, V=V)
     if Tm is None or T > Tm:
@@ -387,7 +383,10 @@ def _design_values(sheet: CaseSheet, case: ImpactCase, *, simplified, th) -> tup
     M = case.target.mass
     hard = not case.projectile.is_soft
     paper = design_value.ModelValue(
-        "simplified", "Section 4 hard model" if hard else "Section 5 generalised model", "F_s", F_s
+        "simplified",
+        "Section 4 hard model" if hard else "Section 5 generalised model",
+        "F_h" if hard else "F_{gen}",
+        F_s,
     )
     history = design_value.ModelValue("time-history", _contact_note(case)[0], "F_{TH}", th.reaction_force)
     chosen, F = design_value.record_design_force(

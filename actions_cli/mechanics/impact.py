@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from actions_cli.constants import STANDARD_GRAVITY
-from actions_cli.formula import formula
+from actions_cli.formula import Branch, Piecewise, formula
 
 TWO_PI = 2.0 * np.pi
 
@@ -157,16 +157,50 @@ def capped_displacement(F, M, T):
     return F / M / (TWO_PI / T) ** 2
 
 
+@formula(
+    ref="Unified model, Section 5, Figure 13 (flat segment: radial line for T_m meets Eq. 3)",
+    latex=r"F_{gen} = M \frac{2\pi}{T_m} V",
+    subst=r"<M> \times \frac{2\pi}{<Tm>} \times <V>",
+    units={"M": "kg", "Tm": "s", "V": "m/s"},
+    result_unit="N",
+    display="kN",
+)
+def _capped_branch(M, V, Tm):
+    return M * TWO_PI / Tm * V
+
+
+@formula(
+    ref="Unified model, Section 5, Figure 13 (hyperbolic segment: the hard-projectile values)",
+    latex=r"F_{gen} = M \frac{2\pi}{T} V",
+    subst=r"<M> \times \frac{2\pi}{<T>} \times <V>",
+    units={"M": "kg", "T": "s", "V": "m/s"},
+    result_unit="N",
+    display="kN",
+)
+def _hyperbola_branch(M, V, T):
+    return M * TWO_PI / T * V
+
+
+generalised_force = Piecewise(
+    name="generalised_force",
+    ref="Unified model, Section 5, Figure 13",
+    branches=(
+        Branch(r"T \le T_m", lambda T, Tm, **_: np.asarray(T) <= np.asarray(Tm), _capped_branch),
+        Branch(r"T > T_m", lambda T, Tm, **_: np.asarray(T) > np.asarray(Tm), _hyperbola_branch),
+    ),
+)
+"""The generalised model's force (Section 5, Figure 13): capped at M·2πV/T_m where T ≤ T_m,
+else the hard-projectile force M·2πV/T. Tm = 0 (a hard projectile) gives Section 4."""
+
+
 def generalised_response(V, T, Tm=0.0):
     """Acceleration and displacement demand of the generalised model (Section 5, Figure 13).
 
-    A = 2πV/max(T, Tm) and Δ = A/(2π/T)². Tm = 0 (a hard projectile) gives the Section 4
-    values A = 2πV/T, Δ = VT/2π. Works elementwise on numpy arrays.
+    A = F_gen/M (:data:`generalised_force`, i.e. 2πV/max(T, Tm)) and Δ = A/(2π/T)². Tm = 0
+    (a hard projectile) gives the Section 4 values A = 2πV/T, Δ = VT/2π. Elementwise on arrays.
     """
-    V = np.asarray(V, dtype=float)
     T = np.asarray(T, dtype=float)
-    governing = np.maximum(T, np.asarray(Tm, dtype=float))
-    A = TWO_PI * V / governing
+    A = np.asarray(generalised_force(M=1.0, V=np.asarray(V, dtype=float), T=T, Tm=np.asarray(Tm, dtype=float)))
     return A, A * (T / TWO_PI) ** 2
 
 

@@ -93,7 +93,7 @@ def demand_models(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel, rule: str)
         note="treats the vehicle as rigid; not used for the design force",
     )
 
-    F_gen = _generalised(sheet, M=M, V=V, T=T, Tm=Tm, F_h=F_h)
+    F_gen = _generalised(sheet, M=M, V=V, T=T, Tm=Tm)
     F_en = _en_annex_c(sheet, m=m, k=k, vr=vr)
     th = _two_dof(sheet, m=m, k=k, nu=nu, vr=vr, pier=pier)
     F_th, F_c = float(th.reaction_force), float(th.contact_force)
@@ -101,30 +101,20 @@ def demand_models(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel, rule: str)
     return Demands(Tm=Tm, V=V, F_h=F_h, F_gen=F_gen, F_en=F_en, F_th=F_th, F_c=F_c, th=th, F_d=F_d, governing=governing)
 
 
-def _generalised(sheet: CaseSheet, *, M, V, T, Tm, F_h) -> float:
+def _generalised(sheet: CaseSheet, *, M, V, T, Tm) -> float:
     """Section 5: the generalised model's force."""
-    F_cap = sheet.step(
+    sheet.step(
         "Force cap of the soft vehicle (radial line for T_m meets the hyperbola)", mech.peak_force_cap, M=M, V=V, Tm=Tm
     )
-    branch = f"T = {q(T, 's')}, T_m = {q(Tm, 's')}"
-    if T <= Tm:
-        F_gen = F_cap
-        sheet.record(
-            "Generalised model: T ≤ T_m, the force is capped",
-            "Unified model, Section 5, Figure 13",
-            r"T \leq T_m \;\Rightarrow\; F_{gen} = F_{peak}",
-            Quantity.from_si(F_gen, "N"),
-            note=branch,
-        )
-    else:
-        F_gen = F_h
-        sheet.record(
-            "Generalised model: T > T_m, the hard-model force governs",
-            "Unified model, Section 5, Figure 13",
-            r"T > T_m \;\Rightarrow\; F_{gen} = M \frac{2\pi}{T} V",
-            Quantity.from_si(F_gen, "N"),
-            note=branch,
-        )
+    F_gen = sheet.step(
+        "Generalised model: the force capped where T ≤ T_m, the hard-model force where T > T_m",
+        mech.generalised_force,
+        M=M,
+        V=V,
+        T=T,
+        Tm=Tm,
+        note=f"T = {q(T, 's')}, T_m = {q(Tm, 's')}",
+    )
     sheet.result("generalised_force", "Generalised force", F_gen, "N")
     return F_gen
 
