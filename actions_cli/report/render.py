@@ -65,9 +65,28 @@ def _mathml(latex: str) -> Markup:
         return Markup('<code class="tex">') + latex + Markup("</code>")
 
 
-def _md_text(value: Any) -> str:
-    """User or computed text made safe for a Markdown table cell (HTML and pipes escaped)."""
-    return html.escape(str(value), quote=False).replace("|", "\\|").replace("\n", " ")
+_MD_INLINE = re.compile(r"[\\`*_\[\]#~$|]")  # emphasis, code, links/images, headings, strike, math, cells
+_MD_AUTOLINK = re.compile(r"(?<=[A-Za-z0-9])(:)(?=//)|(?<=\bwww)(\.)", re.IGNORECASE)  # GFM bare-URL links
+_MD_BLOCK = re.compile(r"^(\s*\d*)([-+.)])(?=\s|$)")  # a list marker ("- ", "+ ", "1. ", "2) ") at the start
+
+
+def md_text(value: Any) -> str:
+    """User or computed text made inert in Markdown: one line, HTML escaped, and every
+    character that could start Markdown syntax (a link, an image, emphasis, a code span, a
+    table cell, math, a bare-URL autolink, a list) backslash-escaped, so it reads as written."""
+    text = html.escape(str(value), quote=False).replace("\r", " ").replace("\n", " ")
+    text = _MD_AUTOLINK.sub(r"\\\g<0>", _MD_INLINE.sub(r"\\\g<0>", text))
+    return _MD_BLOCK.sub(r"\1\\\2", text)
+
+
+def md_code(value: Any) -> str:
+    """Text as one Markdown code span, shown exactly as written: the fence is one backtick
+    longer than any run of backticks inside, padded when the text starts or ends with one."""
+    text = str(value).replace("\r", " ").replace("\n", " ")
+    longest = max((len(run) for run in re.findall(r"`+", text)), default=0)
+    fence = "`" * (longest + 1)
+    pad = " " if text[:1] in ("`", " ") or text[-1:] in ("`", " ") else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
 
 
 _SVG_ID = re.compile(r'\bid="([^"]+)"')
@@ -127,7 +146,8 @@ def environment(autoescape: bool) -> jinja2.Environment:
         keep_trailing_newline=True,
     )
     env.filters["mathml"] = _mathml
-    env.filters["md"] = _md_text
+    env.filters["md"] = md_text
+    env.filters["md_code"] = md_code
     env.filters["value"] = _result_text
     env.filters["input_value"] = _input_text
     env.filters["latex_value"] = _latex_result
