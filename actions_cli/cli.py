@@ -55,18 +55,27 @@ def _fail_input(problems) -> None:
 
 
 def _guard(debug: bool, body) -> None:
-    """Run ``body`` turning input and calculation errors into messages and exit codes."""
+    """Run ``body`` turning input, output and calculation errors into messages and exit codes;
+    SIGTERM is handled like SIGINT (temporaries removed, no traceback)."""
+    from actions_cli import interrupts
     from actions_cli.errors import CalculationError, InputError
+    from actions_cli.report.writer import OutputError
 
     try:
-        body()
+        with interrupts.handled():
+            body()
     except typer.Exit:
         raise
     except InputError as exc:
         _fail_input(exc.problems)
+    except OutputError as exc:
+        _stderr().print(f"error: {exc}", markup=False)
+        raise typer.Exit(exc.exit_code) from None
     except CalculationError as exc:
         _stderr().print(f"calculation failed: {exc}", markup=False)
         raise typer.Exit(EXIT_FAILED) from None
+    except interrupts.Terminated:
+        raise typer.Exit(143) from None
     except KeyboardInterrupt:
         raise typer.Exit(130) from None
     except Exception as exc:  # an internal error: a bug to report, not bad input
@@ -82,23 +91,14 @@ def _calculate(command: str, files: list[Path], out: Path, fmt: str, as_json: bo
     formats = _formats(fmt)
 
     def body() -> None:
+        from functools import partial
+
         from actions_cli import runner
         from actions_cli.report import terminal
 
         runner.check_stems(files)
         loaded = runner.load_files(files, command)
-        results = []
-        with terminal.progress(len(loaded), quiet or len(loaded) < 2) as advance:
-            for lf in loaded:
-                results.append((lf, runner.compute(lf)))
-                advance()
-        rendered = {}
-        if formats:
-            with terminal.progress(len(results), quiet or len(results) < 2, "writing reports") as advance:
-                for lf, sheets in results:
-                    rendered.update(runner.render(lf, sheets, formats))
-                    advance()
-        written = runner.write_atomic(out, rendered) if rendered else []
+        results, written = runner.run(loaded, out, formats, partial(terminal.progress, hidden=quiet))
         if as_json:
             sys.stdout.write(runner.dumps([runner.to_json(lf, s) for lf, s in results]) + "\n")
         elif not quiet:
@@ -169,5 +169,12 @@ def _root(
 
 
 def main() -> None:
-    """Console-script entry point."""
-    app()
+    """Console-script entry point. Once the command has finished, SIGINT and SIGTERM are
+    ignored, so an interrupt during interpreter shutdown prints nothing."""
+    from actions_cli import interrupts
+
+    interrupts.CONSOLE.set()
+    try:
+        app()
+    finally:
+        interrupts.ignore()

@@ -1,25 +1,32 @@
 """From case files to sheets and report files: load, validate, compute, render, write.
 
 Nothing is written until every file has been read, validated and computed: bad input in
-any file means no report at all (exit code 2), and each report file is written to a
-temporary name first and then renamed, so a reader never sees half a file.
+any file means no report at all (exit code 2). The report files of a run are written all
+or none (:mod:`actions_cli.report.writer`).
+
+Every case is computed, and every figure drawn, under one warnings filter
+(:func:`guarded`): a warning from numpy or the engine becomes a warning on that case's
+sheet, and a result that is not a finite number fails the case, so nothing reaches stderr
+raw and no ``inf`` or ``nan`` is reported as a value.
 """
 
 from __future__ import annotations
 
 import json
-import os
+import math
 import re
-import tempfile
+import warnings
+from collections.abc import Callable, Iterator
+from contextlib import AbstractContextManager, contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-from actions_cli import commands, expect, yamlio
+from actions_cli import commands, expect, interrupts, yamlio
 from actions_cli.cases.base import CaseFile, validate_file
 from actions_cli.errors import CalculationError, InputError, Problem
-from actions_cli.sheet import CaseSheet
+from actions_cli.sheet import CaseSheet, Quantity
 
 FORMATS = ("md", "html")
 
@@ -107,16 +114,75 @@ def load_files(paths: list[Path], command: str | None) -> list[LoadedFile]:
     return loaded
 
 
-def compute(loaded: LoadedFile) -> list[CaseSheet]:
-    """Every case of a file as a sheet (raises CalculationError with the case named)."""
+_QUIET_CATEGORIES = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
+
+
+@contextmanager
+def guarded(case_name: str, figure: str | None = None) -> Iterator[list[str]]:
+    """Run a case's calculation (or one of its figures) with its warnings caught, not printed.
+
+    Yields the list that receives one sheet-warning text per warning raised (library
+    deprecation notices, which say nothing about the case, are dropped). Arithmetic that
+    fails is reported as a :class:`CalculationError` naming the case (and the figure).
+    """
+    where = f"case '{case_name}'" + (f", figure '{figure}'" if figure else "")
+    messages: list[str] = []
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            for category in _QUIET_CATEGORIES:
+                warnings.simplefilter("ignore", category)
+            yield messages
+    except OverflowError:
+        raise CalculationError(f"{where}: a value overflows (the inputs are beyond what can be computed)") from None
+    except (ValueError, ZeroDivisionError, FloatingPointError) as exc:
+        raise CalculationError(f"{where}: {exc}") from None
+    interrupts.checkpoint()
+    for w in caught:
+        messages.append(f"numerical warning in {where}: {w.message} (check the values that depend on it)")
+
+
+def _not_finite(sheet: CaseSheet) -> str | None:
+    """The first value on the sheet that is not a finite number, described, or None."""
+    values = [(f"result '{r.key}'", r.value) for r in sheet.results.values()]
+    values += [(f"step {s.number} ({s.title})", s.result) for s in sheet.steps]
+    values += [(f"input '{i.description}'", i.value) for i in sheet.inputs]
+    for what, value in values:
+        for q in value if isinstance(value, list) else [value]:
+            if isinstance(q, Quantity) and not math.isfinite(q.value):
+                return f"{what} is {q.value} {q.unit}".rstrip()
+    return None
+
+
+def compute_case(module: ModuleType, case: Any) -> CaseSheet:
+    """One case's sheet, computed under :func:`guarded` (raises CalculationError)."""
+    with guarded(case.name) as messages:
+        try:
+            sheet = module.build(case)
+        except CalculationError as exc:
+            raise CalculationError(f"case '{case.name}': {exc}") from None
+    bad = _not_finite(sheet)
+    if bad:
+        hint = f"; {messages[0]}" if messages else ""
+        raise CalculationError(
+            f"case '{case.name}': {bad}: the inputs are beyond what the calculation can represent{hint}"
+        )
+    for m in messages:
+        sheet.warn(m)
+    return sheet
+
+
+def compute(loaded: LoadedFile, on_case: Callable[[str], None] | None = None) -> list[CaseSheet]:
+    """Every case of a file as a sheet (raises CalculationError with the file and case named);
+    ``on_case(name)`` is called after each case (progress)."""
     sheets = []
     for case in loaded.data.cases:
         try:
-            sheets.append(loaded.module.build(case))
+            sheets.append(compute_case(loaded.module, case))
         except CalculationError as exc:
-            raise CalculationError(f"{loaded.path}: case '{case.name}': {exc}") from None
-        except (ValueError, ZeroDivisionError, FloatingPointError) as exc:
-            raise CalculationError(f"{loaded.path}: case '{case.name}': {exc}") from None
+            raise CalculationError(f"{loaded.path}: {exc}") from None
+        if on_case:
+            on_case(case.name)
     return sheets
 
 
@@ -130,8 +196,24 @@ def slug(text: str) -> str:
     return s[:48] or "case"
 
 
-def render(loaded: LoadedFile, sheets: list[CaseSheet], formats: tuple[str, ...]) -> dict[str, str]:
-    """All report files of one input file: relative path → text."""
+def draw(sheet: CaseSheet, fig: Any) -> str:
+    """The text of one figure or data file, drawn under :func:`guarded`; its warnings go on
+    the sheet."""
+    with guarded(sheet.name, fig.name) as messages:
+        text = fig.render()
+    for m in messages:
+        sheet.warn(m)
+    return text
+
+
+def render(
+    loaded: LoadedFile,
+    sheets: list[CaseSheet],
+    formats: tuple[str, ...],
+    on_case: Callable[[str], None] | None = None,
+) -> dict[str, str]:
+    """All report files of one input file: relative path → text; ``on_case(name)`` is called
+    after each case's figures are drawn (progress)."""
     from actions_cli.report import render as rr
 
     stem = loaded.path.stem
@@ -144,8 +226,13 @@ def render(loaded: LoadedFile, sheets: list[CaseSheet], formats: tuple[str, ...]
         figs = []
         for fig in sheet.figures:
             rel = f"{fig_dir}/{i + 1:02d}-{slug(sheet.name)}-{fig.name}.{fig.kind}"
-            figs.append(rr.FigureFile(rel, fig.caption, fig.render(), fig.kind))
+            try:
+                figs.append(rr.FigureFile(rel, fig.caption, draw(sheet, fig), fig.kind))
+            except CalculationError as exc:
+                raise CalculationError(f"{loaded.path}: {exc}") from None
         report.figures[i] = figs
+        if on_case:
+            on_case(sheet.name)
     for figs in report.figures.values():  # data files go next to every report; SVGs next to Markdown
         for f in figs:
             if f.kind != "svg" or "md" in formats:
@@ -157,23 +244,32 @@ def render(loaded: LoadedFile, sheets: list[CaseSheet], formats: tuple[str, ...]
     return files
 
 
-def write_atomic(out_dir: Path, files: dict[str, str]) -> list[Path]:
-    """Write files under ``out_dir``, each through a temporary file and a rename."""
-    written = []
-    for rel, text in files.items():
-        target = out_dir / rel
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
-            os.replace(tmp, target)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        written.append(target)
-    return written
+Progress = Callable[..., AbstractContextManager[Callable[[str], None]]]
+
+
+def run(
+    loaded: list[LoadedFile], out: Path, formats: tuple[str, ...], progress: Progress
+) -> tuple[list[tuple[LoadedFile, list[CaseSheet]]], list[Path]]:
+    """Compute every file's cases, then write all their reports into ``out`` at once.
+
+    The output folder is checked before anything is computed; the reports are written all
+    or none (:mod:`actions_cli.report.writer`). ``progress(total, label=...)`` gives a context
+    yielding ``advance(case_name)``. Returns the sheets of each file and the paths written.
+    """
+    from actions_cli.report import writer
+
+    cases = sum(len(lf.data.cases) for lf in loaded)
+    with writer.transaction(out, [lf.path.stem for lf in loaded]) if formats else nullcontext() as tx:
+        with progress(cases, label="computing") as advance:
+            results = [(lf, compute(lf, advance)) for lf in loaded]
+        if tx is None:
+            return results, []
+        with progress(cases, label="writing reports") as advance:
+            for lf, sheets in results:
+                for rel, text in render(lf, sheets, formats, advance).items():
+                    tx.add(rel, text)
+        interrupts.checkpoint()
+        return results, tx.commit()
 
 
 def check_stems(paths: list[Path]) -> None:

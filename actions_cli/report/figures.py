@@ -7,6 +7,7 @@ with fixed hash salt and no date metadata, so the same input gives the same byte
 from __future__ import annotations
 
 import io
+import math
 from contextlib import contextmanager
 
 import numpy as np
@@ -58,6 +59,24 @@ def to_svg(fig: Figure) -> str:
     with rc_context(STYLE):
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": "actions-cli"})
     return buf.getvalue()
+
+
+class FigureRangeError(ValueError):
+    """An axis of a figure would not have finite limits: the values are beyond what can be drawn."""
+
+
+def set_limits(ax, *, x: tuple[float, float] | None = None, y: tuple[float, float] | None = None) -> None:
+    """Set the axis limits of the house style, refusing limits that are not finite numbers
+    (matplotlib's own "Axis limits cannot be NaN or Inf" names neither axis nor value)."""
+    for axis, limits, setter in (("horizontal", x, ax.set_xlim), ("vertical", y, ax.set_ylim)):
+        if limits is None:
+            continue
+        lo, hi = (float(v) for v in limits)
+        if not (math.isfinite(lo) and math.isfinite(hi)):
+            raise FigureRangeError(
+                f"the {axis} axis would run from {lo:.4g} to {hi:.4g}: the values are too large to draw"
+            )
+        setter(lo, hi)
 
 
 def add_g_axis(ax) -> None:
@@ -138,6 +157,7 @@ def impact_action_diagram(
             xs.append(V * Tm / (2 * np.pi))
             ys.append(2 * np.pi * V / Tm / 1.3)
         amax = 1.5 * max(ys)
+        set_limits(ax, x=(0, dmax), y=(0, amax))  # before drawing: no arithmetic on infinite limits
         demand_curve(ax, V, dmax, Tm)
         d = np.array([0.0, dmax / 1e3])
         ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4, label=rf"capacity line, T = {T:.3g} s")
@@ -168,8 +188,6 @@ def impact_action_diagram(
             )
         for x, y, text in extra_points or []:
             ax.plot([x * 1e3], [y], "D", color=SOFT, ms=5, zorder=6, label=text)
-        ax.set_xlim(0, dmax)
-        ax.set_ylim(0, amax)
         ax.set_xlabel("displacement Δ (mm)")
         ax.set_ylabel("acceleration A = F/M (m/s²)")
         add_g_axis(ax)
@@ -219,15 +237,14 @@ def time_history_figure(
             )
         lo = min(0.0, float(contact.min()), float(reaction.min()))
         hi = max(float(contact.max()), float(reaction.max()))
-        ax.set_ylim(1.15 * lo, 1.25 * hi)
-        ax.set_xlim(0, t_ms[-1])
+        set_limits(ax, x=(0, t_ms[-1]), y=(1.15 * lo, 1.25 * hi))
         ax.set_xlabel("time (ms)")
         ax.set_ylabel("force (kN)")
         ax2 = ax.twinx()
         x_mm = np.asarray(displacement, dtype=float) * 1e3
         ax2.plot(t_ms, x_mm, color=SOFT, lw=1.0, ls="--", label=f"{body} displacement")
         x_lo, x_hi = min(0.0, float(x_mm.min())), max(float(x_mm.max()), 1e-9)
-        ax2.set_ylim(1.15 * x_lo, 1.25 * x_hi)
+        set_limits(ax2, y=(1.15 * x_lo, 1.25 * x_hi))
         ax2.set_ylabel(f"{body} displacement (mm)")
         ax2.grid(False)
         ax2.spines["right"].set_visible(True)

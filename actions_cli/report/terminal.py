@@ -14,15 +14,18 @@ from actions_cli.sheet import value_text
 
 
 @contextmanager
-def progress(total: int, hidden: bool, label: str = "computing") -> Iterator[Callable[[], None]]:
-    """A progress bar on stderr (hidden for a single file or --quiet); yields `advance`."""
-    if hidden:
-        yield lambda: None
+def progress(total: int, hidden: bool, label: str = "computing") -> Iterator[Callable[[str], None]]:
+    """A progress bar over ``total`` cases on stderr, shown only when stderr is a terminal and
+    there is more than one case (never with --quiet); yields ``advance(case_name)``."""
+    console = Console(stderr=True)
+    if hidden or total < 2 or not console.is_terminal:
+        yield lambda name: None
         return
-    bar = Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(), console=Console(stderr=True), transient=True)
+    columns = (TextColumn("{task.description}", markup=False), BarColumn(), MofNCompleteColumn())
+    bar = Progress(*columns, console=console, transient=True)
     with bar:
         task = bar.add_task(label, total=total)
-        yield lambda: bar.advance(task)
+        yield lambda name: bar.update(task, advance=1, description=f"{label}: {name[:40]}")
 
 
 def results_table(loaded, sheets) -> None:

@@ -1,0 +1,283 @@
+"""Writing a run's report files into the output folder: all of them, or none.
+
+The rules (README, "Output files"):
+
+- The output folder is checked before anything is computed: it must be a folder (or
+  creatable) and writable, else "cannot write to DIR: reason" (exit code 2).
+- Every file of the run is first written to a temporary name next to its target
+  (``.NAME.actions-PID-XXXXXXXX.tmp``); only when every write has succeeded are they renamed
+  onto their targets, figures first and sheets last. If any write or rename fails, the
+  temporaries are removed, the targets already renamed are put back as they were, and the
+  run fails with "cannot write DIR/NAME: reason" (exit code 1).
+- Nothing inside the output folder is followed through a symbolic link: a report, a
+  figure or a ``NAME_figures`` folder that is a symlink is refused (exit code 2) before
+  anything is written.
+- Files are created with the permissions the umask allows (as any other program would).
+- Temporaries of this pattern left by a killed run (its process no longer exists) are
+  removed on the next run into the same folder.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import re
+import shutil
+import signal
+import stat
+import tempfile
+import threading
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+TEMP_PATTERN = re.compile(r"^\..*\.actions-(?P<pid>\d+)-[a-z0-9_]+\.tmp$")
+
+_REASONS = {
+    errno.ENOTDIR: "part of the path is a file, not a folder",
+    errno.EISDIR: "a folder of that name is in the way",
+    errno.EACCES: "permission denied",
+    errno.EPERM: "permission denied",
+    errno.EROFS: "read-only file system",
+    errno.ENOSPC: "disk full",
+    errno.EDQUOT: "disk quota exceeded",
+    errno.ENAMETOOLONG: "file name too long",
+    errno.EEXIST: "a file of that name is in the way",
+}
+
+
+class OutputError(Exception):
+    """The reports cannot be written. ``exit_code`` 2: the output folder is unusable or a
+    symlink was refused (nothing written); 1: a write failed during the run (nothing changed)."""
+
+    def __init__(self, message: str, exit_code: int):
+        super().__init__(message)
+        self.exit_code = exit_code
+
+
+def reason(exc: OSError) -> str:
+    """A short, plain reason for an operating-system error."""
+    if exc.errno in _REASONS:
+        return _REASONS[exc.errno]
+    return (exc.strerror or str(exc)).lower()
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` exists (conservatively True where it cannot be told)."""
+    if os.name != "posix" or pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True
+    return True
+
+
+def _is_link(path: Path) -> bool:
+    try:
+        return stat.S_ISLNK(os.lstat(path).st_mode)
+    except FileNotFoundError:
+        return False
+
+
+def _refuse_link(path: Path) -> None:
+    if _is_link(path):
+        raise OutputError(
+            f"refusing to write through the symbolic link {path} "
+            "(the tool never follows links inside the output folder): remove it or choose another -o",
+            2,
+        )
+
+
+@contextmanager
+def _signals_held():
+    """Hold SIGINT/SIGTERM while renaming, so a commit or a rollback is never cut in half;
+    a signal that arrived meanwhile is delivered afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    held = (signal.SIGINT, signal.SIGTERM)
+    old = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in held}
+    try:
+        yield
+    finally:
+        for s, handler in old.items():
+            signal.signal(s, handler)
+        if caught:
+            signal.raise_signal(caught[0])
+
+
+@dataclass
+class _Pending:
+    target: Path
+    temp: Path
+    backup: Path | None = None
+    done: bool = False
+
+
+@dataclass
+class Transaction:
+    """The report files of one run: :meth:`add` writes a temporary, :meth:`commit` renames."""
+
+    out: Path
+    pending: list[_Pending] = field(default_factory=list)
+    created: list[Path] = field(default_factory=list)  # folders this run made, deepest last
+    mode: int = 0o644
+
+    # -- opening ---------------------------------------------------------------------
+    def open(self, stems: list[str]) -> None:
+        """Check (or create) the output folder, clean stale temporaries, refuse symlinks."""
+        self.mode = 0o666 & ~_umask()
+        try:
+            if self.out.exists() and not self.out.is_dir():
+                raise NotADirectoryError(errno.ENOTDIR, "not a folder")
+            self._mkdirs(self.out)
+            fd, probe = self._temp(self.out / "probe")
+            os.close(fd)
+            probe.unlink()
+        except OSError as exc:
+            why = "it is not a folder" if exc.errno == errno.ENOTDIR and self.out.exists() else reason(exc)
+            raise OutputError(f"cannot write to {self.out}: {why}", 2) from None
+        self._clean_stale()
+        for stem in stems:
+            for name in (f"{stem}.md", f"{stem}.html", f"{stem}_figures"):
+                _refuse_link(self.out / name)
+
+    def _mkdirs(self, folder: Path) -> None:
+        missing = []
+        while not folder.exists() and not _is_link(folder):
+            missing.append(folder)
+            folder = folder.parent
+        for d in reversed(missing):
+            d.mkdir()
+            self.created.append(d)
+
+    def _clean_stale(self) -> None:
+        try:
+            subfolders = [d for d in self.out.iterdir() if d.name.endswith("_figures") and not _is_link(d)]
+        except OSError:
+            return  # unreadable: not ours to tidy
+        for folder in [self.out, *(d for d in subfolders if d.is_dir())]:
+            try:
+                entries = list(os.scandir(folder))
+            except OSError:
+                continue  # unreadable: not ours to tidy
+            for entry in entries:
+                match = TEMP_PATTERN.match(entry.name)
+                if match and entry.is_file(follow_symlinks=False) and not _alive(int(match["pid"])):
+                    try:
+                        os.unlink(entry.path)
+                    except OSError:
+                        pass  # another run cleaned it first
+
+    # -- writing ---------------------------------------------------------------------
+    def _temp(self, target: Path) -> tuple[int, Path]:
+        """A new temporary file next to ``target`` (open descriptor, path), mode from the umask."""
+        prefix = f".{target.name[:64]}.actions-{os.getpid()}-"
+        fd, name = tempfile.mkstemp(prefix=prefix, suffix=".tmp", dir=target.parent)
+        os.fchmod(fd, self.mode)
+        return fd, Path(name)
+
+    def add(self, rel: str, text: str) -> None:
+        """Write ``text`` to a temporary file next to ``out/rel``."""
+        target = self.out / rel
+        for part in [*reversed(Path(rel).parents[:-1]), Path(rel)]:
+            _refuse_link(self.out / part)
+        try:
+            self._mkdirs(target.parent)
+            fd, temp = self._temp(target)
+            self.pending.append(_Pending(target, temp))
+            _write(fd, text)
+        except OSError as exc:
+            raise OutputError(f"cannot write {target}: {reason(exc)}", 1) from None
+
+    def commit(self) -> list[Path]:
+        """Rename every temporary onto its target (figures first); all or nothing."""
+        order = sorted(self.pending, key=lambda p: p.target.suffix in (".md", ".html"))
+        for p in order:
+            _refuse_link(p.target)
+            if p.target.is_dir():
+                raise OutputError(f"cannot write {p.target}: {_REASONS[errno.EISDIR]}", 1)
+        with _signals_held():
+            current = None
+            try:
+                for p in order:
+                    current = p.target
+                    if p.target.exists():
+                        fd, p.backup = self._temp(p.target)
+                        os.close(fd)
+                        _keep_copy(p.target, p.backup)
+                    os.replace(p.temp, p.target)
+                    p.done = True
+            except BaseException as exc:
+                self._rollback()
+                if isinstance(exc, OSError):
+                    raise OutputError(f"cannot write {current}: {reason(exc)}", 1) from None
+                raise
+            for p in order:
+                if p.backup is not None:
+                    p.backup.unlink(missing_ok=True)
+        self.pending, self.created = [], []
+        return [p.target for p in order]
+
+    # -- failing ---------------------------------------------------------------------
+    def _rollback(self) -> None:
+        """Put back every target already renamed and remove what this run made."""
+        for p in reversed(self.pending):
+            if p.done and p.backup is not None:
+                _quietly(os.replace, p.backup, p.target)
+            elif p.done:
+                _quietly(os.unlink, p.target)
+            for leftover in (p.temp, p.backup):
+                if leftover is not None and os.path.lexists(leftover):
+                    _quietly(os.unlink, leftover)
+        for d in reversed(self.created):
+            _quietly(os.rmdir, d)  # fails, as it should, if someone else put files there
+        self.pending, self.created = [], []
+
+    def abort(self) -> None:
+        with _signals_held():
+            self._rollback()
+
+
+def _write(fd: int, text: str) -> None:
+    with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write(text)
+
+
+def _keep_copy(target: Path, backup: Path) -> None:
+    """Keep the old ``target`` at ``backup`` (a hard link, or a copy where links are not allowed)."""
+    backup.unlink()
+    try:
+        os.link(target, backup)
+    except OSError:
+        shutil.copy2(target, backup)
+
+
+def _quietly(undo, *args) -> None:
+    """One step of undoing a failed run; a step that fails must not stop the others."""
+    try:
+        undo(*args)
+    except OSError:
+        pass
+
+
+@contextmanager
+def transaction(out: Path, stems: list[str]):
+    """A :class:`Transaction` into ``out``; left uncommitted (an error, an interrupt), it is undone."""
+    tx = Transaction(out)
+    try:
+        tx.open(stems)
+        yield tx
+    finally:
+        if tx.pending or tx.created:
+            tx.abort()
