@@ -70,7 +70,7 @@ class Section(NamedTuple):
 )
 def circular_second_moment(D):
     """Second moment of area of a solid circle of diameter D."""
-    return np.pi * np.asarray(D, dtype=float) ** 4 / 64.0
+    return np.pi * np.power(D, 4) / 64.0
 
 
 @formula(
@@ -82,7 +82,7 @@ def circular_second_moment(D):
 )
 def rectangular_second_moment(b, d):
     """Second moment of a rectangle: width b across the impact, depth d along it."""
-    return np.asarray(b, dtype=float) * np.asarray(d, dtype=float) ** 3 / 12.0
+    return b * np.power(d, 3) / 12.0
 
 
 @formula(
@@ -94,7 +94,7 @@ def rectangular_second_moment(b, d):
 )
 def mass_per_length(rho, A):
     """Mass per unit length of a prismatic member of density rho and area A."""
-    return np.asarray(rho, dtype=float) * np.asarray(A, dtype=float)
+    return rho * A
 
 
 @formula(

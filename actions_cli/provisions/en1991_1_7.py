@@ -63,7 +63,6 @@ def annex_c_duration(m, k):
 )
 def stopping_distance(v0, a):
     """Distance in which a vehicle at v0 stops under constant deceleration a > 0: v0²/(2a)."""
-    a = np.asarray(a, dtype=float)
     if np.any(a <= 0):
         raise ValueError(f"deceleration must be positive, got {a}")
     return v0**2 / (2.0 * a)
@@ -82,11 +81,10 @@ def approach_speed(v0, a, s):
     Returns 0 where the vehicle stops before reaching the structure (s ≥ v0²/(2a)); use
     ``stops_before`` to tell that case apart. a ≥ 0 and s ≥ 0.
     """
-    a = np.asarray(a, dtype=float)
-    s = np.asarray(s, dtype=float)
     if np.any(a < 0) or np.any(s < 0):
         raise ValueError("deceleration and distance travelled must not be negative")
-    return np.sqrt(np.maximum(v0**2 - 2.0 * a * s, 0.0))
+    remaining = v0**2 - 2.0 * a * s
+    return np.sqrt(np.maximum(remaining, 0.0 * remaining))  # a zero in the same unit
 
 
 def stops_before(v0, a, s):
