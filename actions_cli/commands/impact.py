@@ -135,8 +135,31 @@ def build(case: ImpactCase) -> CaseSheet:
     p, t = case.projectile, case.target
     sheet = CaseSheet(name=case.name, command=COMMAND)
     _inputs(sheet, case)
-    m, M, nu = p.mass, t.mass, p.restitution
+    v0, V = _momentum(sheet, case)
+    T, K = _target_stiffness(sheet, case)
+    sheet.result("target_period", "Target period T", T, "s")
+    Tm = _projectile_period(sheet, p)
+    hard = _hard_model(sheet, M=t.mass, V=V, T=T)
+    A, D, F = _simplified(sheet, case, V=V, T=T, Tm=Tm, hard=hard)
+    sheet.result("simplified_force", "Simplified model force", F, "N")
+    th = _time_history(sheet, case, v0=v0, K=K)
+    A, D, F = _design_values(sheet, case, simplified=(A, D, F), th=th)
+    nonlinear = _nonlinear(sheet, case, V) if t.capacity is not None else None
+    if nonlinear is not None:
+        sheet.model += "; non-linear target by its capacity backbone (Figure 8b)"
+    if p.mass > LIGHT_PROJECTILE_RATIO * t.mass:
+        sheet.notes.append(
+            f"m/M = {p.mass / t.mass:.3g}: the projectile is not small compared with the target. Eq. (4a) still "
+            "holds, but the paper's simplified models were derived for m ≪ M (Sections 4 and 5); the time "
+            "history, which does not assume it, is part of the design envelope."
+        )
+    _add_figures(sheet, case, v0=v0, V=V, T=T, Tm=Tm, design=(D, A), hard=hard, nonlinear=nonlinear, th=th)
+    return sheet
 
+
+def _momentum(sheet: CaseSheet, case: ImpactCase) -> tuple[float, float]:
+    """Impact velocity V0 (given, or from the drop height) and the target's velocity V (Eq. 4a)."""
+    p, M = case.projectile, case.target.mass
     if p.velocity is not None:
         v0 = p.velocity
     else:
@@ -144,39 +167,48 @@ def build(case: ImpactCase) -> CaseSheet:
             "Impact velocity of the falling object", mech.drop_velocity, h=p.drop_height, g=mech.STANDARD_GRAVITY
         )
     sheet.result("impact_velocity", "Impact velocity V_o", v0, "m/s")
-
     V = sheet.step(
-        "Velocity of the target after impact (momentum transfer)", mech.target_velocity, m=m, nu=nu, v0=v0, M=M
+        "Velocity of the target after impact (momentum transfer)",
+        mech.target_velocity,
+        m=p.mass,
+        nu=p.restitution,
+        v0=v0,
+        M=M,
     )
-    if nu == 0 and m <= LIGHT_PROJECTILE_RATIO * M:
+    if p.restitution == 0 and p.mass <= LIGHT_PROJECTILE_RATIO * M:
         sheet.step(
             "Simplified momentum transfer (m ≪ M, no rebound) — for comparison only",
             mech.target_velocity_light_projectile,
-            m=m,
+            m=p.mass,
             M=M,
             v0=v0,
             note="Eq. (4b) applies; the design uses Eq. (4a)",
         )
     sheet.result("target_velocity", "Target velocity V", V, "m/s")
+    return v0, V
 
-    T, K = _target_stiffness(sheet, case)
-    sheet.result("target_period", "Target period T", T, "s")
 
-    Tm = None
-    if p.is_soft:
-        if p.stiffness is not None:
-            Tm = sheet.step("Natural period of the projectile", mech.projectile_period, m=m, k=p.stiffness)
-        else:
-            Tm = p.period
-            sheet.step(
-                "Contact stiffness of the projectile (from its period)",
-                mech.stiffness_from_period,
-                M=m,
-                T=Tm,
-                ref="Unified model, Eq. (5) rearranged",
-            )
-        sheet.result("projectile_period", "Projectile period T_m", Tm, "s")
+def _projectile_period(sheet: CaseSheet, p: Projectile) -> float | None:
+    """Tm of a soft projectile (Eq. 5), or None for a hard one."""
+    if not p.is_soft:
+        return None
+    if p.stiffness is not None:
+        Tm = sheet.step("Natural period of the projectile", mech.projectile_period, m=p.mass, k=p.stiffness)
+    else:
+        Tm = p.period
+        sheet.step(
+            "Contact stiffness of the projectile (from its period)",
+            mech.stiffness_from_period,
+            M=p.mass,
+            T=Tm,
+            ref="Unified model, Eq. (5) rearranged",
+        )
+    sheet.result("projectile_period", "Projectile period T_m", Tm, "s")
+    return Tm
 
+
+def _hard_model(sheet: CaseSheet, *, M, V, T) -> tuple[float, float, float]:
+    """Section 4: the capacity line meets the demand hyperbola (A, Δ, F)."""
     A_h = sheet.step(
         "Hard-projectile acceleration (capacity line meets the demand hyperbola)", mech.hard_acceleration, V=V, T=T
     )
@@ -185,31 +217,20 @@ def build(case: ImpactCase) -> CaseSheet:
     sheet.result("hard_acceleration", "Hard model acceleration", A_h, "m/s^2")
     sheet.result("hard_displacement", "Hard model displacement", D_h, "m", "mm")
     sheet.result("hard_force", "Hard model force", F_h, "N")
+    return A_h, D_h, F_h
 
-    A, D, F = _simplified(sheet, case, V=V, T=T, Tm=Tm, hard=(A_h, D_h, F_h))
-    sheet.result("simplified_force", "Simplified model force", F, "N")
 
-    th = _time_history(sheet, case, v0=v0, K=K)
-    A, D, F = _design_values(sheet, case, simplified=(A, D, F), th=th)
-
-    nonlinear = _nonlinear(sheet, case, V) if t.capacity is not None else None
-    if nonlinear is not None:
-        sheet.model += "; non-linear target by its capacity backbone (Figure 8b)"
-
-    if m > LIGHT_PROJECTILE_RATIO * M:
-        sheet.notes.append(
-            f"m/M = {m / M:.3g}: the projectile is not small compared with the target. Eq. (4a) still holds, but "
-            "the paper's simplified models were derived for m ≪ M (Sections 4 and 5); the time history, which "
-            "does not assume it, is part of the design envelope."
-        )
-
+def _add_figures(sheet: CaseSheet, case: ImpactCase, *, v0, V, T, Tm, design, hard, nonlinear, th) -> None:
+    """The action diagram, the sweep's charts (if any) and the time history."""
+    M = case.target.mass
     extra = [(th.displacement, th.reaction_force / M, "time-history peak reaction")]
+    A_h, D_h, _ = hard
     sheet.figures.append(
         FigureSpec(
             "action-diagram",
             "Acceleration–displacement action diagram: demand hyperbola A·Δ = V², capacity line, design point",
             lambda: _figure(
-                V=V, M=M, T=T, Tm=Tm, design=(D, A), hard=(D_h, A_h), case=case, nonlinear=nonlinear, extra=extra
+                V=V, M=M, T=T, Tm=Tm, design=design, hard=(D_h, A_h), case=case, nonlinear=nonlinear, extra=extra
             ),
         )
     )
@@ -225,7 +246,6 @@ def build(case: ImpactCase) -> CaseSheet:
             lambda: _time_history_figure(case, th),
         )
     )
-    return sheet
 
 
 def _simplified(sheet: CaseSheet, case: ImpactCase, *, V, T, Tm, hard) -> tuple[float, float, float]:
@@ -317,35 +337,7 @@ def _time_history(sheet: CaseSheet, case: ImpactCase, *, v0: float, K: float):
     except contact.IncompleteRunError as exc:
         raise CalculationError(f"{exc}; no peak is reported") from None
     name, law = _contact_note(case)
-    ref = "Unified model, Section 5, Figure 9: 2DOF model solved exactly phase by phase"
-    run_text = f"m = {p.mass:g} kg, M = {t.mass:g} kg, K = {K / 1e3:.4g} kN/m, ζ = {t.damping * 100:.3g} %, "
-    run_text += f"V0 = {v0:.4g} m/s, ν = {p.restitution:g}"
-    if p.is_soft:
-        run_text += f", k = {k / 1e3:.4g} kN/m"
-    records = [
-        ("peak reaction force K·x", r"F_{TH} = \max_t K\,x(t)", run.reaction_force, "N", None, "F_{TH}"),
-        ("time of the peak reaction", r"t_{peak}", run.time_of_peak_reaction, "s", None, "t_{peak}"),
-        ("peak target displacement", r"\Delta_{TH} = \max_t x(t)", run.displacement, "m", "mm", r"\Delta_{TH}"),
-        (
-            "largest reverse (rebound) reaction",
-            r"F_{TH,min} = \min_t K\,x(t)",
-            run.reaction_force_min,
-            "N",
-            None,
-            r"F_{TH,min}",
-        ),
-    ]
-    if p.is_soft:
-        records.insert(2, ("peak contact force", r"P_{max} = \max_t P(t)", run.contact_force, "N", None, "P_{max}"))
-    for i, (what, latex, value, unit, display, symbol) in enumerate(records):
-        sheet.record(
-            f"{name[0].upper()}{name[1:]}: {what}",
-            ref,
-            latex,
-            Quantity.from_si(value, unit, display),
-            symbol=symbol,
-            note=run_text if i == 0 else "",
-        )
+    _record_run(sheet, case, run, name=name, K=K, v0=v0)
     sheet.result("th_reaction_force", "Time-history peak reaction", run.reaction_force, "N")
     sheet.result("th_displacement", "Time-history peak displacement", run.displacement, "m", "mm")
     if p.is_soft:
@@ -369,6 +361,40 @@ def _time_history(sheet: CaseSheet, case: ImpactCase, *, v0: float, K: float):
         f"The run ends at {run.end_time * 1e3:.4g} ms{end}"
     )
     return run
+
+
+def _record_run(sheet: CaseSheet, case: ImpactCase, run, *, name: str, K: float, v0: float) -> None:
+    """The time history's peaks as steps (exact values of the run; the rule is each step's symbol)."""
+    p, t = case.projectile, case.target
+    ref = "Unified model, Section 5, Figure 9: 2DOF model solved exactly phase by phase"
+    run_text = f"m = {p.mass:g} kg, M = {t.mass:g} kg, K = {K / 1e3:.4g} kN/m, ζ = {t.damping * 100:.3g} %, "
+    run_text += f"V0 = {v0:.4g} m/s, ν = {p.restitution:g}"
+    if p.is_soft:
+        run_text += f", k = {_contact_stiffness(p) / 1e3:.4g} kN/m"
+    records = [
+        ("peak reaction force K·x", r"F_{TH} = \max_t K\,x(t)", run.reaction_force, "N", None, "F_{TH}"),
+        ("time of the peak reaction", r"t_{peak}", run.time_of_peak_reaction, "s", None, "t_{peak}"),
+        ("peak target displacement", r"\Delta_{TH} = \max_t x(t)", run.displacement, "m", "mm", r"\Delta_{TH}"),
+        (
+            "largest reverse (rebound) reaction",
+            r"F_{TH,min} = \min_t K\,x(t)",
+            run.reaction_force_min,
+            "N",
+            None,
+            r"F_{TH,min}",
+        ),
+    ]
+    if p.is_soft:
+        records.insert(2, ("peak contact force", r"P_{max} = \max_t P(t)", run.contact_force, "N", None, "P_{max}"))
+    for i, (what, latex, value, unit, display, symbol) in enumerate(records):
+        sheet.record(  # a peak of the exact time history: no closed form to substitute
+            f"{name[0].upper()}{name[1:]}: {what}",
+            ref,
+            latex,
+            Quantity.from_si(value, unit, display),
+            symbol=symbol,
+            note=run_text if i == 0 else "",
+        )
 
 
 def _contact_stiffness(p: Projectile) -> float:

@@ -144,6 +144,38 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
         f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %, contact with "
         f"restitution ν = {case.projectile.restitution:g}",
     )
+    _summary_table(sheet, data)
+    sheet.figures.extend(
+        [
+            FigureSpec(
+                "sweep-action-diagram",
+                "Sweep: 2DOF peak reactions against the generalised model on the action diagram (cf. paper Figure 12)",
+                lambda: _fig("action_diagram", data),
+            ),
+            FigureSpec(
+                "sweep-acceleration",
+                "Sweep: acceleration demand (peak reaction / M) against the target period for each Tm (cf. Figure 14a)",
+                lambda: _fig("acceleration_spectrum", data),
+            ),
+            FigureSpec(
+                "sweep-force-ratio",
+                "Sweep: force ratio (peak reaction / peak contact force) against T/Tm (cf. Figure 14b)",
+                lambda: _fig("force_ratio", data),
+            ),
+            FigureSpec(
+                "sweep-displacement",
+                "Sweep: displacement demand against the target period for each Tm, "
+                "with the hard benchmark Δ = V·T/2π (cf. Figure 15)",
+                lambda: _fig("displacement_spectrum", data),
+            ),
+            FigureSpec("sweep-data", "every analysis of the sweep (SI units)", lambda: to_csv(data), kind="csv"),
+        ]
+    )
+    return data
+
+
+def _summary_table(sheet: CaseSheet, data: SweepData) -> None:
+    """One row per projectile period: the largest reaction and the generalised model's ratio to it."""
     rows = []
     for i, tm in enumerate(data.Tm):
         j = int(np.nanargmax(data.reaction[i]))
@@ -180,33 +212,6 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
             rows,
         )
     )
-    sheet.figures.extend(
-        [
-            FigureSpec(
-                "sweep-action-diagram",
-                "Sweep: 2DOF peak reactions against the generalised model on the action diagram (cf. paper Figure 12)",
-                lambda: _fig("action_diagram", data),
-            ),
-            FigureSpec(
-                "sweep-acceleration",
-                "Sweep: acceleration demand (peak reaction / M) against the target period for each Tm (cf. Figure 14a)",
-                lambda: _fig("acceleration_spectrum", data),
-            ),
-            FigureSpec(
-                "sweep-force-ratio",
-                "Sweep: force ratio (peak reaction / peak contact force) against T/Tm (cf. Figure 14b)",
-                lambda: _fig("force_ratio", data),
-            ),
-            FigureSpec(
-                "sweep-displacement",
-                "Sweep: displacement demand against the target period for each Tm, "
-                "with the hard benchmark Δ = V·T/2π (cf. Figure 15)",
-                lambda: _fig("displacement_spectrum", data),
-            ),
-            FigureSpec("sweep-data", "every analysis of the sweep (SI units)", lambda: to_csv(data), kind="csv"),
-        ]
-    )
-    return data
 
 
 def _fig(name: str, data: SweepData) -> str:
