@@ -19,7 +19,6 @@ from collections.abc import Callable, Iterator
 from contextlib import AbstractContextManager, contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
-from types import ModuleType
 from typing import Any
 
 from actions_cli import commands, interrupts, slugs, yamlio
@@ -34,7 +33,7 @@ class LoadedFile:
 
     path: Path
     command: str
-    module: ModuleType
+    definition: commands.Command
     data: CaseFile
     lines: dict[tuple, int]
     expectations: dict[int, dict[str, Any]]
@@ -45,9 +44,9 @@ def load_file(path: Path, command: str | None) -> LoadedFile:
     raw, lines = yamlio.load(path)
     file = str(path)
     name = file_command(raw, lines, file, command)
-    module = commands.load(name)
-    data, expectations = validate_file(raw, lines, file, module.CASE_MODEL, commands.result_units(module))
-    return LoadedFile(path, name, module, data, lines, expectations)
+    definition = commands.load(name)
+    data, expectations = validate_file(raw, lines, file, definition.case_model, commands.result_units(definition))
+    return LoadedFile(path, name, definition, data, lines, expectations)
 
 
 def load_files(paths: list[Path], command: str | None) -> list[LoadedFile]:
@@ -103,11 +102,11 @@ def _not_finite(sheet: CaseSheet) -> str | None:
     return None
 
 
-def compute_case(module: ModuleType, case: Any) -> CaseSheet:
+def compute_case(definition: commands.Command, case: Any) -> CaseSheet:
     """One case's sheet, computed under :func:`guarded` (raises CalculationError)."""
     with guarded(case.name) as messages:
         try:
-            sheet = module.build(case)
+            sheet = definition.build(case)
         except CalculationError as exc:
             raise CalculationError(f"case {shown(case.name)}: {exc}") from None
     bad = _not_finite(sheet)
@@ -128,7 +127,7 @@ def compute(loaded: LoadedFile, on_case: Callable[[str], None] | None = None) ->
     sheets = []
     for case in loaded.data.cases:
         try:
-            sheets.append(compute_case(loaded.module, case))
+            sheets.append(compute_case(loaded.definition, case))
         except CalculationError as exc:
             raise CalculationError(f"{loaded.path}: {exc}") from None
         if on_case:

@@ -79,7 +79,7 @@ PREFIXES = {"pier-collision": ["code_load", "utilisation"]}
 @pytest.mark.parametrize("command", sorted(CONTRACT_KEYS))
 def test_every_contract_key_is_a_result_key(command):
     module = commands.load(command)
-    missing = [k for k in CONTRACT_KEYS[command] if k not in module.RESULT_KEYS]
+    missing = [k for k in CONTRACT_KEYS[command] if k not in module.result_keys]
     assert not missing, missing
     for prefix in PREFIXES.get(command, []):
         assert commands.is_result_key(module, f"{prefix}:some-id")

@@ -1,20 +1,23 @@
 """The calculation commands: each turns a validated case into a calculation sheet.
 
-A command module provides ``COMMAND`` (its name), ``RESULT_KEYS`` (the stable result keys of
-DESIGN.md, each with its unit: see :data:`RESULT_KEYS_DOC`), optionally ``RESULT_KEY_PREFIXES``
-(keys ``<prefix>:<id>``, same form), ``SUMMARY_KEYS`` (the results shown in the terminal
-table), ``CASE_MODEL`` (the pydantic case model) and ``build(case) -> CaseSheet``. Modules
-are imported on demand so that ``actions --help`` stays fast.
+A command is described once, by a :class:`Command` named ``DEFINITION`` in its module: its
+name, its pydantic case model, its declared results (each with its unit: see
+:data:`RESULT_KEYS_DOC`; keys ``<prefix>:<id>`` for per-item results), the results shown in
+the terminal table, and ``build(case) -> CaseSheet``. The runner, ``actions check`` and the
+terminal use only this object. Modules are imported on demand so that ``actions --help``
+stays fast.
 """
 
 from __future__ import annotations
 
 import importlib
-from types import ModuleType
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from actions_cli.expect import ResultUnits
+    from actions_cli.sheet import CaseSheet
 
 TEXT = None
 """The declared unit of a text result (an earthquake design category, a governing model)."""
@@ -32,22 +35,34 @@ MODULES = {
 }
 
 
-def load(command: str) -> ModuleType:
-    """The module implementing ``command`` (one of MODULES)."""
-    return importlib.import_module(MODULES[command])
+@dataclass
+class Command:
+    """What a calculation command is (the one contract the runner relies on)."""
+
+    name: str
+    case_model: type
+    result_keys: Mapping[str, Any]  # key → unit (RESULT_KEYS_DOC)
+    summary_keys: tuple[str, ...]  # shown in the terminal table
+    build: Callable[[Any], CaseSheet]  # validated case → sheet
+    result_key_prefixes: Mapping[str, Any] = field(default_factory=dict)  # "<prefix>:<id>" → unit
 
 
-def result_units(module: ModuleType) -> ResultUnits:
-    """The declared results of a command module (RESULT_KEYS and RESULT_KEY_PREFIXES)."""
+def load(command: str) -> Command:
+    """The definition of ``command`` (one of MODULES)."""
+    return importlib.import_module(MODULES[command]).DEFINITION
+
+
+def result_units(command: Command) -> ResultUnits:
+    """The declared results of a command (its result keys and per-item prefixes)."""
     from actions_cli.expect import ResultUnits
 
-    return ResultUnits(module.RESULT_KEYS, getattr(module, "RESULT_KEY_PREFIXES", {}))
+    return ResultUnits(command.result_keys, command.result_key_prefixes)
 
 
-def is_result_key(module: ModuleType, key: str) -> bool:
+def is_result_key(command: Command, key: str) -> bool:
     """Whether ``key`` names a result of the command (including per-code-load keys)."""
     try:
-        result_units(module).unit(key)
+        result_units(command).unit(key)
     except KeyError:
         return False
     return True

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 
 from actions_cli.cases.impact import ImpactCase, Projectile
-from actions_cli.commands import TEXT
+from actions_cli.commands import TEXT, Command
 from actions_cli.errors import CalculationError
 from actions_cli.formula import formula
 from actions_cli.mechanics import impact as mech
@@ -43,7 +43,6 @@ RESULT_KEYS = {  # result key → the unit it is reported in (commands.RESULT_KE
 
 SUMMARY_KEYS = ("target_velocity", "acceleration", "displacement", "reaction_force")
 
-CASE_MODEL = ImpactCase
 
 LIGHT_PROJECTILE_RATIO = 0.1  # "an order of magnitude smaller" (Section 4, Eq. 4b)
 
@@ -529,3 +528,7 @@ def _figure(*, V, M, T, Tm, design, hard, case: ImpactCase, nonlinear, extra) ->
         energy_displacement=None if nonlinear is None else nonlinear[2],
         extra_points=extra,
     )
+
+
+DEFINITION = Command(COMMAND, ImpactCase, RESULT_KEYS, SUMMARY_KEYS, build)
+"""The command as the runner sees it (actions_cli.commands.Command)."""

@@ -30,10 +30,9 @@ def progress(total: int, hidden: bool, label: str = "computing") -> Iterator[Cal
 
 def results_table(loaded, sheets) -> None:
     """The key results of each case of one file."""
-    module = loaded.module
     table = Table(title=f"{loaded.path} — actions {loaded.command}", title_justify="left")
     table.add_column("case")
-    keys = list(module.SUMMARY_KEYS)
+    keys = list(loaded.definition.summary_keys)
     labels = {}
     for s in sheets:
         for k in keys:

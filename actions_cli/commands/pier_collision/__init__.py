@@ -49,7 +49,7 @@ and :func:`build`, which runs them in order.
 
 from __future__ import annotations
 
-from actions_cli.commands import TEXT
+from actions_cli.commands import TEXT, Command
 from actions_cli.cases.pier_collision import PierCollisionCase
 from actions_cli.sheet import CaseSheet
 
@@ -73,11 +73,11 @@ from .pier import (
 from .vehicle import impact_speed, speed_leaving_carriageway, vehicle_inputs
 
 __all__ = [
-    "CASE_MODEL",
     "CHART_MASSES",
     "CHART_SPEEDS",
     "COMMAND",
     "COVERED_SPEED_RTOL",
+    "DEFINITION",
     "EFFECTIVE_MASS_RATIO_LIMIT",
     "GOVERNING",
     "RESULT_KEYS",
@@ -125,8 +125,6 @@ SUMMARY_KEYS = (
     "governing_model",
 )
 
-CASE_MODEL = PierCollisionCase
-
 
 def build(case: PierCollisionCase) -> CaseSheet:
     """The calculation sheet of one pier-collision case."""
@@ -152,3 +150,7 @@ def build(case: PierCollisionCase) -> CaseSheet:
     )
     add_figures(sheet, d, m=m, k=k, nu=nu, vr=vr, pier=pier, loads=loads, speeds=speeds, rule=rule)
     return sheet
+
+
+DEFINITION = Command(COMMAND, PierCollisionCase, RESULT_KEYS, SUMMARY_KEYS, build, RESULT_KEY_PREFIXES)
+"""The command as the runner sees it (actions_cli.commands.Command)."""

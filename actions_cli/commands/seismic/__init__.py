@@ -40,7 +40,7 @@ module of its own:
 from __future__ import annotations
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands import TEXT
+from actions_cli.commands import TEXT, Command
 from actions_cli.commands.seismic import hazard, spectrum
 from actions_cli.commands.seismic._common import CORNER_NOTE, EDITION_NOTE
 from actions_cli.commands.seismic.figures import add_figures
@@ -88,7 +88,6 @@ SUMMARY_KEYS = (
     "base_shear",
 )
 
-CASE_MODEL = SeismicCase
 
 NOT_COVERED = (
     "Not covered by this sheet: a minimum base shear (no such clause is built in: check the "
@@ -163,3 +162,7 @@ def build(case: SeismicCase) -> CaseSheet:
     sheet.model = _model_text(case, edc)
     add_figures(sheet, case, spec, kpz, t, unified)
     return sheet
+
+
+DEFINITION = Command(COMMAND, SeismicCase, RESULT_KEYS, SUMMARY_KEYS, build)
+"""The command as the runner sees it (actions_cli.commands.Command)."""
