@@ -158,18 +158,6 @@ def capped_displacement(F, M, T):
 
 
 @formula(
-    ref="Unified model, Section 5, Figure 13 (flat segment: radial line for T_m meets Eq. 3)",
-    latex=r"F_{gen} = M \frac{2\pi}{T_m} V",
-    subst=r"<M> \times \frac{2\pi}{<Tm>} \times <V>",
-    units={"M": "kg", "Tm": "s", "V": "m/s"},
-    result_unit="N",
-    display="kN",
-)
-def _capped_branch(M, V, Tm):
-    return M * TWO_PI / Tm * V
-
-
-@formula(
     ref="Unified model, Section 5, Figure 13 (hyperbolic segment: the hard-projectile values)",
     latex=r"F_{gen} = M \frac{2\pi}{T} V",
     subst=r"<M> \times \frac{2\pi}{<T>} \times <V>",
@@ -185,7 +173,7 @@ generalised_force = Piecewise(
     name="generalised_force",
     ref="Unified model, Section 5, Figure 13",
     branches=(
-        Branch(r"T \le T_m", lambda T, Tm, **_: np.asarray(T) <= np.asarray(Tm), _capped_branch),
+        Branch(r"T \le T_m", lambda T, Tm, **_: np.asarray(T) <= np.asarray(Tm), peak_force_cap),
         Branch(r"T > T_m", lambda T, Tm, **_: np.asarray(T) > np.asarray(Tm), _hyperbola_branch),
     ),
 )
