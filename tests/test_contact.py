@@ -169,9 +169,10 @@ def _hysteretic_reference(m, k, M, K, zeta, v0, nu, t_end):
 def test_hysteretic_contact_against_numerical_integration(case):
     run = contact.hysteretic_contact(*case)
     ref_max, ref_min, ref_contact = _hysteretic_reference(*case, t_end=run.end_time)
-    assert run.reaction_force == pytest.approx(ref_max, rel=2e-3)
-    assert run.reaction_force_min == pytest.approx(ref_min, rel=5e-3)
-    assert run.contact_force == pytest.approx(ref_contact, rel=2e-3)
+    # measured agreement 2e-6 or better; the reference's fixed step bounds it
+    assert run.reaction_force == pytest.approx(ref_max, rel=1e-4)
+    assert run.reaction_force_min == pytest.approx(ref_min, rel=1e-4)
+    assert run.contact_force == pytest.approx(ref_contact, rel=1e-4)
 
 
 def test_plastic_soft_contact_approaches_the_rigid_limit():
