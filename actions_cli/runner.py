@@ -83,8 +83,10 @@ def guarded(case_name: str, figure: str | None = None) -> Iterator[list[str]]:
             yield messages
     except OverflowError:
         raise CalculationError(f"{where}: a value overflows (the inputs are beyond what can be computed)") from None
-    except (ValueError, ZeroDivisionError, FloatingPointError) as exc:
+    except FloatingPointError as exc:  # numpy arithmetic that fails on extreme inputs
         raise CalculationError(f"{where}: {exc}") from None
+    # Any other exception is a bug: the CLI reports it as an internal error (traceback with --debug).
+    # Conditions a user can cause are raised as CalculationError where they are detected.
     interrupts.checkpoint()
     for w in caught:
         messages.append(f"numerical warning in {where}: {w.message} (check the values that depend on it)")
