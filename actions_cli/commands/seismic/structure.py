@@ -17,7 +17,6 @@ from actions_cli import units
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.commands.seismic._common import STD, check, dimless, num
 from actions_cli.commands.seismic.spectrum import at_period
-from actions_cli.formula import Formula
 from actions_cli.mechanics import spectrum as avd
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity, Table
@@ -26,28 +25,6 @@ from actions_cli.units import format_number
 NOT_DETERMINED = "not determined"
 #: Text of the design results of an importance level 1 structure (exempt by Section 1).
 NOT_REQUIRED = "not required (IL1)"
-
-
-def _record_vector(
-    sheet: CaseSheet,
-    title: str,
-    f: Formula,
-    values,
-    display: str,
-    note: str = "",
-    substituted: str | None = None,
-    **kwargs,
-) -> list[Quantity]:
-    """Record a formula evaluated for every level (its result is a list, bottom level first)."""
-    if substituted is None:
-        rendered = {
-            name: Quantity.from_si(float(kwargs[name]), f.units[name], f.show.get(name)).latex()
-            for name in f.placeholders
-        }
-        substituted = f.substitute(rendered)
-    result = [Quantity.from_si(float(v), f.result_unit, display) for v in values]
-    sheet.record(title, f.ref, f.latex, result, substituted=substituted, note=note)
-    return result
 
 
 def _period(sheet: CaseSheet, case: SeismicCase) -> float:
@@ -251,15 +228,15 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
         weights = np.array([lv.weight for lv in st.levels])
     if edc == "I":
         if weights is not None:
-            forces = as1170_4.edc1_level_force(weights)
-            fq = _record_vector(
-                sheet,
-                "EDC I: horizontal force at each level (simplified method)",
-                as1170_4.edc1_level_force,
-                forces,
-                "kN",
-                substituted=r"0.1 \times W_i",
+            forces = np.asarray(
+                sheet.step_vector(
+                    "EDC I: horizontal force at each level (simplified method)",
+                    as1170_4.edc1_level_force,
+                    substituted=r"0.1 \times W_i",
+                    weight=weights,
+                )
             )
+            edc1_forces = sheet.steps[-1].result
             v = float(np.sum(forces))
             sheet.record(
                 "EDC I: total horizontal force",
@@ -267,7 +244,7 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
                 r"V = \sum_i F_i",
                 Quantity.from_si(v, "N", "kN"),
             )
-            sheet.result("level_forces", "Level forces Fi (bottom level first)", fq)
+            sheet.result("level_forces", "Level forces Fi (bottom level first)", edc1_forces)
             _level_table(
                 sheet,
                 "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
@@ -284,12 +261,18 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
     sheet.result("base_shear", "Base shear V", v_esa, "N", "kN")
     if weights is not None:
         k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
-        forces = as1170_4.level_forces(v_esa, weights, heights, k)
-        check(float(np.sum(forces)), v_esa, "level forces sum to V")
-        fq = _record_vector(
-            sheet, "Horizontal equivalent static force at each level", as1170_4.level_forces, forces, "kN", v=v_esa, k=k
+        forces = np.asarray(
+            sheet.step_vector(
+                "Horizontal equivalent static force at each level",
+                as1170_4.level_forces,
+                v=v_esa,
+                weights=weights,
+                heights=heights,
+                k=k,
+            )
         )
-        sheet.result("level_forces", "Level forces Fi (bottom level first)", fq)
+        check(float(np.sum(forces)), v_esa, "level forces sum to V")
+        sheet.result("level_forces", "Level forces Fi (bottom level first)", sheet.steps[-1].result)
         _level_table(
             sheet,
             "Level forces, storey shears and overturning moments (level 1 = bottom)",
