@@ -424,7 +424,8 @@ def test_spectral_shape_rule_names_branch():
 
 
 def test_elastic_spectral_acceleration():
-    assert a4.elastic_spectral_acceleration(0.08, 1.76) == pytest.approx(0.1408)  # 0.08 x 1.76
+    # 0.08 x 1.76 = 0.1408 g (in SI: times 9.80665 m/s²)
+    assert a4.elastic_spectral_acceleration(0.08, 1.76) / 9.80665 == pytest.approx(0.1408)
 
 
 # ---------------------------------------------------------------------------------------

@@ -491,7 +491,7 @@ def test_fit_recovers_the_papers_construct():
     # the paper's Table 1, class B, Z = 0.08: Amax = 0.24 g, Vmax = 0.108 m/s, T2 = 1.5 s
     model = sp.paper_spectrum(0.08, 1.0, 1.0)
     periods = rs.period_grid(0.01, 10.0, 400)
-    sd, psv, psa = model.rsd(periods), model.rsv(periods), model.rsa(periods) * G
+    sd, psv, psa = model.rsd(periods), model.rsv(periods), model.rsa(periods)  # SI: RSA in m/s²
     fit = rs.trilinear_fit(periods, sd, psv, psa)
     assert fit.amax == pytest.approx(0.24 * G, rel=1e-12)
     assert fit.vmax == pytest.approx(0.108, rel=1e-12)

@@ -1,7 +1,8 @@
 """A–V–D spectrum model (unified model, Sec. 2).
 
 Expected numbers come from the paper, from AS 1170.4–2007 Table 6.4, or are hand-computed in
-the comments (g = 9.80665 m/s²); none is produced by the code under test.
+the comments (g = 9.80665 m/s²); none is produced by the code under test. The functions
+work in SI (accelerations in m/s²); a value the comments give in g is compared in g (``/ G``).
 """
 
 from __future__ import annotations
@@ -14,7 +15,9 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from actions_cli.errors import ProvisionLookupError
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.mechanics import spectrum as sp
+from actions_cli.provisions import as1170_4
 
 G = 9.80665
 PI = math.pi
@@ -31,6 +34,7 @@ TABLE_6_4 = {
 
 def test_gravity_constant():
     assert sp.G == 9.80665
+    assert sp.G is STANDARD_GRAVITY  # one definition (actions_cli.constants)
 
 
 # ---------------------------------------------------------------------------------------
@@ -43,19 +47,19 @@ def test_conversions_hand_values():
     #   RSA = (2π/0.5) x 0.1 / 9.80665 = 1.256637 / 9.80665 = 0.1281413 g      (2a)
     #   RSD = 0.1 x 0.5 / (2π) = 0.00795775 m                                   (2b)
     #   RSA = (2π/0.5)^2 x 0.00795775 / 9.80665 = 0.1281413 g                   (2c)
-    assert sp.rsa_from_rsv(0.1, 0.5) == pytest.approx(0.1281413, rel=1e-6)
+    assert sp.rsa_from_rsv(0.1, 0.5) / G == pytest.approx(0.1281413, rel=1e-6)
     assert sp.rsd_from_rsv(0.1, 0.5) == pytest.approx(0.00795775, rel=1e-6)
-    assert sp.rsa_from_rsd(0.00795775, 0.5) == pytest.approx(0.1281413, rel=1e-5)
-    assert sp.rsv_from_rsa(0.1281413, 0.5) == pytest.approx(0.1, rel=1e-6)
+    assert sp.rsa_from_rsd(0.00795775, 0.5) / G == pytest.approx(0.1281413, rel=1e-5)
+    assert sp.rsv_from_rsa(0.1281413 * G, 0.5) == pytest.approx(0.1, rel=1e-6)
     assert sp.rsv_from_rsd(0.00795775, 0.5) == pytest.approx(0.1, rel=1e-6)
-    assert sp.rsd_from_rsa(0.1281413, 0.5) == pytest.approx(0.00795775, rel=1e-5)
+    assert sp.rsd_from_rsa(0.1281413 * G, 0.5) == pytest.approx(0.00795775, rel=1e-5)
 
 
 def test_conversions_vectorised():
     t = np.array([0.25, 0.5, 1.0])
     # RSA = 2π x 0.1 / (T g): 0.2562826, 0.1281413, 0.0640707 g
     expected = [0.2562826, 0.1281413, 0.0640707]
-    np.testing.assert_allclose(sp.rsa_from_rsv(0.1, t), expected, rtol=1e-6)
+    np.testing.assert_allclose(sp.rsa_from_rsv(0.1, t) / G, expected, rtol=1e-6)
 
 
 @given(
@@ -75,7 +79,7 @@ def test_conversions_are_consistent(rsa, t):
 
 def test_demand_hyperbola_hand_value():
     # Vmax = 0.11 m/s, RSD = 20 mm: 0.0121 / (0.02 x 9.80665) = 0.0616928 g
-    assert sp.demand_hyperbola_rsa(0.11, 0.02) == pytest.approx(0.0616928, rel=1e-6)
+    assert sp.demand_hyperbola_rsa(0.11, 0.02) / G == pytest.approx(0.0616928, rel=1e-6)
 
 
 def test_hyperbola_si_form_paper_section_4():
@@ -89,8 +93,9 @@ def test_formula_metadata():
     assert sp.rsv_from_rsd.ref == "Unified model, Eq. (2b)"
     assert sp.rsa_from_rsd.ref == "Unified model, Eq. (2c)"
     assert sp.demand_hyperbola_rsa.ref == "Unified model, Eq. (3)"
-    assert sp.rsa_from_rsv.result_unit == "g0"
-    assert sp.rsv_from_rsa.units["rsa"] == "g0"
+    # SI below the sheet; g only as the display unit
+    assert sp.rsa_from_rsv.result_unit == "m/s**2" and sp.rsa_from_rsv.display == "g0"
+    assert sp.rsv_from_rsa.units["rsa"] == "m/s**2" and sp.rsv_from_rsa.show["rsa"] == "g0"
 
 
 # ---------------------------------------------------------------------------------------
@@ -100,33 +105,33 @@ def test_formula_metadata():
 
 def test_standard_avd_be_provisions_check():
     # hand calculation (paper Section 2): Be, kpZ = 0.08 -> Amax 0.235 g, Vmax 110 mm/s, Dmax 26.2 mm
-    s = sp.standard_spectrum(0.08, "Be")
+    s = as1170_4.standard_spectrum(0.08, "Be")
     assert s.model == "as1170.4"
-    assert round(s.amax, 3) == 0.235
+    assert round(s.amax / G, 3) == 0.235
     assert round(s.vmax * 1000) == 110
     assert round(s.dmax * 1000, 1) == 26.2
     # hand: 0.08 x 2.94 = 0.2352; 0.08 x 0.88 x 9.80665/(2π) = 0.1098787 m/s;
     #       0.08 x 1.32 x 9.80665/(4π²) = 0.0262316 m
-    assert s.amax == pytest.approx(0.2352, rel=1e-12)
+    assert s.amax / G == pytest.approx(0.2352, rel=1e-12)
     assert s.vmax == pytest.approx(0.1098787, rel=1e-6)
     assert s.dmax == pytest.approx(0.0262316, rel=1e-5)
     # T1 = 0.88/2.94 = 0.299320 s, T2 = 1.5 s; C1 = 0.2352, C2 = 0.08 x 0.88 = 0.0704,
     # C3 = 0.08 x 1.32 = 0.1056
     assert s.t1 == pytest.approx(0.299320, rel=1e-5)
     assert s.t2 == 1.5
-    assert (s.c1, s.c2, s.c3) == pytest.approx((0.2352, 0.0704, 0.1056), rel=1e-12)
+    assert (s.c1 / G, s.c2 / G, s.c3 / G) == pytest.approx((0.2352, 0.0704, 0.1056), rel=1e-12)
 
 
 def test_standard_c3_keeps_the_table_value_for_ce():
     # Ce: Table 6.4 prints 1.874 where 1.25 x 1.5 = 1.875; C3 = kpZ x 1.874
-    s = sp.standard_spectrum(0.1, "Ce")
-    assert s.c3 == pytest.approx(0.1874, rel=1e-12)
-    assert s.c2 == pytest.approx(0.125, rel=1e-12)
+    s = as1170_4.standard_spectrum(0.1, "Ce")
+    assert s.c3 / G == pytest.approx(0.1874, rel=1e-12)
+    assert s.c2 / G == pytest.approx(0.125, rel=1e-12)
 
 
 def test_standard_spectrum_unknown_class():
     with pytest.raises(ProvisionLookupError) as err:
-        sp.standard_spectrum(0.08, "Xe")
+        as1170_4.standard_spectrum(0.08, "Xe")
     assert "Table 6.4" in str(err.value)
 
 
@@ -139,10 +144,10 @@ def _kpz_ch_no_ramp(t, kpz, cls):
 
 @pytest.mark.parametrize("cls", list(TABLE_6_4))
 def test_standard_trilinear_reproduces_table_6_4(cls):
-    s = sp.standard_spectrum(0.09, cls)
+    s = as1170_4.standard_spectrum(0.09, cls)
     t = np.concatenate([np.linspace(0.0, 6.0, 1201), [s.t1, 1.5, 1.5 + 1e-9]])
     expected = np.array([_kpz_ch_no_ramp(x, 0.09, cls) for x in t])
-    np.testing.assert_allclose(s.rsa(t), expected, rtol=1e-12)
+    np.testing.assert_allclose(s.rsa(t) / G, expected, rtol=1e-12)
 
 
 classes = st.sampled_from(list(TABLE_6_4))
@@ -152,16 +157,16 @@ fractions = st.floats(0.0, 1.0)
 
 @given(kpz=kpzs, cls=classes, u=fractions)
 def test_standard_rsa_is_amax_on_plateau(kpz, cls, u):
-    s = sp.standard_spectrum(kpz, cls)
+    s = as1170_4.standard_spectrum(kpz, cls)
     t = u * s.t1
     assert s.rsa(t) == pytest.approx(s.amax, rel=1e-12)
     cap, _, _ = TABLE_6_4[cls]
-    assert s.amax == pytest.approx(kpz * cap, rel=1e-12)
+    assert s.amax / G == pytest.approx(kpz * cap, rel=1e-12)
 
 
 @given(kpz=kpzs, cls=classes, u=fractions)
 def test_standard_rsv_is_vmax_on_velocity_branch(kpz, cls, u):
-    s = sp.standard_spectrum(kpz, cls)
+    s = as1170_4.standard_spectrum(kpz, cls)
     t = s.t1 + u * (s.t2 - s.t1)
     assume(t > s.t1)
     _, c2, _ = TABLE_6_4[cls]
@@ -171,7 +176,7 @@ def test_standard_rsv_is_vmax_on_velocity_branch(kpz, cls, u):
 
 @given(kpz=kpzs, cls=classes, t=st.floats(1.5 + 1e-9, 20.0))
 def test_standard_rsd_is_dmax_on_displacement_branch(kpz, cls, t):
-    s = sp.standard_spectrum(kpz, cls)
+    s = as1170_4.standard_spectrum(kpz, cls)
     _, _, c3 = TABLE_6_4[cls]
     assert s.rsd(t) == pytest.approx(s.dmax, rel=1e-12)
     assert s.dmax == pytest.approx(kpz * c3 * G / (4 * PI**2), rel=1e-12)
@@ -192,9 +197,9 @@ def test_standard_rsd_is_dmax_on_displacement_branch(kpz, cls, t):
 def test_paper_table_1(fa, fv, printed):
     s = sp.paper_spectrum(0.08, fa, fv)
     assert s.model == "trilinear"
-    assert round(s.c1, 2) == printed[0]
-    assert round(s.c2, 3) == printed[1]
-    assert round(s.c3, 3) == printed[2]
+    assert round(s.c1 / G, 2) == printed[0]
+    assert round(s.c2 / G, 3) == printed[1]
+    assert round(s.c3 / G, 3) == printed[2]
 
 
 def test_paper_construct_hand_values_b():
@@ -202,13 +207,13 @@ def test_paper_construct_hand_values_b():
     # Dmax = 0.108 x 1.5/(2π) = 0.0257831 m; T1 = 2π x 0.108/(0.24 x 9.80665) = 0.288318 s;
     # C2 = 0.24 x 0.288318 = 0.0691963; C3 = 1.5 x C2 = 0.1037945
     s = sp.paper_spectrum(0.08, 1.0, 1.0)
-    assert s.amax == pytest.approx(0.24, rel=1e-12)
+    assert s.amax / G == pytest.approx(0.24, rel=1e-12)
     assert s.vmax == pytest.approx(0.108, rel=1e-12)
     assert s.dmax == pytest.approx(0.0257831, rel=1e-6)
     assert s.t1 == pytest.approx(0.288318, rel=1e-6)
     assert s.t2 == 1.5
-    assert s.c2 == pytest.approx(0.0691963, rel=1e-6)
-    assert s.c3 == pytest.approx(0.1037945, rel=1e-6)
+    assert s.c2 / G == pytest.approx(0.0691963, rel=1e-6)
+    assert s.c3 / G == pytest.approx(0.1037945, rel=1e-6)
 
 
 def test_paper_construct_hand_values_d():
@@ -217,8 +222,8 @@ def test_paper_construct_hand_values_d():
     s = sp.paper_spectrum(0.08, 1.25, 3.5)
     assert s.vmax == pytest.approx(0.378, rel=1e-12)
     assert s.t1 == pytest.approx(0.807290, rel=1e-6)
-    assert s.c2 == pytest.approx(0.2421871, rel=1e-6)
-    assert s.c3 == pytest.approx(0.3632806, rel=1e-6)
+    assert s.c2 / G == pytest.approx(0.2421871, rel=1e-6)
+    assert s.c3 / G == pytest.approx(0.3632806, rel=1e-6)
 
 
 def test_paper_site_factors():
@@ -270,11 +275,11 @@ def test_paper_spectrum_is_continuous_at_corners(p):
 
 def test_trilinear_branches_and_edges():
     # C1 = 0.3 g, C2 = 0.15 g·s, C3 = 0.3 g·s², T1 = 0.5 s, T2 = 2 s
-    args = (0.3, 0.15, 0.3, 0.5, 2.0)
+    args = (0.3 * G, 0.15 * G, 0.3 * G, 0.5, 2.0)
     t = np.array([0.0, 0.25, 0.5, 0.5 + 1e-9, 1.0, 2.0, 2.0 + 1e-9, 4.0])
     # 0.3, 0.3, 0.3 (T = T1 is Eq. 1a), 0.15/T, 0.15, 0.075 (T = T2 is Eq. 1b), 0.3/T², 0.01875
     expected = [0.3, 0.3, 0.3, 0.15 / (0.5 + 1e-9), 0.15, 0.075, 0.3 / (2.0 + 1e-9) ** 2, 0.01875]
-    np.testing.assert_allclose(sp.trilinear_rsa(t, *args), expected, rtol=1e-12)
+    np.testing.assert_allclose(sp.trilinear_rsa(t, *args) / G, expected, rtol=1e-12)
     assert isinstance(sp.trilinear_rsa(1.0, *args), float)
     # RSV at T = 1 s on the velocity branch:
     # 0.15 x 9.80665 / (2π) = 1.470998 / 6.283185 = 0.2341165 m/s

@@ -412,7 +412,7 @@ def response_spectrum(
         damping=zeta,
         sd=sd,
         psv=spectrum.rsv_from_rsd(sd, t),
-        psa=spectrum.rsa_from_rsd(sd, t) * spectrum.G,
+        psa=spectrum.rsa_from_rsd(sd, t),
         sv=peaks[:, 1],
         sa=peaks[:, 2],
         free_vibration_governs=governs,
@@ -623,10 +623,10 @@ class TrilinearFit:
     displacement_plateau: bool
 
     def as_trilinear(self) -> spectrum.TrilinearSpectrum:
-        """The fitted model as Eq. (1a)–(1c) coefficients (model "fit"; amax and C1 in g as in
+        """The fitted model as Eq. (1a)–(1c) coefficients (model "fit"; SI as in
         :class:`~actions_cli.mechanics.spectrum.TrilinearSpectrum`); without a displacement
         plateau T2, Dmax and C3 are infinite (the constant-velocity branch runs on)."""
-        c1 = self.amax / spectrum.G
+        c1 = self.amax
         c2 = spectrum.coefficient_c2(c1, self.t1)
         t2 = math.inf if self.t2 is None else self.t2
         return spectrum.TrilinearSpectrum(
@@ -664,7 +664,7 @@ def trilinear_fit(periods, sd, psv, psa) -> TrilinearFit:
         amax=amax,
         vmax=vmax,
         dmax=dmax,
-        t1=float(spectrum.corner_period_1(vmax, amax / spectrum.G)),
+        t1=float(spectrum.corner_period_1(vmax, amax)),
         t2=float(corner_period_2(dmax, vmax)) if plateau else None,
         period_amax=float(t[ia]),
         period_vmax=float(t[iv]),

@@ -1,42 +1,49 @@
 """Acceleration–velocity–displacement (A–V–D) response spectrum model (unified model, Sec. 2).
 
-Pure functions on SI floats or numpy arrays: no I/O, no pint. Units:
+Pure functions on SI floats or numpy arrays: no I/O, no pint. Every quantity is in SI:
 
 * periods T in s;
-* spectral accelerations RSA, Amax and the coefficient C1 are numbers *in g* (standard
-  gravities; formula unit ``"g0"``); C2 is in g·s and C3 in g·s²;
-* spectral velocities RSV, Vmax in m/s; spectral displacements RSD, Dmax in m;
-* accelerations in the SI impact form of Eq. (3) in m/s².
+* spectral accelerations RSA, Amax and the coefficient C1 in m/s²; C2 in m/s (g·s on a
+  sheet) and C3 in m (g·s²); a formula's ``display="g0"`` (or ``show``) makes the sheet show
+  an acceleration in g, the only place g is a unit;
+* spectral velocities RSV, Vmax in m/s; spectral displacements RSD, Dmax in m.
 
-The conversions use standard gravity ``G = 9.80665 m/s²``; the paper rounds it to 9.81, so
-its printed numbers can differ in the third or fourth significant figure.
+Standard gravity is :data:`actions_cli.constants.STANDARD_GRAVITY` (9.80665 m/s²); the paper
+rounds it to 9.81, so its printed numbers can differ in the third or fourth significant figure.
 
 The ``latex`` and ``subst`` templates of the formulas are quantity equations: substituting
-each argument *with its unit* (an acceleration in g shown as "0.235 g") gives the result,
-so no numeric 9.80665 appears where an argument or the result is already in g; the symbol
-g stands for standard gravity. The numbers returned follow the units listed above.
+each argument *with its unit* (an acceleration shown as "0.235 g") gives the result; the
+symbol g stands for standard gravity.
 
 Two tri-linear constructs give the coefficients of Eq. (1a)–(1c):
 
-* :func:`standard_spectrum`: exactly the branches of AS 1170.4–2007 Table 6.4 scaled by kpZ
-  (no short-period ramp: the plateau runs down to T = 0);
+* ``as1170_4.standard_spectrum``: exactly the branches of AS 1170.4–2007 Table 6.4 scaled by
+  kpZ (no short-period ramp: the plateau runs down to T = 0), composed in the provisions layer
+  from the formulas here;
 * :func:`paper_spectrum`: the paper's construct Amax = 3·Z·Fa, Vmax = 1.8·(750·Z)·Fv mm/s,
   Dmax = Vmax·T2/(2π), T2 = 1.5 s (its Table 1).
+
+A construct evaluates its formulas through a ``step(key, formula, **si_arguments)`` callable
+(:func:`evaluate` by default); a calculation sheet passes one that records each step, so the
+spectrum is computed once, step by step, and the sheet shows the very values it returns.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
-from actions_cli.provisions import as1170_4
 
-#: Standard gravity (m/s²), used wherever an acceleration in g is converted. The paper uses 9.81.
+#: Standard gravity (m/s²): an alias of :data:`actions_cli.constants.STANDARD_GRAVITY`.
 G = STANDARD_GRAVITY
+#: Standard gravity as the LaTeX of a quantity, for templates that write its value.
+G_LATEX = rf"{STANDARD_GRAVITY:g}\ \mathrm{{m/s^2}}"
 
 _2PI = 2.0 * math.pi
 
@@ -57,23 +64,25 @@ def _out(x):
     latex=r"RSA = \frac{2\pi}{T}\,RSV",
     subst=r"\frac{2\pi}{<period>} \times <rsv>",
     units={"rsv": "m/s", "period": "s"},
-    result_unit="g0",
+    result_unit="m/s**2",
+    display="g0",
 )
 def rsa_from_rsv(rsv, period):
-    """Spectral acceleration (in g) from spectral velocity (m/s) at period T (s)."""
-    return _2PI / period * rsv / G
+    """Spectral acceleration (m/s²) from spectral velocity (m/s) at period T (s)."""
+    return _2PI / period * rsv
 
 
 @formula(
     ref="Unified model, Eq. (2a)",
     latex=r"RSV = \frac{T}{2\pi}\,RSA",
     subst=r"\frac{<period>}{2\pi} \times <rsa>",
-    units={"rsa": "g0", "period": "s"},
+    units={"rsa": "m/s**2", "period": "s"},
     result_unit="m/s",
+    show={"rsa": "g0"},
 )
 def rsv_from_rsa(rsa, period):
-    """Spectral velocity (m/s) from spectral acceleration ``rsa`` (a number in g) at T (s)."""
-    return period / _2PI * G * rsa
+    """Spectral velocity (m/s) from spectral acceleration (m/s²) at T (s)."""
+    return period / _2PI * rsa
 
 
 @formula(
@@ -105,23 +114,25 @@ def rsd_from_rsv(rsv, period):
     latex=r"RSA = \left(\frac{2\pi}{T}\right)^2 RSD",
     subst=r"\left(\frac{2\pi}{<period>}\right)^2 \times <rsd>",
     units={"rsd": "m", "period": "s"},
-    result_unit="g0",
+    result_unit="m/s**2",
+    display="g0",
 )
 def rsa_from_rsd(rsd, period):
-    """Spectral acceleration (in g) from spectral displacement (m) at T (s)."""
-    return (_2PI / period) ** 2 * rsd / G
+    """Spectral acceleration (m/s²) from spectral displacement (m) at T (s)."""
+    return (_2PI / period) ** 2 * rsd
 
 
 @formula(
     ref="Unified model, Eq. (2c)",
     latex=r"RSD = \left(\frac{T}{2\pi}\right)^2 RSA",
     subst=r"\left(\frac{<period>}{2\pi}\right)^2 \times <rsa>",
-    units={"rsa": "g0", "period": "s"},
+    units={"rsa": "m/s**2", "period": "s"},
     result_unit="m",
+    show={"rsa": "g0"},
 )
 def rsd_from_rsa(rsa, period):
-    """Spectral displacement (m) from spectral acceleration ``rsa`` (a number in g) at T (s)."""
-    return (period / _2PI) ** 2 * G * rsa
+    """Spectral displacement (m) from spectral acceleration (m/s²) at T (s)."""
+    return (period / _2PI) ** 2 * rsa
 
 
 # ---------------------------------------------------------------------------------------
@@ -134,11 +145,12 @@ def rsd_from_rsa(rsa, period):
     latex=r"RSA = \frac{V_{max}^2}{RSD}",
     subst=r"\frac{<vmax>^2}{<rsd>}",
     units={"vmax": "m/s", "rsd": "m"},
-    result_unit="g0",
+    result_unit="m/s**2",
+    display="g0",
 )
 def demand_hyperbola_rsa(vmax, rsd):
-    """Spectral acceleration (in g) on the demand hyperbola at displacement RSD (m)."""
-    return vmax**2 / (rsd * G)
+    """Spectral acceleration (m/s²) on the demand hyperbola at displacement RSD (m)."""
+    return hyperbola_acceleration(vmax, rsd)
 
 
 @formula(
@@ -176,17 +188,18 @@ def hyperbola_displacement(velocity, acceleration):
     latex=r"A_{max} = k_pZ\,C_{h,max}\,g",
     subst=r"<kpz> \times <cap> \times g",
     units={"kpz": "", "cap": ""},
-    result_unit="g0",
+    result_unit="m/s**2",
+    display="g0",
 )
 def standard_max_acceleration(kpz, cap):
-    """Amax (in g) of the Table 6.4 spectrum: kpZ times the plateau value ``cap``."""
-    return kpz * cap
+    """Amax (m/s²) of the Table 6.4 spectrum: kpZ times the plateau value ``cap``, times g."""
+    return kpz * cap * G
 
 
 @formula(
     ref="AS 1170.4–2007 Table 6.4 (c2/T branch); Unified model, Eq. (2a)",
     latex=r"V_{max} = \frac{k_pZ\,c_2\,g}{2\pi}",
-    subst=r"\frac{<kpz> \times <c2> \times 9.80665\ \mathrm{m/s^2}}{2\pi}",
+    subst=rf"\frac{{<kpz> \times <c2> \times {G_LATEX}}}{{2\pi}}",
     units={"kpz": "", "c2": "s"},
     result_unit="m/s",
     display="mm/s",
@@ -199,7 +212,7 @@ def standard_max_velocity(kpz, c2):
 @formula(
     ref="AS 1170.4–2007 Table 6.4 (c3/T² branch); Unified model, Eq. (2c)",
     latex=r"D_{max} = \frac{k_pZ\,c_3\,g}{4\pi^2}",
-    subst=r"\frac{<kpz> \times <c3> \times 9.80665\ \mathrm{m/s^2}}{4\pi^2}",
+    subst=rf"\frac{{<kpz> \times <c3> \times {G_LATEX}}}{{4\pi^2}}",
     units={"kpz": "", "c3": "s**2"},
     result_unit="m",
     display="mm",
@@ -214,11 +227,12 @@ def standard_max_displacement(kpz, c3):
     latex=r"A_{max} = 3\,Z\,F_a\,g",
     subst=r"3 \times <z> \times <fa> \times g",
     units={"z": "", "fa": ""},
-    result_unit="g0",
+    result_unit="m/s**2",
+    display="g0",
 )
 def paper_max_acceleration(z, fa):
-    """The paper's Amax (in g) = 3·Z·Fa; pass kp·Z as ``z`` for P other than 1/500."""
-    return 3.0 * z * fa
+    """The paper's Amax (m/s²) = 3·Z·Fa·g; pass kp·Z as ``z`` for P other than 1/500."""
+    return 3.0 * z * fa * G
 
 
 @formula(
@@ -251,23 +265,26 @@ def paper_max_displacement(vmax, t2):
     ref="Unified model, Eq. (2a) at the first corner period",
     latex=r"T_1 = \frac{2\pi\,V_{max}}{A_{max}}",
     subst=r"\frac{2\pi \times <vmax>}{<amax>}",
-    units={"vmax": "m/s", "amax": "g0"},
+    units={"vmax": "m/s", "amax": "m/s**2"},
     result_unit="s",
+    show={"amax": "g0"},
 )
 def corner_period_1(vmax, amax):
-    """First corner period T1 (s) where the plateau Amax (a number in g) meets Vmax (m/s)."""
-    return _2PI * vmax / (amax * G)
+    """First corner period T1 (s) where the plateau Amax (m/s²) meets Vmax (m/s)."""
+    return _2PI * vmax / amax
 
 
 @formula(
     ref="Unified model, Eq. (1b)",
     latex=r"C_2 = C_1\,T_1",
     subst=r"<c1> \times <t1>",
-    units={"c1": "g0", "t1": "s"},
-    result_unit="g0*s",
+    units={"c1": "m/s**2", "t1": "s"},
+    result_unit="m/s",
+    display="g0*s",
+    show={"c1": "g0"},
 )
 def coefficient_c2(c1, t1):
-    """Coefficient C2 (g·s) of Eq. (1b): continuity of C1 and C2/T at T1."""
+    """Coefficient C2 (m/s; g·s on a sheet) of Eq. (1b): continuity of C1 and C2/T at T1."""
     return c1 * t1
 
 
@@ -275,11 +292,13 @@ def coefficient_c2(c1, t1):
     ref="Unified model, Eq. (1c)",
     latex=r"C_3 = C_2\,T_2",
     subst=r"<c2> \times <t2>",
-    units={"c2": "g0*s", "t2": "s"},
-    result_unit="g0*s**2",
+    units={"c2": "m/s", "t2": "s"},
+    result_unit="m",
+    display="g0*s**2",
+    show={"c2": "g0*s"},
 )
 def coefficient_c3(c2, t2):
-    """Coefficient C3 (g·s²) of Eq. (1c): continuity of C2/T and C3/T² at T2."""
+    """Coefficient C3 (m; g·s² on a sheet) of Eq. (1c): continuity of C2/T and C3/T² at T2."""
     return c2 * t2
 
 
@@ -288,16 +307,17 @@ def coefficient_c3(c2, t2):
     latex=r"C_3 = k_pZ\,c_3\,g",
     subst=r"<kpz> \times <c3> \times g",
     units={"kpz": "", "c3": "s**2"},
-    result_unit="g0*s**2",
+    result_unit="m",
+    display="g0*s**2",
 )
 def standard_coefficient_c3(kpz, c3):
-    """C3 (g·s²) of the Table 6.4 spectrum: kpZ times the coefficient c3 of its 1/T² branch.
+    """C3 (m; g·s² on a sheet) of the Table 6.4 spectrum: kpZ·c3·g, c3 of its 1/T² branch.
 
     Equal to C2·T2 for classes Ae, Be, De, Ee; for Ce the table prints c3 = 1.874 where
     1.25 × 1.5 = 1.875, and the table value is kept so that the spectrum is exactly Table
     6.4 and RSD on the displacement branch equals Dmax.
     """
-    return kpz * c3
+    return kpz * c3 * G
 
 
 # ---------------------------------------------------------------------------------------
@@ -306,10 +326,10 @@ def standard_coefficient_c3(kpz, c3):
 
 
 def trilinear_rsa(period, c1, c2, c3, t1, t2):
-    """Spectral acceleration (in g) of the tri-linear model, vectorised over ``period`` (s).
+    """Spectral acceleration (m/s²) of the tri-linear model, vectorised over ``period`` (s).
 
     Unified model, Eq. (1a) RSA = C1 for T ≤ T1; Eq. (1b) C2/T for T1 < T ≤ T2;
-    Eq. (1c) C3/T² for T > T2. C1 in g, C2 in g·s, C3 in g·s², T1 ≤ T2 in s.
+    Eq. (1c) C3/T² for T > T2. C1 in m/s², C2 in m/s, C3 in m, T1 ≤ T2 in s.
     Periods must be finite and ≥ 0 (ValueError otherwise).
     """
     t = np.asarray(period, dtype=float)
@@ -349,8 +369,8 @@ class TrilinearSpectrum:
     """A–V–D parameters of a tri-linear spectrum and its Eq. (1a)–(1c) coefficients.
 
     ``model`` is "as1170.4" (Table 6.4 branches) or "trilinear" (the paper's construct), so
-    a sheet can say which one it used. amax and c1 in g, c2 in g·s, c3 in g·s², vmax in m/s,
-    dmax in m, t1 and t2 in s.
+    a sheet can say which one it used. SI throughout: amax and c1 in m/s², c2 in m/s, c3 in m,
+    vmax in m/s, dmax in m, t1 and t2 in s.
     """
 
     model: str
@@ -364,7 +384,7 @@ class TrilinearSpectrum:
     c3: float
 
     def rsa(self, period):
-        """Spectral acceleration (in g) at ``period`` (s), vectorised."""
+        """Spectral acceleration (m/s²) at ``period`` (s), vectorised."""
         return trilinear_rsa(period, self.c1, self.c2, self.c3, self.t1, self.t2)
 
     def rsv(self, period):
@@ -376,29 +396,14 @@ class TrilinearSpectrum:
         return trilinear_rsd(period, self.c1, self.c2, self.c3, self.t1, self.t2)
 
 
-def standard_spectrum(kpz: float, site_class: str) -> TrilinearSpectrum:
-    """A–V–D form of AS 1170.4–2007 Table 6.4 scaled by kpZ (model "as1170.4").
+#: A step of a composite construct: ``step(key, formula, **si_arguments) -> SI value``; ``key``
+#: names the value computed (a :class:`TrilinearSpectrum` field).
+Step = Callable[..., Any]
 
-    Amax = kpZ·cap (g); Vmax = kpZ·c2·g/(2π); Dmax = kpZ·c3·g/(4π²); T1 = c2/cap;
-    T2 = 1.5 s; C1 = Amax; C2 = C1·T1 (= kpZ·c2); C3 = kpZ·c3 (= C2·T2 except for Ce, see
-    :func:`standard_coefficient_c3`). The tri-linear RSA equals kpZ·Ch(T) with
-    ``ramp=False`` (the plateau runs down to T = 0). Unknown class: ProvisionLookupError.
-    """
-    b = as1170_4.spectral_shape_coefficients(site_class)
-    amax = standard_max_acceleration(kpz, b.cap)
-    t1 = as1170_4.first_corner_period(b.c2, b.cap)
-    c2 = coefficient_c2(amax, t1)
-    return TrilinearSpectrum(
-        model="as1170.4",
-        amax=amax,
-        vmax=standard_max_velocity(kpz, b.c2),
-        dmax=standard_max_displacement(kpz, b.c3),
-        t1=t1,
-        t2=b.t2,
-        c1=amax,
-        c2=c2,
-        c3=standard_coefficient_c3(kpz, b.c3),
-    )
+
+def evaluate(key: str, f: Callable[..., Any], **kwargs: Any) -> Any:
+    """The default step of a construct: evaluate formula ``f`` (nothing recorded)."""
+    return f(**kwargs)
 
 
 #: The paper's site factors (Sec. 2): class → (Fa, Fv). Its "D" (Fv = 3.5) matches the
@@ -409,33 +414,27 @@ PAPER_SITE_FACTORS: dict[str, tuple[float, float]] = {"B": (1.0, 1.0), "D": (1.2
 PAPER_T2 = 1.5
 
 
-def paper_spectrum(z: float, fa: float, fv: float, t2: float = PAPER_T2) -> TrilinearSpectrum:
+def paper_spectrum(z: float, fa: float, fv: float, t2: float = PAPER_T2, step: Step = evaluate) -> TrilinearSpectrum:
     """The paper's tri-linear construct (Unified model, Sec. 2; model "trilinear").
 
-    Amax = 3·Z·Fa (g); Vmax = 1.8·(750·Z)·Fv mm/s; Dmax = Vmax·T2/(2π); T1 = 2π·Vmax/(Amax·g);
+    Amax = 3·Z·Fa·g; Vmax = 1.8·(750·Z)·Fv mm/s; Dmax = Vmax·T2/(2π); T1 = 2π·Vmax/Amax;
     C1 = Amax, C2 = C1·T1, C3 = C2·T2. With Z = 0.08 it reproduces the paper's Table 1.
+    Each value is computed by ``step`` (see the module docstring), in this order: amax,
+    vmax, dmax, t1, c2, c3.
     ``z`` is the paper's Z (P = 1/500); pass kp·Z for other probabilities. Raises
     ValueError when the inputs are not positive or give T1 > T2 (Fv/Fa above about 5.2).
     """
     if not (z > 0 and fa > 0 and fv > 0 and t2 > 0):
         raise ValueError("Z, Fa, Fv and T2 must be > 0")
-    amax = paper_max_acceleration(z, fa)
-    vmax = paper_max_velocity(z, fv)
-    t1 = corner_period_1(vmax, amax)
+    amax = step("amax", paper_max_acceleration, z=z, fa=fa)
+    vmax = step("vmax", paper_max_velocity, z=z, fv=fv)
+    dmax = step("dmax", paper_max_displacement, vmax=vmax, t2=t2)
+    t1 = step("t1", corner_period_1, vmax=vmax, amax=amax)
     if t1 > t2:
         raise ValueError(
             f"Unified model, Sec. 2: T1 = {t1:.3f} s exceeds T2 = {t2:g} s (Fv/Fa = {fv / fa:g} "
             "is too large for a tri-linear spectrum)"
         )
-    c2 = coefficient_c2(amax, t1)
-    return TrilinearSpectrum(
-        model="trilinear",
-        amax=amax,
-        vmax=vmax,
-        dmax=paper_max_displacement(vmax, t2),
-        t1=t1,
-        t2=t2,
-        c1=amax,
-        c2=c2,
-        c3=coefficient_c3(c2, t2),
-    )
+    c2 = step("c2", coefficient_c2, c1=amax, t1=t1)
+    c3 = step("c3", coefficient_c3, c2=c2, t2=t2)
+    return TrilinearSpectrum("trilinear", amax, vmax, dmax, t1, t2, amax, c2, c3)

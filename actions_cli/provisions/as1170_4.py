@@ -3,8 +3,8 @@
 Pure data and functions on SI floats or numpy arrays: no I/O, no pint. Periods in s, heights
 in m, weights and forces in N, moments in N·m. The hazard factors Z and kpZ and the spectral
 shape factor Ch(T) are dimensionless as printed in the standard; a spectral acceleration
-kpZ·Ch(T) is a number *in g* (formula unit ``"g0"``; the symbol g in a formula template
-stands for standard gravity).
+kpZ·Ch(T)·g is in m/s² like every acceleration here (shown in g on a sheet: ``display="g0"``;
+the symbol g in a formula template stands for standard gravity).
 
 Edition: AS 1170.4–2007 as amended by Amendment 2 (2018); AS 1170.4:2024 is not
 implemented. Tables 2.1 and 3.2 are built in in their 2007 form (Amendment 2 amended both;
@@ -24,8 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import formula
+from actions_cli.mechanics import spectrum as avd
 
 STANDARD = "AS 1170.4–2007"
 #: Amendment 2 (2018) to AS 1170.4–2007, cited by itself where it changed no clause number
@@ -483,11 +485,33 @@ def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> st
     latex=r"S_a = k_pZ\,C_h(T)\,g",
     subst=r"<kpz> \times <ch> \times g",
     units={"kpz": "", "ch": ""},
-    result_unit="g0",
+    result_unit="m/s**2",
+    display="g0",
 )
 def elastic_spectral_acceleration(kpz, ch):
-    """Elastic site hazard spectral acceleration kpZ·Ch(T), a number in g."""
-    return kpz * ch
+    """Elastic site hazard spectral acceleration kpZ·Ch(T)·g (m/s²)."""
+    return kpz * ch * STANDARD_GRAVITY
+
+
+def standard_spectrum(kpz: float, site_class: str, step: avd.Step = avd.evaluate) -> avd.TrilinearSpectrum:
+    """A–V–D form of AS 1170.4–2007 Table 6.4 scaled by kpZ (model "as1170.4"; Unified model, Sec. 2).
+
+    T_c1 = c2/cap; Amax = kpZ·cap·g; Vmax = kpZ·c2·g/(2π); Dmax = kpZ·c3·g/(4π²);
+    C1 = Amax; C2 = C1·T_c1 (= kpZ·c2·g); C3 = kpZ·c3·g (= C2·T_c2 except for Ce, see
+    :func:`~actions_cli.mechanics.spectrum.standard_coefficient_c3`); T_c2 = 1.5 s. SI
+    throughout. The tri-linear RSA equals kpZ·Ch(T)·g with ``ramp=False`` (the plateau runs
+    down to T = 0). Each value is computed by ``step`` (see
+    :mod:`actions_cli.mechanics.spectrum`), in this order: t1, amax, vmax, dmax, c2, c3.
+    Unknown class: ProvisionLookupError.
+    """
+    b = spectral_shape_coefficients(site_class)
+    t1 = step("t1", first_corner_period, c2=b.c2, cap=b.cap)
+    amax = step("amax", avd.standard_max_acceleration, kpz=kpz, cap=b.cap)
+    vmax = step("vmax", avd.standard_max_velocity, kpz=kpz, c2=b.c2)
+    dmax = step("dmax", avd.standard_max_displacement, kpz=kpz, c3=b.c3)
+    c2 = step("c2", avd.coefficient_c2, c1=amax, t1=t1)
+    c3 = step("c3", avd.standard_coefficient_c3, kpz=kpz, c3=b.c3)
+    return avd.TrilinearSpectrum("as1170.4", amax, vmax, dmax, t1, b.t2, amax, c2, c3)
 
 
 # ---------------------------------------------------------------------------------------

@@ -2,16 +2,18 @@
 
 House style from :mod:`actions_cli.report.figures` (``styled``, ``new_figure``, ``to_svg``,
 ``label_point``, ``demand_curve``, ``add_g_axis``). Each function takes the curves computed
-by :func:`actions_cli.commands.seismic.figures.curves` (a dict of numpy arrays in SI, accelerations
-in g) and returns deterministic SVG text; nothing here computes code values.
+by :func:`actions_cli.commands.seismic.figures.curves` (a dict of numpy arrays in SI,
+accelerations in m/s², shown in g here: g is only a display unit) and returns deterministic
+SVG text; nothing here computes code values.
 
 Keys of the curves dict: ``standard`` (Table 6.4 or the paper's construct), ``class``,
 ``t1``, ``t2`` (the corner periods T_c1, T_c2, s; labelled so, since T₁ is the structure's
-fundamental period), ``amax`` (g), ``vmax`` (m/s), ``dmax`` (m), ``lin`` and
-``log`` (period grids, s), ``rsa`` (g on ``lin``), ``rsa_esa`` (g on ``lin``, plateau to
-T = 0, or None), ``rsv_log`` (m/s on ``log``), ``rsd`` (m on ``lin``), ``adrs`` (RSD m, RSA g
-along the spectrum), optional ``compare`` (Table 6.4 curves when the paper's construct is
-used) and optional ``point`` (T, RSA g, RSV m/s, RSD m at the structure's period).
+fundamental period), ``amax`` (m/s²), ``vmax`` (m/s), ``dmax`` (m), ``lin`` and
+``log`` (period grids, s), ``rsa`` (m/s² on ``lin``), ``rsa_esa`` (m/s² on ``lin``, plateau
+to T = 0, or None), ``rsv_log`` (m/s on ``log``), ``rsd`` (m on ``lin``), ``adrs`` (RSD m,
+RSA m/s² along the spectrum), optional ``compare`` (Table 6.4 curves when the paper's
+construct is used) and optional ``point`` (T, RSA m/s², RSV m/s, RSD m at the structure's
+period).
 """
 
 from __future__ import annotations
@@ -19,10 +21,10 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
+from actions_cli.constants import STANDARD_GRAVITY as G
 from actions_cli.report.figures import (
     CAPACITY,
     DEMAND,
-    G,
     GREY,
     add_g_axis,
     demand_curve,
@@ -75,19 +77,24 @@ def rsa_figure(c: dict) -> str:
         fig = new_figure(6.3, 3.6)
         ax = fig.add_subplot()
         t = c["lin"]
-        ax.plot(t, c["rsa"], color=DEMAND, lw=1.8, label=_label(c))
+        ax.plot(t, c["rsa"] / G, color=DEMAND, lw=1.8, label=_label(c))
         if c["rsa_esa"] is not None:
             mask = t <= 0.15
             ax.plot(
-                t[mask], c["rsa_esa"][mask], color=DEMAND, ls="--", lw=1.0, label="equivalent static: plateau to T = 0"
+                t[mask],
+                c["rsa_esa"][mask] / G,
+                color=DEMAND,
+                ls="--",
+                lw=1.0,
+                label="equivalent static: plateau to T = 0",
             )
-        _compare(ax, c, "rsa", t)
+        _compare(ax, c, "rsa", t, 1 / G)
         _corners(ax, c)
         if "point" in c:
             T, a, _, _ = c["point"]
-            label_point(ax, T, a, f"structure T = {T:.4g} s\nRSA = {a:.4g} g", CAPACITY)
+            label_point(ax, T, a / G, f"structure T = {T:.4g} s\nRSA = {a / G:.4g} g", CAPACITY)
         ax.set_xlim(0, t[-1])
-        ax.set_ylim(0, 1.2 * max(np.nanmax(c["rsa"]), c["amax"]))
+        ax.set_ylim(0, 1.2 * max(np.nanmax(c["rsa"]), c["amax"]) / G)
         ax.set_xlabel("natural period T (s)")
         ax.set_ylabel("spectral acceleration RSA (g)")
         ax.legend(loc="upper right")
@@ -157,14 +164,14 @@ def action_diagram(c: dict) -> str:
         fig = new_figure(6.3, 3.9)
         ax = fig.add_subplot()
         d, a = c["adrs"]
-        ax.plot(d * 1e3, a, color=DEMAND, lw=1.8, label=_label(c))
+        ax.plot(d * 1e3, a / G, color=DEMAND, lw=1.8, label=_label(c))
         x_max = 1.3 * c["dmax"]
-        y_max = 1.25 * c["amax"]
+        y_max = 1.25 * c["amax"] / G
         cmp = c.get("compare")
         if cmp is not None:
-            ax.plot(cmp["adrs"][0] * 1e3, cmp["adrs"][1], color=GREY, ls="--", lw=1.1, label=cmp["label"])
+            ax.plot(cmp["adrs"][0] * 1e3, cmp["adrs"][1] / G, color=GREY, ls="--", lw=1.1, label=cmp["label"])
             x_max = max(x_max, 1.3 * float(np.nanmax(cmp["adrs"][0])))
-            y_max = max(y_max, 1.25 * float(np.nanmax(cmp["adrs"][1])))
+            y_max = max(y_max, 1.25 * float(np.nanmax(cmp["adrs"][1])) / G)
         for name, t in zip(CORNER_LABELS, (c["t1"], c["t2"]), strict=True):
             end = min(x_max, y_max * G / (2 * np.pi / t) ** 2)
             _radial(ax, t, end, GREY, f"radial line {name} = {t:.4g} s", ls=":", lw=1.2)
@@ -172,7 +179,7 @@ def action_diagram(c: dict) -> str:
             T, acc, _, disp = c["point"]
             end = min(x_max, y_max * G / (2 * np.pi / T) ** 2)
             _radial(ax, T, end, CAPACITY, f"structure T = {T:.4g} s", ls="-", lw=1.4)
-            label_point(ax, disp * 1e3, acc, f"RSD = {disp * 1e3:.4g} mm\nRSA = {acc:.4g} g", CAPACITY)
+            label_point(ax, disp * 1e3, acc / G, f"RSD = {disp * 1e3:.4g} mm\nRSA = {acc / G:.4g} g", CAPACITY)
         ax.set_xlim(0, x_max * 1e3)
         ax.set_ylim(0, y_max)
         ax.set_xlabel("spectral displacement RSD (mm)")
@@ -193,17 +200,16 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
     with styled():
         fig = new_figure(6.3, 4.2)
         ax = fig.add_subplot()
-        T, acc_g, _, disp = c["point"]
+        T, a_seis, _, disp = c["point"]
         mass = unified["mass"]
         d_imp, a_imp = unified["design"]
-        a_seis = acc_g * G
         v_base = unified["base_shear"]  # None: importance level 1, no earthquake design
         a_base = 0.0 if v_base is None else v_base / unified["seismic_mass"]
         th = unified.get("th")
         x_max = 1.6 * max(disp, d_imp, th[0] if th else 0.0)
         y_max = 1.5 * max(a_seis, a_imp, a_base, th[1] if th else 0.0)
         d, a = c["adrs"]
-        ax.plot(d * 1e3, a * G, color=DEMAND, lw=1.8, label="seismic demand (elastic spectrum)")
+        ax.plot(d * 1e3, a, color=DEMAND, lw=1.8, label="seismic demand (elastic spectrum)")
         demand_curve(
             ax,
             unified["V"],

@@ -15,7 +15,6 @@ import timeit
 
 import numpy as np
 
-from actions_cli.mechanics import spectrum
 from actions_cli.provisions import as1170_4
 
 N = 100_000
@@ -31,7 +30,7 @@ def best_ms(func) -> float:
 
 def main() -> None:
     periods = np.linspace(0.0, 5.0, N)
-    tri = spectrum.standard_spectrum(0.08, "Be")
+    tri = as1170_4.standard_spectrum(0.08, "Be")
 
     baseline = best_ms(lambda: np.sqrt(periods))
     cases = {

@@ -14,6 +14,7 @@ import numpy as np
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.commands.seismic.spectrum import spectral_rsa
 from actions_cli.mechanics import spectrum as avd
+from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, FigureSpec
 
 #: Periods of the figures' curves (s): linear plots, the log–log RSV plot, the action diagram.
@@ -47,7 +48,7 @@ def curves(case: SeismicCase, spec, kpz: float, t: float | None) -> dict:
         a = spectral_rsa(case, spec, kpz, adrs_t, ramp=True)
         out["adrs"] = (avd.rsd_from_rsa(a, adrs_t), a)
         if not standard:
-            table = avd.standard_spectrum(kpz, case.site.subsoil_class)
+            table = as1170_4.standard_spectrum(kpz, case.site.subsoil_class)
             out["compare"] = {
                 "label": f"Table 6.4 class {case.site.subsoil_class} (same kpZ)",
                 "rsa": table.rsa(lin),

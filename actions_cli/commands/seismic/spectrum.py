@@ -10,14 +10,55 @@ and at listed periods.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands.seismic._common import STD, check, dimless, num, with_corner_symbols
+from actions_cli.commands.seismic._common import STD, dimless, num, with_corner_symbols
+from actions_cli.constants import STANDARD_GRAVITY
+from actions_cli.formula import Formula
 from actions_cli.mechanics import spectrum as avd
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity, Table
 from actions_cli.units import format_number
+
+
+@dataclass(frozen=True)
+class _Layout:
+    """How a construct's step is laid out: its title, a note, whether its LaTeX names the
+    corner periods (written T_c1, T_c2), and a record to make just before it."""
+
+    title: str
+    note: str = ""
+    corner: bool = False
+    before: Callable[[], None] | None = None
+
+
+def _recorder(sheet: CaseSheet, layout: dict[str, _Layout]) -> avd.Step:
+    """A construct's ``step`` that records each value on the sheet (computed once, here)."""
+
+    def step(key: str, f: Formula, **kwargs: float) -> float:
+        how = layout[key]
+        if how.before is not None:
+            how.before()
+        return sheet.step(how.title, with_corner_symbols(f) if how.corner else f, note=how.note, **kwargs)
+
+    return step
+
+
+def _record_c1(sheet: CaseSheet, amax: Callable[[], float]) -> Callable[[], None]:
+    def record() -> None:
+        # a rule: Eq. (1a) sets C1 equal to Amax (no computation)
+        sheet.record(
+            "Coefficient C1 of Eq. (1a)",
+            "Unified model, Eq. (1a)",
+            r"C_1 = A_{max}",
+            Quantity.from_si(amax(), "m/s**2", "g0"),
+        )
+
+    return record
 
 
 def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
@@ -36,61 +77,61 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
         f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
         f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
     )
-    t1 = sheet.step("First corner period (end of the plateau)", as1170_4.first_corner_period, c2=b.c2, cap=b.cap)
-    sheet.record(
-        "Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_{c2}", Quantity(b.t2, "s")
-    )
-    amax = sheet.step("Maximum spectral acceleration (plateau)", avd.standard_max_acceleration, kpz=kpz, cap=b.cap)
-    vmax = sheet.step("Maximum spectral velocity (c2/T branch)", avd.standard_max_velocity, kpz=kpz, c2=b.c2)
-    dmax = sheet.step("Maximum spectral displacement (c3/T² branch)", avd.standard_max_displacement, kpz=kpz, c3=b.c3)
-    sheet.record("Coefficient C1 of Eq. (1a)", "Unified model, Eq. (1a)", r"C_1 = A_{max}", Quantity(amax, "g0"))
-    c2 = sheet.step("Coefficient C2 of Eq. (1b)", with_corner_symbols(avd.coefficient_c2), c1=amax, t1=t1)
-    c3 = sheet.step("Coefficient C3 of Eq. (1c)", avd.standard_coefficient_c3, kpz=kpz, c3=b.c3)
-    spec = avd.standard_spectrum(kpz, cls)
-    for name, got in (("amax", amax), ("vmax", vmax), ("dmax", dmax), ("t1", t1), ("c2", c2), ("c3", c3)):
-        check(got, getattr(spec, name), f"standard spectrum {name}")
-    return spec
+    values: dict[str, float] = {}
+
+    def tc2() -> None:
+        # a table look-up: Table 6.4 starts its c3/T² branch at T = 1.5 s
+        sheet.record(
+            "Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_{c2}", Quantity(b.t2, "s")
+        )
+
+    layout = {
+        "t1": _Layout("First corner period (end of the plateau)"),
+        "amax": _Layout("Maximum spectral acceleration (plateau)", before=tc2),
+        "vmax": _Layout("Maximum spectral velocity (c2/T branch)"),
+        "dmax": _Layout("Maximum spectral displacement (c3/T² branch)"),
+        "c2": _Layout("Coefficient C2 of Eq. (1b)", corner=True, before=_record_c1(sheet, lambda: values["amax"])),
+        "c3": _Layout("Coefficient C3 of Eq. (1c)"),
+    }
+    return as1170_4.standard_spectrum(kpz, cls, step=_keeping(_recorder(sheet, layout), values))
+
+
+def _keeping(step: avd.Step, values: dict[str, float]) -> avd.Step:
+    """``step`` that also keeps each value by its key (for the records between the steps)."""
+
+    def keep(key: str, f: Formula, **kwargs: float) -> float:
+        values[key] = step(key, f, **kwargs)
+        return values[key]
+
+    return keep
 
 
 def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.TrilinearSpectrum:
     fa, fv = case.spectrum.fa, case.spectrum.fv
-    znote = "Z of the paper's construct taken as kpZ (equal to Z for P = 1/500, kp = 1)"
-    amax = sheet.step(
-        "Maximum spectral acceleration (paper's construct)", avd.paper_max_acceleration, z=kpz, fa=fa, note=znote
-    )
-    vmax = sheet.step(
-        "Maximum spectral velocity (paper's construct)",
-        avd.paper_max_velocity,
-        z=kpz,
-        fv=fv,
-        note="PGV on rock = 750·Z mm/s",
-    )
-    t2 = avd.PAPER_T2
-    sheet.record(
-        "Second corner period (paper's construct)",
-        "Unified model, Sec. 2 (iii)",
-        r"T_{c2}",
-        Quantity(t2, "s"),
-        note="1.5 s for all subsoil classes in Australia",
-    )
-    dmax = sheet.step(
-        "Maximum spectral displacement (paper's construct)",
-        with_corner_symbols(avd.paper_max_displacement),
-        vmax=vmax,
-        t2=t2,
-    )
-    t1 = sheet.step(
-        "First corner period (plateau meets the constant-velocity branch)",
-        with_corner_symbols(avd.corner_period_1),
-        vmax=vmax,
-        amax=amax,
-    )
-    sheet.record("Coefficient C1 of Eq. (1a)", "Unified model, Eq. (1a)", r"C_1 = A_{max}", Quantity(amax, "g0"))
-    c2 = sheet.step("Coefficient C2 of Eq. (1b)", with_corner_symbols(avd.coefficient_c2), c1=amax, t1=t1)
-    c3 = sheet.step("Coefficient C3 of Eq. (1c)", with_corner_symbols(avd.coefficient_c3), c2=c2, t2=t2)
-    spec = avd.paper_spectrum(kpz, fa, fv)
-    for name, got in (("amax", amax), ("vmax", vmax), ("dmax", dmax), ("t1", t1), ("c2", c2), ("c3", c3)):
-        check(got, getattr(spec, name), f"paper spectrum {name}")
+    values: dict[str, float] = {}
+
+    def tc2() -> None:
+        # a rule of the paper's construct: T_c2 = 1.5 s for every subsoil class in Australia
+        sheet.record(
+            "Second corner period (paper's construct)",
+            "Unified model, Sec. 2 (iii)",
+            r"T_{c2}",
+            Quantity(avd.PAPER_T2, "s"),
+            note="1.5 s for all subsoil classes in Australia",
+        )
+
+    layout = {
+        "amax": _Layout(
+            "Maximum spectral acceleration (paper's construct)",
+            note="Z of the paper's construct taken as kpZ (equal to Z for P = 1/500, kp = 1)",
+        ),
+        "vmax": _Layout("Maximum spectral velocity (paper's construct)", note="PGV on rock = 750·Z mm/s"),
+        "dmax": _Layout("Maximum spectral displacement (paper's construct)", corner=True, before=tc2),
+        "t1": _Layout("First corner period (plateau meets the constant-velocity branch)", corner=True),
+        "c2": _Layout("Coefficient C2 of Eq. (1b)", corner=True, before=_record_c1(sheet, lambda: values["amax"])),
+        "c3": _Layout("Coefficient C3 of Eq. (1c)", corner=True),
+    }
+    spec = avd.paper_spectrum(kpz, fa, fv, step=_keeping(_recorder(sheet, layout), values))
     _compare_with_table_6_4(sheet, spec, kpz, case.site.subsoil_class, fa, fv)
     return spec
 
@@ -99,16 +140,17 @@ def _compare_with_table_6_4(
     sheet: CaseSheet, paper: avd.TrilinearSpectrum, kpz: float, cls: str, fa: float, fv: float
 ) -> None:
     """Table and notes: how the paper's construct differs from Table 6.4 for the stated class."""
-    table = avd.standard_spectrum(kpz, cls)
+    table = as1170_4.standard_spectrum(kpz, cls)
     rows = []
+    in_g = 1.0 / STANDARD_GRAVITY
     for label, attr, scale in (
-        ("Amax = C1 (g)", "amax", 1.0),
+        ("Amax = C1 (g)", "amax", in_g),
         ("Vmax (mm/s)", "vmax", 1e3),
         ("Dmax (mm)", "dmax", 1e3),
         ("T_c1 (s)", "t1", 1.0),
         ("T_c2 (s)", "t2", 1.0),
-        ("C2 (g·s)", "c2", 1.0),
-        ("C3 (g·s²)", "c3", 1.0),
+        ("C2 (g·s)", "c2", in_g),
+        ("C3 (g·s²)", "c3", in_g),
     ):
         a, b = getattr(paper, attr) * scale, getattr(table, attr) * scale
         rows.append([label, num(a), num(b), num(a / b, 3)])
@@ -151,20 +193,21 @@ def _compare_with_table_6_4(
 
 
 def _record_results(sheet: CaseSheet, spec: avd.TrilinearSpectrum) -> None:
-    sheet.result("max_acceleration", "Maximum spectral acceleration Amax", spec.amax, "g0")
+    sheet.result("max_acceleration", "Maximum spectral acceleration Amax", spec.amax, "m/s**2", "g0")
     sheet.result("max_velocity", "Maximum spectral velocity Vmax", spec.vmax, "m/s", "mm/s")
     sheet.result("max_displacement", "Maximum spectral displacement Dmax", spec.dmax, "m", "mm")
     sheet.result("corner_period_1", "First corner period T_c1", spec.t1, "s")
     sheet.result("corner_period_2", "Second corner period T_c2", spec.t2, "s")
-    sheet.result("c1", "Coefficient C1", spec.c1, "g0")
-    sheet.result("c2", "Coefficient C2", spec.c2, "g0*s")
-    sheet.result("c3", "Coefficient C3", spec.c3, "g0*s**2")
+    sheet.result("c1", "Coefficient C1", spec.c1, "m/s**2", "g0")
+    sheet.result("c2", "Coefficient C2", spec.c2, "m/s", "g0*s")
+    sheet.result("c3", "Coefficient C3", spec.c3, "m", "g0*s**2")
 
 
 def spectral_rsa(case: SeismicCase, spec: avd.TrilinearSpectrum, kpz: float, periods, ramp: bool):
-    """RSA (g) at ``periods``: kpZ·Ch(T) of Table 6.4 (with or without the ramp), or the paper's."""
+    """RSA (m/s²) at ``periods``: kpZ·Ch(T)·g of Table 6.4 (with or without the ramp), or the paper's."""
     if case.spectrum.model == "as1170.4":
-        return kpz * np.asarray(as1170_4.spectral_shape_factor(periods, case.site.subsoil_class, ramp=ramp))
+        ch = np.asarray(as1170_4.spectral_shape_factor(periods, case.site.subsoil_class, ramp=ramp))
+        return np.asarray(as1170_4.elastic_spectral_acceleration(kpz, ch))
     return np.asarray(spec.rsa(periods))
 
 
@@ -175,7 +218,7 @@ def _ordinates_table(sheet: CaseSheet, case: SeismicCase, spec, kpz: float) -> N
     rsd = avd.rsd_from_rsa(rsa, periods)
     standard = case.spectrum.model == "as1170.4"
     rows = []
-    for t, a, v, d in zip(periods, rsa, rsv, rsd, strict=True):
+    for t, a, v, d in zip(periods, rsa / STANDARD_GRAVITY, rsv, rsd, strict=True):
         first = num(a / kpz) if standard else avd.trilinear_region(float(t), spec.t1, spec.t2)
         rows.append([format_number(float(t), 4, True), first, num(a), num(v * 1e3), num(d * 1e3)])
     if standard:
@@ -225,29 +268,33 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
         region = avd.trilinear_region(t, spec.t1, spec.t2)
         tq = Quantity(t, "s").latex()
         eq, latex, subst = {
-            "acceleration": ("1a", r"RSA = C_1", Quantity(spec.c1, "g0").latex()),
-            "velocity": ("1b", r"RSA = \frac{C_2}{T_1}", rf"\frac{{{Quantity(spec.c2, 'g0*s').latex()}}}{{{tq}}}"),
+            "acceleration": ("1a", r"RSA = C_1", Quantity.from_si(spec.c1, "m/s**2", "g0").latex()),
+            "velocity": (
+                "1b",
+                r"RSA = \frac{C_2}{T_1}",
+                rf"\frac{{{Quantity.from_si(spec.c2, 'm/s', 'g0*s').latex()}}}{{{tq}}}",
+            ),
             "displacement": (
                 "1c",
                 r"RSA = \frac{C_3}{T_1^2}",
-                rf"\frac{{{Quantity(spec.c3, 'g0*s**2').latex()}}}{{({tq})^2}}",
+                rf"\frac{{{Quantity.from_si(spec.c3, 'm', 'g0*s**2').latex()}}}{{({tq})^2}}",
             ),
         }[region]
         sheet.record(
             "Spectral acceleration at T1 (paper's tri-linear construct)",
             f"Unified model, Eq. ({eq})",
             latex,
-            Quantity(rsa, "g0"),
+            Quantity.from_si(rsa, "m/s**2", "g0"),
             substituted=subst,
             note=f"{region}-controlled segment",
         )
-        ch = rsa / kpz
+        ch = rsa / (kpz * STANDARD_GRAVITY)
         sheet.record(
             "Equivalent spectral shape factor of the tri-linear construct",
             "RSA = kpZ·Ch(T) (Cl 6.4)",
             r"C_h = \frac{RSA}{k_pZ}",
             dimless(ch),
-            substituted=rf"\frac{{{num(rsa)}}}{{{num(kpz, 3)}}}",
+            substituted=rf"\frac{{{num(rsa / STANDARD_GRAVITY)}}}{{{num(kpz, 3)}}}",
         )
     rsv = sheet.step("Spectral velocity at T1", avd.rsv_from_rsa, rsa=rsa, period=t, display="mm/s")
     rsd = sheet.step("Spectral displacement at T1", avd.rsd_from_rsa, rsa=rsa, period=t, display="mm")
@@ -262,7 +309,7 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
         else "Spectral shape factor Ch(T1) (tri-linear: RSA/kpZ)"
     )
     sheet.result("spectral_shape_factor", label, dimless(ch))
-    sheet.result("spectral_acceleration", "Spectral acceleration RSA(T1)", rsa, "g0")
+    sheet.result("spectral_acceleration", "Spectral acceleration RSA(T1)", rsa, "m/s**2", "g0")
     sheet.result("spectral_velocity", "Spectral velocity RSV(T1)", rsv, "m/s", "mm/s")
     sheet.result("spectral_displacement", "Spectral displacement RSD(T1)", rsd, "m", "mm")
     return ch, rsa

@@ -13,25 +13,24 @@ import math
 from actions_cli import units
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.cases.seismic import SeismicCase
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
-from actions_cli.mechanics import spectrum as avd
+from actions_cli.mechanics.spectrum import G_LATEX
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity
-
-G = avd.G
 
 
 @formula(
     ref="Seismic weight as mass (W = M g)",
     latex=r"M = \frac{W_t}{g}",
-    subst=r"\frac{<wt>}{9.80665\ \mathrm{m/s^2}}",
+    subst=rf"\frac{{<wt>}}{{{G_LATEX}}}",
     units={"wt": "N"},
     result_unit="kg",
     display="t",
 )
 def mass_from_weight(wt):
     """Effective mass (kg) of a structure of seismic weight Wt (N)."""
-    return wt / G
+    return wt / STANDARD_GRAVITY
 
 
 def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | None) -> dict:
@@ -131,7 +130,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
     return {
         "mass": mass,
-        "seismic_mass": wt / G,
+        "seismic_mass": mass_from_weight(wt),
         "V": _si(r["target_velocity"].value, "m/s"),
         "Tm": tm,
         "design": (design[0], design[1] / mass),
