@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 
 from actions_cli.constants import STANDARD_GRAVITY
-from actions_cli.formula import formula
+from actions_cli.formula import Branch, Piecewise, formula
 
 #: Standard gravity (m/s²): an alias of :data:`actions_cli.constants.STANDARD_GRAVITY`.
 G = STANDARD_GRAVITY
@@ -325,21 +325,77 @@ def standard_coefficient_c3(kpz, c3):
 # ---------------------------------------------------------------------------------------
 
 
+@formula(
+    ref="Unified model, Eq. (1a)",
+    latex=r"RSA = C_1",
+    subst=r"<c1>",
+    units={"c1": "m/s**2"},
+    result_unit="m/s**2",
+    display="g0",
+    show={"c1": "g0"},
+)
+def trilinear_plateau(c1):
+    """RSA = C1 (m/s²) on the acceleration-controlled segment."""
+    return c1
+
+
+@formula(
+    ref="Unified model, Eq. (1b)",
+    latex=r"RSA = \frac{C_2}{T}",
+    subst=r"\frac{<c2>}{<period>}",
+    units={"c2": "m/s", "period": "s"},
+    result_unit="m/s**2",
+    display="g0",
+    show={"c2": "g0*s"},
+)
+def trilinear_velocity(c2, period):
+    """RSA = C2/T (m/s²) on the velocity-controlled segment."""
+    return c2 / period
+
+
+@formula(
+    ref="Unified model, Eq. (1c)",
+    latex=r"RSA = \frac{C_3}{T^2}",
+    subst=r"\frac{<c3>}{<period>^2}",
+    units={"c3": "m", "period": "s"},
+    result_unit="m/s**2",
+    display="g0",
+    show={"c3": "g0*s**2"},
+)
+def trilinear_displacement(c3, period):
+    """RSA = C3/T² (m/s²) on the displacement-controlled segment."""
+    return c3 / period**2
+
+
+#: Eq. (1a)–(1c) as a piecewise formula of (period, c1, c2, c3, t1, t2): T = T1 belongs to
+#: Eq. (1a), T = T2 to Eq. (1b).
+TRILINEAR_RSA = Piecewise(
+    name="RSA(T)",
+    ref="Unified model, Eq. (1a)–(1c)",
+    branches=(
+        Branch(r"T \le T_1", lambda period, t1, **_: np.asarray(period) <= t1, trilinear_plateau),
+        Branch(r"T_1 < T \le T_2", lambda period, t2, **_: np.asarray(period) <= t2, trilinear_velocity),
+        Branch(r"T > T_2", lambda period, t2, **_: np.asarray(period) > t2, trilinear_displacement),
+    ),
+)
+
+#: Which segment controls on each branch of :data:`TRILINEAR_RSA`.
+_REGIONS = {trilinear_plateau.name: "acceleration", trilinear_velocity.name: "velocity"}
+
+
 def trilinear_rsa(period, c1, c2, c3, t1, t2):
     """Spectral acceleration (m/s²) of the tri-linear model, vectorised over ``period`` (s).
 
     Unified model, Eq. (1a) RSA = C1 for T ≤ T1; Eq. (1b) C2/T for T1 < T ≤ T2;
-    Eq. (1c) C3/T² for T > T2. C1 in m/s², C2 in m/s, C3 in m, T1 ≤ T2 in s.
-    Periods must be finite and ≥ 0 (ValueError otherwise).
+    Eq. (1c) C3/T² for T > T2 (:data:`TRILINEAR_RSA`). C1 in m/s², C2 in m/s, C3 in m,
+    T1 ≤ T2 in s. Periods must be finite and ≥ 0 (ValueError otherwise).
     """
     t = np.asarray(period, dtype=float)
     if not np.all((t >= 0.0) & np.isfinite(t)):
         raise ValueError("Unified model, Eq. (1a)-(1c): periods must be finite and >= 0 s")
     if not t1 <= t2:
         raise ValueError(f"corner periods must satisfy T1 <= T2, got T1 = {t1} s, T2 = {t2} s")
-    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        rsa = np.where(t <= t1, c1, np.where(t <= t2, c2 / t, c3 / (t * t)))
-    return _out(rsa)
+    return TRILINEAR_RSA(period=t, c1=c1, c2=c2, c3=c3, t1=t1, t2=t2)
 
 
 def trilinear_rsv(period, c1, c2, c3, t1, t2):
@@ -357,11 +413,8 @@ def trilinear_rsd(period, c1, c2, c3, t1, t2):
 def trilinear_region(period: float, t1: float, t2: float) -> str:
     """Which segment controls at a scalar period: "acceleration" (T ≤ T1, Eq. 1a),
     "velocity" (T1 < T ≤ T2, Eq. 1b) or "displacement" (T > T2, Eq. 1c)."""
-    if period <= t1:
-        return "acceleration"
-    if period <= t2:
-        return "velocity"
-    return "displacement"
+    branch = TRILINEAR_RSA.choose(period=period, t1=t1, t2=t2)
+    return _REGIONS.get(branch.formula.name, "displacement")
 
 
 @dataclass(frozen=True)

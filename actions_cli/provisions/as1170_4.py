@@ -26,7 +26,7 @@ import numpy as np
 
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
-from actions_cli.formula import formula
+from actions_cli.formula import Branch, Piecewise, formula
 from actions_cli.mechanics import spectrum as avd
 
 STANDARD = "AS 1170.4–2007"
@@ -438,44 +438,129 @@ def first_corner_period(c2, cap):
     return c2 / cap
 
 
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (0–0.1 s ramp)",
+    latex=r"C_h = a + b\,T",
+    subst=r"<intercept> + <slope> \times <period>",
+    units={"intercept": "", "slope": "1/s", "period": "s"},
+    result_unit="",
+)
+def shape_factor_ramp(intercept, slope, period):
+    """Ch = a + b·T on the short-period ramp 0 ≤ T ≤ 0.1 s (modal and time-history analysis)."""
+    return intercept + slope * period
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (plateau)",
+    latex=r"C_h = C_{h,max}",
+    subst=r"<cap>",
+    units={"cap": ""},
+    result_unit="",
+)
+def shape_factor_plateau(cap):
+    """Ch = Ch,max on the plateau, up to the first corner period T_c1 = c2/Ch,max."""
+    return cap
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (c2/T branch)",
+    latex=r"C_h = \frac{c_2}{T}",
+    subst=r"\frac{<c2>}{<period>}",
+    units={"c2": "s", "period": "s"},
+    result_unit="",
+)
+def shape_factor_velocity(c2, period):
+    """Ch = c2/T on T_c1 < T ≤ 1.5 s."""
+    return c2 / period
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (c3/T² branch)",
+    latex=r"C_h = \frac{c_3}{T^2}",
+    subst=r"\frac{<c3>}{<period>^2}",
+    units={"c3": "s**2", "period": "s"},
+    result_unit="",
+)
+def shape_factor_displacement(c3, period):
+    """Ch = c3/T² for T > 1.5 s."""
+    return c3 / period**2
+
+
+#: Table 6.4 Ch(T) as a piecewise formula, branches tried in order; its arguments are given
+#: by :func:`shape_factor_arguments`. The ramp applies only with ``ramp=True`` (modal and
+#: time-history analysis); without it (equivalent static analysis, Cl 6.2) the plateau runs
+#: down to T = 0. T = 0.1 s belongs to the ramp, T = T_c1 to the plateau, T = 1.5 s to c2/T.
+SHAPE_FACTOR = Piecewise(
+    name="Ch(T)",
+    ref="AS 1170.4–2007 Table 6.4",
+    branches=(
+        Branch(
+            r"0 \le T \le 0.1\,\mathrm{s}",
+            lambda period, ramp, **_: np.logical_and(ramp, np.asarray(period) <= RAMP_END_PERIOD),
+            shape_factor_ramp,
+        ),
+        Branch(r"T \le T_{c1}", lambda period, t1, **_: np.asarray(period) <= t1, shape_factor_plateau),
+        Branch(
+            r"T_{c1} < T \le 1.5\,\mathrm{s}",
+            lambda period, **_: np.asarray(period) <= SECOND_CORNER_PERIOD,
+            shape_factor_velocity,
+        ),
+        Branch(
+            r"T > 1.5\,\mathrm{s}",
+            lambda period, **_: np.asarray(period) > SECOND_CORNER_PERIOD,
+            shape_factor_displacement,
+        ),
+    ),
+)
+
+
+def shape_factor_arguments(site_class: str, period, ramp: bool = True) -> dict[str, Any]:
+    """The keyword arguments of :data:`SHAPE_FACTOR` for a site class (Table 6.4 coefficients)
+    at ``period`` (s, scalar or array; finite and ≥ 0, ValueError otherwise)."""
+    b = spectral_shape_coefficients(site_class)
+    t = np.asarray(period, dtype=float)
+    if not np.all((t >= 0.0) & np.isfinite(t)):
+        raise ValueError(f"{STANDARD} Table 6.4: periods must be finite and >= 0 s")
+    return {
+        "period": t,  # an array (0-d for a scalar): the branches not taken may divide by zero
+        "cap": b.cap,
+        "c2": b.c2,
+        "c3": b.c3,
+        "intercept": b.ramp_intercept,
+        "slope": b.ramp_slope,
+        "t1": b.t1,
+        "ramp": ramp,
+    }
+
+
 def spectral_shape_factor(period, site_class: str, ramp: bool = True):
     """Spectral shape factor Ch(T), 5 % damping; vectorised over ``period`` (s).
 
-    AS 1170.4–2007 Table 6.4. Branches and the edges they include:
+    AS 1170.4–2007 Table 6.4, the branches of :data:`SHAPE_FACTOR` and the edges they include:
 
     * ``ramp=True`` (modal and time-history analysis): 0 ≤ T ≤ 0.1 s → a + b·T
       (T = 0 gives Ch(0) = a; T = 0.1 s belongs to the ramp, which equals the cap there);
     * ``ramp=False`` (equivalent static analysis): the plateau is used down to T = 0;
-    * 0.1 < T ≤ 1.5 s → min(cap, c2/T) (the cap for T ≤ T_c1 = c2/cap; T = 1.5 s belongs here);
+    * 0.1 < T ≤ 1.5 s → the cap for T ≤ T_c1 = c2/cap, c2/T above (T = 1.5 s belongs here);
     * T > 1.5 s → c3/T².
 
     A scalar period gives a float, an array an array of the same shape. Negative or
     non-finite periods raise ValueError.
     """
-    b = spectral_shape_coefficients(site_class)
-    t = np.asarray(period, dtype=float)
-    if not np.all((t >= 0.0) & np.isfinite(t)):
-        raise ValueError(f"{STANDARD} Table 6.4: periods must be finite and >= 0 s")
-    with np.errstate(divide="ignore", over="ignore"):
-        ch = np.where(t <= SECOND_CORNER_PERIOD, np.minimum(b.cap, b.c2 / t), b.c3 / (t * t))
-    if ramp:
-        ch = np.where(t <= RAMP_END_PERIOD, b.ramp_intercept + b.ramp_slope * t, ch)
-    return float(ch) if ch.ndim == 0 else ch
+    return SHAPE_FACTOR(**shape_factor_arguments(site_class, period, ramp))
 
 
 def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> str:
     """Text of the Table 6.4 branch used for a scalar period, for a calculation sheet."""
     b = spectral_shape_coefficients(site_class)
-    t = float(period)
-    if not (t >= 0.0 and math.isfinite(t)):
-        raise ValueError(f"{STANDARD} Table 6.4: periods must be finite and >= 0 s")
+    branch = SHAPE_FACTOR.choose(**shape_factor_arguments(site_class, float(period), ramp))
     c = b.site_class
-    if ramp and t <= RAMP_END_PERIOD:
+    if branch.formula is shape_factor_ramp:
         return f"Table 6.4 class {c}, 0 ≤ T ≤ 0.1 s: Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T"
-    if t <= SECOND_CORNER_PERIOD:
-        if t <= b.t1:
-            lower = "0 ≤ T" if not ramp else "0.1 < T"
-            return f"Table 6.4 class {c}, {lower} ≤ T_c1 = {b.t1:.3f} s: Ch = {b.cap:g} (plateau)"
+    if branch.formula is shape_factor_plateau:
+        lower = "0 ≤ T" if not ramp else "0.1 < T"
+        return f"Table 6.4 class {c}, {lower} ≤ T_c1 = {b.t1:.3f} s: Ch = {b.cap:g} (plateau)"
+    if branch.formula is shape_factor_velocity:
         return f"Table 6.4 class {c}, T_c1 < T ≤ 1.5 s: Ch = {b.c2:g}/T"
     return f"Table 6.4 class {c}, T > 1.5 s: Ch = {b.c3:g}/T²"
 
@@ -491,6 +576,19 @@ def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> st
 def elastic_spectral_acceleration(kpz, ch):
     """Elastic site hazard spectral acceleration kpZ·Ch(T)·g (m/s²)."""
     return kpz * ch * STANDARD_GRAVITY
+
+
+@formula(
+    ref="AS 1170.4–2007 Cl 6.4 (RSA = kpZ·Ch(T)·g)",
+    latex=r"C_h = \frac{RSA}{k_pZ\,g}",
+    subst=r"\frac{<rsa>}{<kpz> \times g}",
+    units={"rsa": "m/s**2", "kpz": ""},
+    result_unit="",
+    show={"rsa": "g0"},
+)
+def shape_factor_from_acceleration(rsa, kpz):
+    """The spectral shape factor equivalent to a spectral acceleration RSA (m/s²) at kpZ."""
+    return rsa / (kpz * STANDARD_GRAVITY)
 
 
 def standard_spectrum(kpz: float, site_class: str, step: avd.Step = avd.evaluate) -> avd.TrilinearSpectrum:

@@ -12,7 +12,7 @@ import math
 import re
 
 from actions_cli.errors import CalculationError
-from actions_cli.formula import Formula
+from actions_cli.formula import Formula, Piecewise
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import Quantity
 from actions_cli.units import format_number
@@ -43,6 +43,14 @@ def with_corner_symbols(f: Formula) -> Formula:
     if latex == f.latex:  # pragma: no cover - guards against renaming a formula without corners
         raise ValueError(f"{f.name}: no corner period T_1 or T_2 in {f.latex!r}")
     return dataclasses.replace(f, latex=latex)
+
+
+def piecewise_with_corner_symbols(p: Piecewise) -> Piecewise:
+    """A unified-model piecewise formula whose conditions name the corner periods T_{c1}, T_{c2}."""
+    branches = tuple(
+        dataclasses.replace(b, when=_CORNER.sub(lambda m: CORNER_SYMBOLS[m.group(0)], b.when)) for b in p.branches
+    )
+    return dataclasses.replace(p, branches=branches)
 
 
 def num(x: float, sig: int = 4) -> str:

@@ -16,7 +16,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands.seismic._common import STD, dimless, num, with_corner_symbols
+from actions_cli.commands.seismic._common import (
+    STD,
+    dimless,
+    num,
+    piecewise_with_corner_symbols,
+    with_corner_symbols,
+)
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import Formula
 from actions_cli.mechanics import spectrum as avd
@@ -69,11 +75,12 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
         f"{b.cap:g}; {b.c2:g} s; {b.c3:g} s²",
         "AS 1170.4 Table 6.4",
     )
+    # a table look-up: the Table 6.4 coefficients of the class, beside the branches of Ch(T)
+    # as as1170_4.SHAPE_FACTOR states them (the formula every Ch value on the sheet comes from)
     sheet.record(
         f"Spectral shape factor branches, site class {cls}",
         f"{STD} Cl 6.4, Table 6.4",
-        r"C_h(T) = \min\!\left(C_{h,max},\ \frac{c_2}{T}\right)\ (T \le 1.5\,\mathrm{s});"
-        r"\quad \frac{c_3}{T^2}\ (T > 1.5\,\mathrm{s})",
+        r";\quad ".join(rf"{br.formula.latex}\ ({br.when})" for br in as1170_4.SHAPE_FACTOR.branches),
         f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
         f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
     )
@@ -239,22 +246,12 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
     """Ch(T1) (or its equivalent) and RSA, RSV, RSD at the structure's period."""
     cls = case.site.subsoil_class
     if case.spectrum.model == "as1170.4":
-        b = as1170_4.spectral_shape_coefficients(cls)
-        ch = as1170_4.spectral_shape_factor(t, cls, ramp=False)
-        tq = Quantity(t, "s").latex()
-        if t <= b.t1:
-            subst = rf"C_{{h,max}} = {num(b.cap, 3)}"
-        elif t <= b.t2:
-            subst = rf"\frac{{{num(b.c2, 3)}\,\mathrm{{s}}}}{{{tq}}}"
-        else:
-            subst = rf"\frac{{{num(b.c3, 4)}\,\mathrm{{s^2}}}}{{({tq})^2}}"
-        sheet.record(
+        ch = sheet.step(
             "Spectral shape factor at the structure's period (equivalent static: no ramp)",
-            f"{STD} Table 6.4, Cl 6.2",
-            r"C_h(T_1)",
-            dimless(ch),
-            substituted=subst,
+            as1170_4.SHAPE_FACTOR,
+            ref=f"{STD} Table 6.4, Cl 6.2",
             note=as1170_4.spectral_shape_rule(t, cls, ramp=False),
+            **as1170_4.shape_factor_arguments(cls, t, ramp=False),
         )
         rsa = sheet.step("Elastic spectral acceleration at T1", as1170_4.elastic_spectral_acceleration, kpz=kpz, ch=ch)
         if t <= as1170_4.RAMP_END_PERIOD:
@@ -264,37 +261,22 @@ def at_period(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t: float) -
                 f"{as1170_4.spectral_shape_factor(t, cls, ramp=True):.4g}."
             )
     else:
-        rsa = float(spec.rsa(t))
-        region = avd.trilinear_region(t, spec.t1, spec.t2)
-        tq = Quantity(t, "s").latex()
-        eq, latex, subst = {
-            "acceleration": ("1a", r"RSA = C_1", Quantity.from_si(spec.c1, "m/s**2", "g0").latex()),
-            "velocity": (
-                "1b",
-                r"RSA = \frac{C_2}{T_1}",
-                rf"\frac{{{Quantity.from_si(spec.c2, 'm/s', 'g0*s').latex()}}}{{{tq}}}",
-            ),
-            "displacement": (
-                "1c",
-                r"RSA = \frac{C_3}{T_1^2}",
-                rf"\frac{{{Quantity.from_si(spec.c3, 'm', 'g0*s**2').latex()}}}{{({tq})^2}}",
-            ),
-        }[region]
-        sheet.record(
+        rsa = sheet.step(
             "Spectral acceleration at T1 (paper's tri-linear construct)",
-            f"Unified model, Eq. ({eq})",
-            latex,
-            Quantity.from_si(rsa, "m/s**2", "g0"),
-            substituted=subst,
-            note=f"{region}-controlled segment",
+            piecewise_with_corner_symbols(avd.TRILINEAR_RSA),
+            note=f"{avd.trilinear_region(t, spec.t1, spec.t2)}-controlled segment",
+            period=t,
+            c1=spec.c1,
+            c2=spec.c2,
+            c3=spec.c3,
+            t1=spec.t1,
+            t2=spec.t2,
         )
-        ch = rsa / (kpz * STANDARD_GRAVITY)
-        sheet.record(
+        ch = sheet.step(
             "Equivalent spectral shape factor of the tri-linear construct",
-            "RSA = kpZ·Ch(T) (Cl 6.4)",
-            r"C_h = \frac{RSA}{k_pZ}",
-            dimless(ch),
-            substituted=rf"\frac{{{num(rsa / STANDARD_GRAVITY)}}}{{{num(kpz, 3)}}}",
+            as1170_4.shape_factor_from_acceleration,
+            rsa=rsa,
+            kpz=kpz,
         )
     rsv = sheet.step("Spectral velocity at T1", avd.rsv_from_rsa, rsa=rsa, period=t, display="mm/s")
     rsd = sheet.step("Spectral displacement at T1", avd.rsd_from_rsa, rsa=rsa, period=t, display="mm")
