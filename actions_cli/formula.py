@@ -48,6 +48,9 @@ class Formula:
     display: str | None = None
     show: dict[str, str] = field(default_factory=dict)
     name: str = field(default="")
+    #: An empirical formula (a code's fit, e.g. T1 = 1.25 kt hn^0.75): dimensionally
+    #: inconsistent by nature, its numbers hold only in the stated units.
+    empirical: bool = False
 
     def __call__(self, *args: Any, **kwargs: Any) -> Any:
         return self.func(*args, **kwargs)
@@ -132,12 +135,15 @@ def formula(
     result_unit: str,
     display: str | None = None,
     show: dict[str, str] | None = None,
+    empirical: bool = False,
 ) -> Callable[[Callable[..., Any]], Formula]:
     """Decorate a pure function as a referenced equation (see module docstring).
 
     ``display`` optionally names the unit the result is shown in on a sheet (for example
     "kN" for a force); without it the sheet picks the display unit for the dimension.
     ``show`` does the same for arguments, e.g. ``{"D": "mm"}`` for a displacement.
+    ``empirical=True`` marks an empirical formula, dimensionally inconsistent by nature
+    (its numbers hold only in the units of ``units``).
     """
 
     def wrap(func: Callable[..., Any]) -> Formula:
@@ -154,6 +160,7 @@ def formula(
             display=display,
             show=dict(show or {}),
             name=func.__name__,
+            empirical=empirical,
         )
         functools.update_wrapper(f, func)  # type: ignore[arg-type]
         return f

@@ -47,6 +47,9 @@ G_LATEX = rf"{STANDARD_GRAVITY:g}\ \mathrm{{m/s^2}}"
 
 _2PI = 2.0 * math.pi
 
+#: The paper's peak ground velocity on rock per unit Z (m/s): PGV = 750·Z mm/s (Sec. 2 (ii)).
+PAPER_PGV_PER_Z = 0.750
+
 
 def _out(x):
     """A 0-d array as a float; other arrays unchanged."""
@@ -187,65 +190,65 @@ def hyperbola_displacement(velocity, acceleration):
     ref="AS 1170.4–2007 Table 6.4 (plateau); Unified model, Sec. 2",
     latex=r"A_{max} = k_pZ\,C_{h,max}\,g",
     subst=r"<kpz> \times <cap> \times g",
-    units={"kpz": "", "cap": ""},
+    units={"kpz": "", "cap": "", "g": "m/s**2"},
     result_unit="m/s**2",
     display="g0",
 )
-def standard_max_acceleration(kpz, cap):
+def standard_max_acceleration(kpz, cap, g=G):
     """Amax (m/s²) of the Table 6.4 spectrum: kpZ times the plateau value ``cap``, times g."""
-    return kpz * cap * G
+    return kpz * cap * g
 
 
 @formula(
     ref="AS 1170.4–2007 Table 6.4 (c2/T branch); Unified model, Eq. (2a)",
     latex=r"V_{max} = \frac{k_pZ\,c_2\,g}{2\pi}",
     subst=rf"\frac{{<kpz> \times <c2> \times {G_LATEX}}}{{2\pi}}",
-    units={"kpz": "", "c2": "s"},
+    units={"kpz": "", "c2": "s", "g": "m/s**2"},
     result_unit="m/s",
     display="mm/s",
 )
-def standard_max_velocity(kpz, c2):
+def standard_max_velocity(kpz, c2, g=G):
     """Vmax (m/s) of the Table 6.4 spectrum from the coefficient c2 (s) of its 1/T branch."""
-    return kpz * c2 * G / _2PI
+    return kpz * c2 * g / _2PI
 
 
 @formula(
     ref="AS 1170.4–2007 Table 6.4 (c3/T² branch); Unified model, Eq. (2c)",
     latex=r"D_{max} = \frac{k_pZ\,c_3\,g}{4\pi^2}",
     subst=rf"\frac{{<kpz> \times <c3> \times {G_LATEX}}}{{4\pi^2}}",
-    units={"kpz": "", "c3": "s**2"},
+    units={"kpz": "", "c3": "s**2", "g": "m/s**2"},
     result_unit="m",
     display="mm",
 )
-def standard_max_displacement(kpz, c3):
+def standard_max_displacement(kpz, c3, g=G):
     """Dmax (m) of the Table 6.4 spectrum from the coefficient c3 (s²) of its 1/T² branch."""
-    return kpz * c3 * G / _2PI**2
+    return kpz * c3 * g / _2PI**2
 
 
 @formula(
     ref="Unified model, Sec. 2 (i)",
     latex=r"A_{max} = 3\,Z\,F_a\,g",
     subst=r"3 \times <z> \times <fa> \times g",
-    units={"z": "", "fa": ""},
+    units={"z": "", "fa": "", "g": "m/s**2"},
     result_unit="m/s**2",
     display="g0",
 )
-def paper_max_acceleration(z, fa):
+def paper_max_acceleration(z, fa, g=G):
     """The paper's Amax (m/s²) = 3·Z·Fa·g; pass kp·Z as ``z`` for P other than 1/500."""
-    return 3.0 * z * fa * G
+    return 3.0 * z * fa * g
 
 
 @formula(
     ref="Unified model, Sec. 2 (ii)",
     latex=r"V_{max} = 1.8\,(750\,Z\ \mathrm{mm/s})\,F_v",
     subst=r"1.8 \times 750 \times <z> \times <fv>\ \mathrm{mm/s}",
-    units={"z": "", "fv": ""},
+    units={"z": "", "fv": "", "pgv_per_z": "m/s"},
     result_unit="m/s",
     display="mm/s",
 )
-def paper_max_velocity(z, fv):
-    """The paper's Vmax (m/s) = 1.8 × PGV(rock) × Fv with PGV = 750·Z mm/s."""
-    return 1.8 * (0.750 * z) * fv
+def paper_max_velocity(z, fv, pgv_per_z=PAPER_PGV_PER_Z):
+    """The paper's Vmax (m/s) = 1.8 × PGV(rock) × Fv with PGV = 750·Z mm/s (``pgv_per_z``)."""
+    return 1.8 * (pgv_per_z * z) * fv
 
 
 @formula(
@@ -306,18 +309,18 @@ def coefficient_c3(c2, t2):
     ref="AS 1170.4–2007 Table 6.4 (c3/T² branch); Unified model, Eq. (1c)",
     latex=r"C_3 = k_pZ\,c_3\,g",
     subst=r"<kpz> \times <c3> \times g",
-    units={"kpz": "", "c3": "s**2"},
+    units={"kpz": "", "c3": "s**2", "g": "m/s**2"},
     result_unit="m",
     display="g0*s**2",
 )
-def standard_coefficient_c3(kpz, c3):
+def standard_coefficient_c3(kpz, c3, g=G):
     """C3 (m; g·s² on a sheet) of the Table 6.4 spectrum: kpZ·c3·g, c3 of its 1/T² branch.
 
     Equal to C2·T2 for classes Ae, Be, De, Ee; for Ce the table prints c3 = 1.874 where
     1.25 × 1.5 = 1.875, and the table value is kept so that the spectrum is exactly Table
     6.4 and RSD on the displacement branch equals Dmax.
     """
-    return kpz * c3 * G
+    return kpz * c3 * g
 
 
 # ---------------------------------------------------------------------------------------

@@ -569,26 +569,26 @@ def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> st
     ref="AS 1170.4–2007 Cl 6.4, Table 6.4",
     latex=r"S_a = k_pZ\,C_h(T)\,g",
     subst=r"<kpz> \times <ch> \times g",
-    units={"kpz": "", "ch": ""},
+    units={"kpz": "", "ch": "", "g": "m/s**2"},
     result_unit="m/s**2",
     display="g0",
 )
-def elastic_spectral_acceleration(kpz, ch):
+def elastic_spectral_acceleration(kpz, ch, g=STANDARD_GRAVITY):
     """Elastic site hazard spectral acceleration kpZ·Ch(T)·g (m/s²)."""
-    return kpz * ch * STANDARD_GRAVITY
+    return kpz * ch * g
 
 
 @formula(
     ref="AS 1170.4–2007 Cl 6.4 (RSA = kpZ·Ch(T)·g)",
     latex=r"C_h = \frac{RSA}{k_pZ\,g}",
     subst=r"\frac{<rsa>}{<kpz> \times g}",
-    units={"rsa": "m/s**2", "kpz": ""},
+    units={"rsa": "m/s**2", "kpz": "", "g": "m/s**2"},
     result_unit="",
     show={"rsa": "g0"},
 )
-def shape_factor_from_acceleration(rsa, kpz):
+def shape_factor_from_acceleration(rsa, kpz, g=STANDARD_GRAVITY):
     """The spectral shape factor equivalent to a spectral acceleration RSA (m/s²) at kpZ."""
-    return rsa / (kpz * STANDARD_GRAVITY)
+    return rsa / (kpz * g)
 
 
 def standard_spectrum(kpz: float, site_class: str, step: avd.Step = avd.evaluate) -> avd.TrilinearSpectrum:
@@ -649,6 +649,7 @@ def period_coefficient(system: str) -> float:
     subst=r"1.25 \times <kt> \times <hn>^{0.75}",
     units={"kt": "", "hn": "m"},
     result_unit="s",
+    empirical=True,
 )
 def fundamental_period(kt, hn):
     """Fundamental natural period T1 (s) from kt and the structure height hn (m)."""
@@ -686,20 +687,27 @@ def base_shear(coefficient, wt):
     subst=r"\min\!\left(2,\ \max\!\left(1,\ 1 + \frac{<t1> - 0.5}{2}\right)\right)",
     units={"t1": "s"},
     result_unit="",
+    empirical=True,
 )
 def distribution_exponent(t1):
     """Exponent k of the vertical distribution: 1 for T1 ≤ 0.5 s, 2 for T1 ≥ 2.5 s, linear
-    between (k = 1 + (T1 − 0.5)/2). Vectorised; a scalar gives a float."""
+    between (k = 1 + (T1 − 0.5)/2, T1 in s: an empirical rule, its constants in seconds).
+    Vectorised; a scalar gives a float."""
     k = np.clip(1.0 + (np.asarray(t1, dtype=float) - 0.5) / 2.0, 1.0, 2.0)
     return float(k) if k.ndim == 0 else k
 
 
-def _levels(weights, heights) -> tuple[np.ndarray, np.ndarray]:
-    w = np.asarray(weights, dtype=float)
-    h = np.asarray(heights, dtype=float)
-    if w.ndim != 1 or w.shape != h.shape or w.size == 0:
+def _array(x):
+    """``x`` as an array; an array-like that has a shape already (numpy, or one carrying
+    units) is kept as it is, so a quantity keeps its unit."""
+    return x if hasattr(x, "shape") else np.asarray(x, dtype=float)
+
+
+def _levels(weights, heights):
+    w, h = _array(weights), _array(heights)
+    if len(np.shape(w)) != 1 or np.shape(w) != np.shape(h) or np.size(w) == 0:
         raise ValueError("weights and heights must be 1-D arrays of the same, non-zero length")
-    if np.any(w < 0) or np.any(h < 0) or not (np.all(np.isfinite(w)) and np.all(np.isfinite(h))):
+    if np.any(w < 0 * w) or np.any(h < 0 * h) or not (np.all(np.isfinite(w)) and np.all(np.isfinite(h))):
         raise ValueError("level weights and heights must be finite and >= 0")
     return w, h
 
@@ -721,7 +729,7 @@ def level_forces(v, weights, heights, k):
     w, h = _levels(weights, heights)
     share = w * h**k
     total = share.sum()
-    if not total > 0:
+    if not total > 0 * total:
         raise ValueError("sum of Wi·hi^k is zero: at least one level needs weight and height")
     return v * share / total
 
@@ -770,8 +778,7 @@ def edc1_level_force(weight):
     """EDC I simplified horizontal force Fi = 0.1·Wi (N) at a level.
 
     Vectorised over the level weights Wi (N): a scalar gives a float, an array an array."""
-    f = EDC1_FORCE_COEFFICIENT * np.asarray(weight, dtype=float)
-    return float(f) if f.ndim == 0 else f
+    return EDC1_FORCE_COEFFICIENT * weight
 
 
 @formula(
