@@ -808,6 +808,18 @@ SP_MU_STEEL_CONCRETE: tuple[tuple[float, float], ...] = (
 )
 
 
+@formula(
+    ref="AS 1170.4–2007 Table 6.5(A) (steel and concrete)",
+    latex=r"\frac{S_p}{\mu}",
+    subst=r"\frac{<sp>}{<mu>}",
+    units={"sp": "", "mu": ""},
+    result_unit="",
+)
+def performance_over_ductility(sp, mu):
+    """The ratio Sp/μ of the structural performance factor to the ductility (Cl 6.2.1)."""
+    return sp / mu
+
+
 def is_listed_sp_mu(mu: float, sp: float) -> bool:
     """Whether (μ, Sp) is a combination listed in AS 1170.4–2007 Table 6.5(A) for steel
     and concrete structures (μ = 4 or 3 with Sp = 0.67; μ = 2 or 1 with Sp = 0.77).

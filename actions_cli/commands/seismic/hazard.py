@@ -25,6 +25,7 @@ def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
         name, z_table = as1170_4.hazard_factor_for(site.location)
         note = "" if name == site.location else f"'{site.location}' read as the Table 3.2 entry '{name}'"
         sheet.given("Z", f"hazard design factor, {name}", z_table, "", TABLE_3_2)
+        # a table look-up: Table 3.2
         sheet.record(
             f"Hazard design factor of the site ({name})",
             f"{STD} Cl 3.2, {as1170_4.TABLE_3_2}",
@@ -39,12 +40,14 @@ def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
         )
     else:
         z_table = site.hazard_factor
+        # a given value
         sheet.record(
             "Hazard design factor: value given by user", f"{STD} Cl 3.2 (value given by user)", "Z", dimless(z_table)
         )
     if site.minimum_hazard_factor:
         z, raised = as1170_4.hazard_factor_with_minimum(z_table)
         zmin = as1170_4.MINIMUM_HAZARD_FACTOR
+        # a rule: Amendment 2's minimum Z
         sheet.record(
             "Amendment 2 minimum hazard design factor",
             AMDT_2,
@@ -57,6 +60,7 @@ def design_factor(sheet: CaseSheet, case: SeismicCase) -> float:
             sheet.notes.append(f"Z = {z_table:g} raised to the Amendment 2 minimum Z = {zmin:g}.")
     else:
         z = z_table
+        # a rule: the minimum Z not applied, by the user's choice
         sheet.record(
             "Amendment 2 minimum hazard design factor: not applied (by user)",
             f"{AMDT_2} (not applied: site.minimum_hazard_factor is false)",
@@ -75,6 +79,7 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
     if case.annual_probability is not None:
         p = case.annual_probability
         note = "overrides the importance level" if case.importance_level is not None else ""
+        # a given value
         sheet.record(
             "Annual probability of exceedance: value given by user",
             f"{TABLE_F2} (value given by user)",
@@ -87,6 +92,7 @@ def annual_probability(sheet: CaseSheet, case: SeismicCase) -> float | None:
         il, life = case.importance_level, case.design_working_life
         p = as1170_0.earthquake_annual_probability(il, life)
         sheet.given_text("P", "annual probability of exceedance", f"{probability_text(p)} ({p:.6g})", TABLE_F2)
+        # a table look-up: AS/NZS 1170.0 Table F2
         sheet.record(
             f"Annual probability of exceedance for importance level {il}",
             f"{TABLE_F2} (Australia)",
@@ -102,6 +108,7 @@ def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -
     values allow for this case, or None)."""
     if case.probability_factor is not None:
         kp = case.probability_factor
+        # a given value
         sheet.record(
             "Probability factor: value given by user",
             f"{STD} Cl 3.1 (value given by user; Table 3.1 not used)",
@@ -111,6 +118,7 @@ def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -
     else:
         kp = as1170_4.probability_factor(p)
         sheet.given("k_p", "probability factor", kp, "", "AS 1170.4 Table 3.1")
+        # a table look-up: Table 3.1
         sheet.record(
             "Probability factor", f"{STD} Cl 3.1, Table 3.1", rf"k_p = k_p(P = {probability_text(p)})", dimless(kp)
         )
@@ -124,6 +132,7 @@ def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -
             if p is None
             else f"Table 3.3 sets no minimum for P = {probability_text(p)}"
         )
+        # a rule: Table 3.3 sets no minimum here
         sheet.record("Minimum kpZ: none applies", ref, r"k_pZ", dimless(kpz), note=why)
         if p is None:
             sheet.warn(
@@ -131,6 +140,7 @@ def design_kpz(sheet: CaseSheet, case: SeismicCase, z: float, p: float | None) -
                 "importance_level) with probability_factor."
             )
     else:
+        # a rule: Table 3.3's minimum kpZ
         sheet.record(
             "Minimum kpZ",
             ref,

@@ -33,12 +33,14 @@ def _period(sheet: CaseSheet, case: SeismicCase) -> float:
     if st.height is not None and st.system is not None:
         kt = as1170_4.period_coefficient(st.system)
         sheet.given("k_t", "period coefficient", kt, "", "AS 1170.4 Cl 6.2.3")
+        # a table look-up: kt of Cl 6.2.3 for the structural system
         sheet.record(f"Period coefficient for the system '{st.system}'", f"{STD} Cl 6.2.3", "k_t", dimless(kt))
         note = "for comparison only: the given period is used" if st.period is not None else ""
         formula_period = sheet.step(
             "Fundamental natural period", as1170_4.fundamental_period, kt=kt, hn=st.height, note=note
         )
     if st.period is not None:
+        # a given value: the user's period replaces the formula's
         sheet.record(
             "Fundamental natural period: value given by user", "Value given by user", "T_1", Quantity(st.period, "s")
         )
@@ -59,12 +61,11 @@ def _sp_mu(sheet: CaseSheet, case: SeismicCase) -> None:
     mu, sp = st.ductility, st.performance_factor
     listed = as1170_4.is_listed_sp_mu(mu, sp)
     pairs = ", ".join(f"μ = {m:g} with Sp = {s:g}" for m, s in as1170_4.SP_MU_STEEL_CONCRETE)
-    sheet.record(
+    sheet.step(
         "Structural performance factor over ductility",
-        f"{STD} Table 6.5(A) (steel and concrete)",
-        r"\frac{S_p}{\mu}",
-        dimless(sp / mu),
-        substituted=rf"\frac{{{num(sp, 3)}}}{{{num(mu, 3)}}}",
+        as1170_4.performance_over_ductility,
+        sp=sp,
+        mu=mu,
         note="a combination listed in Table 6.5(A)" if listed else "not a listed combination",
     )
     if not listed:
@@ -97,6 +98,7 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_
     cls = case.site.subsoil_class
     computed, reason = None, ""
     if il is not None and as1170_4.exempt_from_earthquake_design(il):
+        # a rule: the scope exempts importance level 1
         sheet.record(
             "Earthquake design: importance level 1",
             as1170_4.SCOPE,
@@ -106,6 +108,7 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_
         )
     elif il is not None and hn is not None:
         cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
+        # a table look-up: Table 2.1 (the row taken is the note)
         sheet.record(
             "Earthquake design category",
             f"{STD} {as1170_4.TABLE_2_1}",
@@ -134,6 +137,7 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_
             reason = "no structure height hn and no importance level"
     stated = case.earthquake_design_category
     if stated is not None:
+        # a given value: the category stated in the case
         sheet.record(
             "Earthquake design category: value given by user",
             f"{STD} Table 2.1 (value given by user)",
@@ -170,6 +174,7 @@ def _weight(sheet: CaseSheet, case: SeismicCase) -> float | None:
         return st.seismic_weight
     wt_levels = float(sum(lv.weight for lv in st.levels))
     terms = " + ".join(units.format_number(lv.weight / 1e3, 6, True) for lv in st.levels)
+    # a rule of Cl 6.2: Wt is the sum of the stated level weights, written out term by term
     sheet.record(
         "Seismic weight as the sum of the level weights",
         f"{STD} Cl 6.2 (Wt = Σ Wi)",
@@ -181,6 +186,7 @@ def _weight(sheet: CaseSheet, case: SeismicCase) -> float | None:
     if st.seismic_weight is None:
         return wt_levels
     diff = abs(wt_levels - st.seismic_weight) / st.seismic_weight
+    # a rule: the input consistency check (1 %) of the two stated weights
     sheet.record(
         "Check: the level weights agree with the given seismic weight",
         "Input consistency (within 1 %)",
@@ -238,6 +244,7 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
             )
             edc1_forces = sheet.steps[-1].result
             v = float(np.sum(forces))
+            # a rule (statics): V is the sum of the level forces recorded in the step above
             sheet.record(
                 "EDC I: total horizontal force",
                 f"{STD} Cl 5.3 (statics: sum of Fi)",
@@ -292,6 +299,7 @@ def _height(sheet: CaseSheet, case: SeismicCase) -> float | None:
     hn = st.height
     if hn is None and st.levels is not None:
         hn = st.levels[-1].height
+        # a rule: without structure.height, hn is the height of the top level
         sheet.record(
             "Structure height taken as the height of the top level",
             f"{STD} (hn: height of the structure above the base)",
@@ -326,6 +334,7 @@ def _design_coefficient(sheet: CaseSheet, case: SeismicCase, kpz: float, ch: flo
         sheet.result("design_coefficient", "Design coefficient kpZ·Ch(T1)·Sp/μ", dimless(cd))
         return cd
     c1 = as1170_4.EDC1_FORCE_COEFFICIENT
+    # a rule of Cl 5.3: Fi = 0.1 Wi makes V/Wt = 0.1 (a constant, nothing computed)
     sheet.record(
         "EDC I: design coefficient of the simplified method",
         f"{STD} Cl 5.3 (EDC I: Fi = 0.1 Wi)",

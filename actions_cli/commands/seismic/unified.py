@@ -45,6 +45,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     wt = case.structure.total_weight
     if imp.target_mass is not None:
         mass = imp.target_mass
+        # a given value
         sheet.record(
             "Impact: effective mass of the structure: value given by user",
             "Value given by user",
@@ -62,6 +63,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
             "Impact: the structure's effective mass is taken as Wt/g (default). For an impact on "
             "a member, use the effective mass at the point of impact (impact.target_mass)."
         )
+    # a rule of the unified view: the target's period is T1
     sheet.record(
         "Impact: the target's period is the structure's period",
         "Unified model, Sec. 6 (Table 2)",
@@ -78,6 +80,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     sub = impact_command.build(sub_case)
     for s in sub.steps:
         extra = {"symbol": s.symbol} if getattr(s, "symbol", "") else {}
+        # a copy of a step the impact command recorded (by its formulas or its own rules)
         sheet.record(
             "Impact: " + s.title[0].lower() + s.title[1:],
             s.reference,
@@ -100,6 +103,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
     if v_base is None:
         governing = "impact (no earthquake design: importance level 1)"
+        # a rule: with no earthquake design the impact governs
         sheet.record(
             "Governing action: the impact (importance level 1 is exempt from earthquake design)",
             f"Unified model, Sec. 6, Table 2; {as1170_4.SCOPE}",
@@ -113,6 +117,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
             governing = "earthquake and impact (equal)"
         else:
             governing = "impact" if force > v_base else "earthquake"
+        # a rule: the larger of V and F governs
         sheet.record(
             "Governing action: base shear against the impact reaction force",
             "Unified model, Sec. 6, Table 2 (one action diagram for both)",
