@@ -112,3 +112,57 @@ def test_no_literal_gravity_in_the_seismic_templates():
         text = f.subst.replace(spectrum.G_LATEX, "")
         assert not literal.search(text), name
     assert spectrum.G is STANDARD_GRAVITY
+
+
+# ---------------------------------------------------------------------------------------
+# The constructs compute the spectrum once, through their step (a sheet records each value)
+# ---------------------------------------------------------------------------------------
+
+
+def _recording(log):
+    def step(key, f, **kwargs):
+        value = f(**kwargs)
+        log.append((key, f.name, value))
+        return value
+
+    return step
+
+
+@pytest.mark.parametrize(
+    ("build", "order"),
+    [
+        (lambda step: as1170_4.standard_spectrum(0.08, "Be", step=step), ["t1", "amax", "vmax", "dmax", "c2", "c3"]),
+        (lambda step: spectrum.paper_spectrum(0.08, 1.25, 3.5, step=step), ["amax", "vmax", "dmax", "t1", "c2", "c3"]),
+    ],
+)
+def test_construct_steps_are_the_spectrum(build, order):
+    log = []
+    spec = build(_recording(log))
+    assert [key for key, _, _ in log] == order
+    for key, _, value in log:
+        assert getattr(spec, key) == value  # the very value recorded, not a second computation
+    assert spec == build(spectrum.evaluate)
+
+
+def test_standard_spectrum_in_si_hand_values():
+    # Be, kpZ = 0.08: Amax = 0.08 x 2.94 x 9.80665 = 2.3065241 m/s²; C2 = 0.08 x 0.88 x 9.80665
+    # = 0.6903882 m/s; C3 = 0.08 x 1.32 x 9.80665 = 1.0355822 m
+    spec = as1170_4.standard_spectrum(0.08, "Be")
+    assert spec.amax == pytest.approx(2.3065241, rel=1e-7)
+    assert spec.c2 == pytest.approx(0.6903882, rel=1e-7)
+    assert spec.c3 == pytest.approx(1.0355822, rel=1e-7)
+
+
+@pytest.mark.parametrize(
+    ("t", "ramp", "branch", "expected"),
+    [
+        (0.05, True, "shape_factor_ramp", 1.0 + 19.4 * 0.05),  # Be ramp: 1.97
+        (0.05, False, "shape_factor_plateau", 2.94),
+        (0.8, True, "shape_factor_velocity", 0.88 / 0.8),  # 1.1
+        (2.0, True, "shape_factor_displacement", 1.32 / 4.0),  # 0.33
+    ],
+)
+def test_shape_factor_piecewise_branch_and_value(t, ramp, branch, expected):
+    args = as1170_4.shape_factor_arguments("Be", t, ramp)
+    assert as1170_4.SHAPE_FACTOR.choose(**args).formula.name == branch
+    assert as1170_4.spectral_shape_factor(t, "Be", ramp=ramp) == pytest.approx(expected, rel=1e-12)
