@@ -22,6 +22,7 @@ import numpy as np
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.constants import STANDARD_GRAVITY as G
+from actions_cli.mechanics.spectrum import rsa_from_rsd, rsd_from_rsa
 from actions_cli.report.figures import (
     CAPACITY,
     DEMAND,
@@ -155,7 +156,7 @@ def rsd_figure(c: dict) -> str:
 def _radial(ax, period: float, x_end_m: float, color: str, label: str, ls: str = "--", lw: float = 1.0) -> None:
     """Radial line A = (2π/T)²·Δ (in g) from the origin to Δ = x_end_m."""
     x = np.array([0.0, x_end_m])
-    ax.plot(x * 1e3, (2 * np.pi / period) ** 2 * x / G, color=color, ls=ls, lw=lw, label=label)
+    ax.plot(x * 1e3, rsa_from_rsd(x, period) / G, color=color, ls=ls, lw=lw, label=label)
 
 
 def action_diagram(c: dict) -> str:
@@ -173,11 +174,11 @@ def action_diagram(c: dict) -> str:
             x_max = max(x_max, 1.3 * float(np.nanmax(cmp["adrs"][0])))
             y_max = max(y_max, 1.25 * float(np.nanmax(cmp["adrs"][1])) / G)
         for name, t in zip(CORNER_LABELS, (c["t1"], c["t2"]), strict=True):
-            end = min(x_max, y_max * G / (2 * np.pi / t) ** 2)
+            end = min(x_max, rsd_from_rsa(y_max * G, t))
             _radial(ax, t, end, GREY, f"radial line {name} = {t:.4g} s", ls=":", lw=1.2)
         if "point" in c:
             T, acc, _, disp = c["point"]
-            end = min(x_max, y_max * G / (2 * np.pi / T) ** 2)
+            end = min(x_max, rsd_from_rsa(y_max * G, T))
             _radial(ax, T, end, CAPACITY, f"structure T = {T:.4g} s", ls="-", lw=1.4)
             label_point(ax, disp * 1e3, acc / G, f"RSD = {disp * 1e3:.4g} mm\nRSA = {acc / G:.4g} g", CAPACITY)
         ax.set_xlim(0, x_max * 1e3)
@@ -222,7 +223,7 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
             ),
         )
         x = np.array([0.0, x_max])
-        ax.plot(x * 1e3, (2 * np.pi / T) ** 2 * x, color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.4g} s")
+        ax.plot(x * 1e3, rsa_from_rsd(x, T), color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.4g} s")
         if v_base is not None:
             ax.axhline(
                 a_base,
