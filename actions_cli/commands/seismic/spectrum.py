@@ -34,34 +34,37 @@ from actions_cli.units import format_number
 @dataclass(frozen=True)
 class _Layout:
     """How a construct's step is laid out: its title, a note, whether its LaTeX names the
-    corner periods (written T_c1, T_c2), and a record to make just before it."""
+    corner periods (written T_c1, T_c2), and a record to make just before it (called with the
+    values computed so far, by key)."""
 
     title: str
     note: str = ""
     corner: bool = False
-    before: Callable[[], None] | None = None
+    before: Callable[[dict[str, float]], None] | None = None
 
 
 def _recorder(sheet: CaseSheet, layout: dict[str, _Layout]) -> avd.Step:
     """A construct's ``step`` that records each value on the sheet (computed once, here)."""
+    values: dict[str, float] = {}
 
     def step(key: str, f: Formula, **kwargs: float) -> float:
         how = layout[key]
         if how.before is not None:
-            how.before()
-        return sheet.step(how.title, with_corner_symbols(f) if how.corner else f, note=how.note, **kwargs)
+            how.before(values)
+        values[key] = sheet.step(how.title, with_corner_symbols(f) if how.corner else f, note=how.note, **kwargs)
+        return values[key]
 
     return step
 
 
-def _record_c1(sheet: CaseSheet, amax: Callable[[], float]) -> Callable[[], None]:
-    def record() -> None:
+def _record_c1(sheet: CaseSheet) -> Callable[[dict[str, float]], None]:
+    def record(values: dict[str, float]) -> None:
         # a rule: Eq. (1a) sets C1 equal to Amax (no computation)
         sheet.record(
             "Coefficient C1 of Eq. (1a)",
             "Unified model, Eq. (1a)",
             r"C_1 = A_{max}",
-            Quantity.from_si(amax(), "m/s**2", "g0"),
+            Quantity.from_si(values["amax"], "m/s**2", "g0"),
         )
 
     return record
@@ -84,9 +87,8 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
         f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
         f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
     )
-    values: dict[str, float] = {}
 
-    def tc2() -> None:
+    def tc2(_: dict[str, float]) -> None:
         # a table look-up: Table 6.4 starts its c3/T² branch at T = 1.5 s
         sheet.record(
             "Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_{c2}", Quantity(b.t2, "s")
@@ -97,27 +99,16 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
         "amax": _Layout("Maximum spectral acceleration (plateau)", before=tc2),
         "vmax": _Layout("Maximum spectral velocity (c2/T branch)"),
         "dmax": _Layout("Maximum spectral displacement (c3/T² branch)"),
-        "c2": _Layout("Coefficient C2 of Eq. (1b)", corner=True, before=_record_c1(sheet, lambda: values["amax"])),
+        "c2": _Layout("Coefficient C2 of Eq. (1b)", corner=True, before=_record_c1(sheet)),
         "c3": _Layout("Coefficient C3 of Eq. (1c)"),
     }
-    return as1170_4.standard_spectrum(kpz, cls, step=_keeping(_recorder(sheet, layout), values))
-
-
-def _keeping(step: avd.Step, values: dict[str, float]) -> avd.Step:
-    """``step`` that also keeps each value by its key (for the records between the steps)."""
-
-    def keep(key: str, f: Formula, **kwargs: float) -> float:
-        values[key] = step(key, f, **kwargs)
-        return values[key]
-
-    return keep
+    return as1170_4.standard_spectrum(kpz, cls, step=_recorder(sheet, layout))
 
 
 def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.TrilinearSpectrum:
     fa, fv = case.spectrum.fa, case.spectrum.fv
-    values: dict[str, float] = {}
 
-    def tc2() -> None:
+    def tc2(_: dict[str, float]) -> None:
         # a rule of the paper's construct: T_c2 = 1.5 s for every subsoil class in Australia
         sheet.record(
             "Second corner period (paper's construct)",
@@ -135,10 +126,10 @@ def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float) -> avd.TrilinearSpec
         "vmax": _Layout("Maximum spectral velocity (paper's construct)", note="PGV on rock = 750·Z mm/s"),
         "dmax": _Layout("Maximum spectral displacement (paper's construct)", corner=True, before=tc2),
         "t1": _Layout("First corner period (plateau meets the constant-velocity branch)", corner=True),
-        "c2": _Layout("Coefficient C2 of Eq. (1b)", corner=True, before=_record_c1(sheet, lambda: values["amax"])),
+        "c2": _Layout("Coefficient C2 of Eq. (1b)", corner=True, before=_record_c1(sheet)),
         "c3": _Layout("Coefficient C3 of Eq. (1c)", corner=True),
     }
-    spec = avd.paper_spectrum(kpz, fa, fv, step=_keeping(_recorder(sheet, layout), values))
+    spec = avd.paper_spectrum(kpz, fa, fv, step=_recorder(sheet, layout))
     _compare_with_table_6_4(sheet, spec, kpz, case.site.subsoil_class, fa, fv)
     return spec
 
