@@ -88,6 +88,34 @@ def il1_exempt(case: SeismicCase) -> bool:
     return il is not None and as1170_4.exempt_from_earthquake_design(il) and case.earthquake_design_category is None
 
 
+def _edc_from_table(sheet: CaseSheet, il: int, kpz: float, cls: str, hn: float, kpz_floor: float | None) -> str:
+    """The category of Table 2.1 (2007 form), recorded with the row taken and the amendment note."""
+    cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
+    # a table look-up: Table 2.1 (the row taken is the note)
+    sheet.record(
+        "Earthquake design category",
+        f"{STD} {as1170_4.TABLE_2_1}",
+        r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
+        cat,
+        note=rule.removeprefix(f"{STD} {as1170_4.TABLE_2_1}: "),
+    )
+    rows = as1170_4.unreachable_edc_rows(il, kpz_floor)
+    lost = ""
+    if rows:
+        which = "one band" if len(rows) == 1 else f"{len(rows)} bands"
+        lost = (
+            f" With kpZ ≥ {kpz_floor:.3g} in this case, {which} of the 2007 table can no longer be "
+            f"reached ({'; '.join(rows)})."
+        )
+    sheet.notes.append(
+        f"The earthquake design category is looked up in {as1170_4.TABLE_2_1}: Amendment 2 amended "
+        "Table 2.1 and the amended table is not built in, while the Amendment 2 minimum values of Z "
+        f"and kpZ are applied.{lost} Check the category against the current Table 2.1, and state "
+        "earthquake_design_category in the case to override it."
+    )
+    return cat
+
+
 def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_floor: float | None) -> str | None:
     """EDC from Table 2.1 and/or as stated; returns "I", "II", "III" or None (not determined).
 
@@ -107,30 +135,7 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_
             note="importance level 1 structures are exempt from earthquake design",
         )
     elif il is not None and hn is not None:
-        cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
-        # a table look-up: Table 2.1 (the row taken is the note)
-        sheet.record(
-            "Earthquake design category",
-            f"{STD} {as1170_4.TABLE_2_1}",
-            r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
-            cat,
-            note=rule.removeprefix(f"{STD} {as1170_4.TABLE_2_1}: "),
-        )
-        computed = cat
-        rows = as1170_4.unreachable_edc_rows(il, kpz_floor)
-        lost = ""
-        if rows:
-            which = "one band" if len(rows) == 1 else f"{len(rows)} bands"
-            lost = (
-                f" With kpZ ≥ {kpz_floor:.3g} in this case, {which} of the 2007 table can no longer be "
-                f"reached ({'; '.join(rows)})."
-            )
-        sheet.notes.append(
-            f"The earthquake design category is looked up in {as1170_4.TABLE_2_1}: Amendment 2 amended "
-            "Table 2.1 and the amended table is not built in, while the Amendment 2 minimum values of Z "
-            f"and kpZ are applied.{lost} Check the category against the current Table 2.1, and state "
-            "earthquake_design_category in the case to override it."
-        )
+        computed = _edc_from_table(sheet, il, kpz, cls, hn, kpz_floor)
     else:
         reason = "no structure height hn" if hn is None else "no importance level"
         if hn is None and il is None:
@@ -219,6 +224,63 @@ def _level_table(
     sheet.tables.append(Table(title, ref, header, rows))
 
 
+def _edc1_level_forces(sheet: CaseSheet, heights, weights) -> float:
+    """EDC I, Cl 5.3: Fi = 0.1 Wi at each level, their sum V and the level table; returns V."""
+    forces = np.asarray(
+        sheet.step_vector(
+            "EDC I: horizontal force at each level (simplified method)",
+            as1170_4.edc1_level_force,
+            substituted=r"0.1 \times W_i",
+            weight=weights,
+        )
+    )
+    sheet.result("level_forces", "Level forces Fi (bottom level first)", sheet.steps[-1].result)
+    v = float(np.sum(forces))
+    # a rule (statics): V is the sum of the level forces recorded in the step above
+    sheet.record(
+        "EDC I: total horizontal force",
+        f"{STD} Cl 5.3 (statics: sum of Fi)",
+        r"V = \sum_i F_i",
+        Quantity.from_si(v, "N", "kN"),
+    )
+    _level_table(
+        sheet,
+        "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
+        f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics",
+        heights,
+        weights,
+        forces,
+    )
+    return v
+
+
+def _level_forces(sheet: CaseSheet, v: float, t: float, heights, weights) -> None:
+    """Cl 6.3: the exponent k, Fi at each level (summing to V) and the level table."""
+    k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
+    forces = np.asarray(
+        sheet.step_vector(
+            "Horizontal equivalent static force at each level",
+            as1170_4.level_forces,
+            v=v,
+            weights=weights,
+            heights=heights,
+            k=k,
+        )
+    )
+    check(float(np.sum(forces)), v, "level forces sum to V")
+    sheet.result("level_forces", "Level forces Fi (bottom level first)", sheet.steps[-1].result)
+    _level_table(
+        sheet,
+        "Level forces, storey shears and overturning moments (level 1 = bottom)",
+        f"{STD} Cl 6.3; statics",
+        heights,
+        weights,
+        forces,
+        share=weights * heights**k,
+        k=k,
+    )
+
+
 def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: str | None) -> float | None:
     st = case.structure
     wt = _weight(sheet, case)
@@ -234,32 +296,7 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
         weights = np.array([lv.weight for lv in st.levels])
     if edc == "I":
         if weights is not None:
-            forces = np.asarray(
-                sheet.step_vector(
-                    "EDC I: horizontal force at each level (simplified method)",
-                    as1170_4.edc1_level_force,
-                    substituted=r"0.1 \times W_i",
-                    weight=weights,
-                )
-            )
-            edc1_forces = sheet.steps[-1].result
-            v = float(np.sum(forces))
-            # a rule (statics): V is the sum of the level forces recorded in the step above
-            sheet.record(
-                "EDC I: total horizontal force",
-                f"{STD} Cl 5.3 (statics: sum of Fi)",
-                r"V = \sum_i F_i",
-                Quantity.from_si(v, "N", "kN"),
-            )
-            sheet.result("level_forces", "Level forces Fi (bottom level first)", edc1_forces)
-            _level_table(
-                sheet,
-                "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
-                f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics",
-                heights,
-                weights,
-                forces,
-            )
+            v = _edc1_level_forces(sheet, heights, weights)
         else:
             v = sheet.step("EDC I: total horizontal force (simplified method)", as1170_4.edc1_base_shear, wt=wt)
         sheet.result("base_shear", "Base shear V", v, "N", "kN")
@@ -267,29 +304,7 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
     v_esa = sheet.step("Equivalent static base shear", as1170_4.base_shear, coefficient=cd, wt=wt)
     sheet.result("base_shear", "Base shear V", v_esa, "N", "kN")
     if weights is not None:
-        k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
-        forces = np.asarray(
-            sheet.step_vector(
-                "Horizontal equivalent static force at each level",
-                as1170_4.level_forces,
-                v=v_esa,
-                weights=weights,
-                heights=heights,
-                k=k,
-            )
-        )
-        check(float(np.sum(forces)), v_esa, "level forces sum to V")
-        sheet.result("level_forces", "Level forces Fi (bottom level first)", sheet.steps[-1].result)
-        _level_table(
-            sheet,
-            "Level forces, storey shears and overturning moments (level 1 = bottom)",
-            f"{STD} Cl 6.3; statics",
-            heights,
-            weights,
-            forces,
-            share=weights * heights**k,
-            k=k,
-        )
+        _level_forces(sheet, v_esa, t, heights, weights)
     return v_esa
 
 
