@@ -3,8 +3,8 @@
 Pure data and functions on SI floats or numpy arrays: no I/O, no pint. Periods in s, heights
 in m, weights and forces in N, moments in N·m. The hazard factors Z and kpZ and the spectral
 shape factor Ch(T) are dimensionless as printed in the standard; a spectral acceleration
-kpZ·Ch(T) is a number *in g* (formula unit ``"g0"``; the symbol g in a formula template
-stands for standard gravity).
+kpZ·Ch(T)·g is in m/s² like every acceleration here (shown in g on a sheet: ``display="g0"``;
+the symbol g in a formula template stands for standard gravity).
 
 Edition: AS 1170.4–2007 as amended by Amendment 2 (2018); AS 1170.4:2024 is not
 implemented. Tables 2.1 and 3.2 are built in in their 2007 form (Amendment 2 amended both;
@@ -24,8 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
-from actions_cli.formula import formula
+from actions_cli.formula import Branch, Piecewise, formula
+from actions_cli.mechanics import spectrum as avd
 
 STANDARD = "AS 1170.4–2007"
 #: Amendment 2 (2018) to AS 1170.4–2007, cited by itself where it changed no clause number
@@ -436,44 +438,129 @@ def first_corner_period(c2, cap):
     return c2 / cap
 
 
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (0–0.1 s ramp)",
+    latex=r"C_h = a + b\,T",
+    subst=r"<intercept> + <slope> \times <period>",
+    units={"intercept": "", "slope": "1/s", "period": "s"},
+    result_unit="",
+)
+def shape_factor_ramp(intercept, slope, period):
+    """Ch = a + b·T on the short-period ramp 0 ≤ T ≤ 0.1 s (modal and time-history analysis)."""
+    return intercept + slope * period
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (plateau)",
+    latex=r"C_h = C_{h,max}",
+    subst=r"<cap>",
+    units={"cap": ""},
+    result_unit="",
+)
+def shape_factor_plateau(cap):
+    """Ch = Ch,max on the plateau, up to the first corner period T_c1 = c2/Ch,max."""
+    return cap
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (c2/T branch)",
+    latex=r"C_h = \frac{c_2}{T}",
+    subst=r"\frac{<c2>}{<period>}",
+    units={"c2": "s", "period": "s"},
+    result_unit="",
+)
+def shape_factor_velocity(c2, period):
+    """Ch = c2/T on T_c1 < T ≤ 1.5 s."""
+    return c2 / period
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.4 (c3/T² branch)",
+    latex=r"C_h = \frac{c_3}{T^2}",
+    subst=r"\frac{<c3>}{<period>^2}",
+    units={"c3": "s**2", "period": "s"},
+    result_unit="",
+)
+def shape_factor_displacement(c3, period):
+    """Ch = c3/T² for T > 1.5 s."""
+    return c3 / period**2
+
+
+#: Table 6.4 Ch(T) as a piecewise formula, branches tried in order; its arguments are given
+#: by :func:`shape_factor_arguments`. The ramp applies only with ``ramp=True`` (modal and
+#: time-history analysis); without it (equivalent static analysis, Cl 6.2) the plateau runs
+#: down to T = 0. T = 0.1 s belongs to the ramp, T = T_c1 to the plateau, T = 1.5 s to c2/T.
+SHAPE_FACTOR = Piecewise(
+    name="Ch(T)",
+    ref="AS 1170.4–2007 Table 6.4",
+    branches=(
+        Branch(
+            r"0 \le T \le 0.1\,\mathrm{s}",
+            lambda period, ramp, **_: np.logical_and(ramp, np.asarray(period) <= RAMP_END_PERIOD),
+            shape_factor_ramp,
+        ),
+        Branch(r"T \le T_{c1}", lambda period, t1, **_: np.asarray(period) <= t1, shape_factor_plateau),
+        Branch(
+            r"T_{c1} < T \le 1.5\,\mathrm{s}",
+            lambda period, **_: np.asarray(period) <= SECOND_CORNER_PERIOD,
+            shape_factor_velocity,
+        ),
+        Branch(
+            r"T > 1.5\,\mathrm{s}",
+            lambda period, **_: np.asarray(period) > SECOND_CORNER_PERIOD,
+            shape_factor_displacement,
+        ),
+    ),
+)
+
+
+def shape_factor_arguments(site_class: str, period, ramp: bool = True) -> dict[str, Any]:
+    """The keyword arguments of :data:`SHAPE_FACTOR` for a site class (Table 6.4 coefficients)
+    at ``period`` (s, scalar or array; finite and ≥ 0, ValueError otherwise)."""
+    b = spectral_shape_coefficients(site_class)
+    t = np.asarray(period, dtype=float)
+    if not np.all((t >= 0.0) & np.isfinite(t)):
+        raise ValueError(f"{STANDARD} Table 6.4: periods must be finite and >= 0 s")
+    return {
+        "period": t,  # an array (0-d for a scalar): the branches not taken may divide by zero
+        "cap": b.cap,
+        "c2": b.c2,
+        "c3": b.c3,
+        "intercept": b.ramp_intercept,
+        "slope": b.ramp_slope,
+        "t1": b.t1,
+        "ramp": ramp,
+    }
+
+
 def spectral_shape_factor(period, site_class: str, ramp: bool = True):
     """Spectral shape factor Ch(T), 5 % damping; vectorised over ``period`` (s).
 
-    AS 1170.4–2007 Table 6.4. Branches and the edges they include:
+    AS 1170.4–2007 Table 6.4, the branches of :data:`SHAPE_FACTOR` and the edges they include:
 
     * ``ramp=True`` (modal and time-history analysis): 0 ≤ T ≤ 0.1 s → a + b·T
       (T = 0 gives Ch(0) = a; T = 0.1 s belongs to the ramp, which equals the cap there);
     * ``ramp=False`` (equivalent static analysis): the plateau is used down to T = 0;
-    * 0.1 < T ≤ 1.5 s → min(cap, c2/T) (the cap for T ≤ T_c1 = c2/cap; T = 1.5 s belongs here);
+    * 0.1 < T ≤ 1.5 s → the cap for T ≤ T_c1 = c2/cap, c2/T above (T = 1.5 s belongs here);
     * T > 1.5 s → c3/T².
 
     A scalar period gives a float, an array an array of the same shape. Negative or
     non-finite periods raise ValueError.
     """
-    b = spectral_shape_coefficients(site_class)
-    t = np.asarray(period, dtype=float)
-    if not np.all((t >= 0.0) & np.isfinite(t)):
-        raise ValueError(f"{STANDARD} Table 6.4: periods must be finite and >= 0 s")
-    with np.errstate(divide="ignore", over="ignore"):
-        ch = np.where(t <= SECOND_CORNER_PERIOD, np.minimum(b.cap, b.c2 / t), b.c3 / (t * t))
-    if ramp:
-        ch = np.where(t <= RAMP_END_PERIOD, b.ramp_intercept + b.ramp_slope * t, ch)
-    return float(ch) if ch.ndim == 0 else ch
+    return SHAPE_FACTOR(**shape_factor_arguments(site_class, period, ramp))
 
 
 def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> str:
     """Text of the Table 6.4 branch used for a scalar period, for a calculation sheet."""
     b = spectral_shape_coefficients(site_class)
-    t = float(period)
-    if not (t >= 0.0 and math.isfinite(t)):
-        raise ValueError(f"{STANDARD} Table 6.4: periods must be finite and >= 0 s")
+    branch = SHAPE_FACTOR.choose(**shape_factor_arguments(site_class, float(period), ramp))
     c = b.site_class
-    if ramp and t <= RAMP_END_PERIOD:
+    if branch.formula is shape_factor_ramp:
         return f"Table 6.4 class {c}, 0 ≤ T ≤ 0.1 s: Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T"
-    if t <= SECOND_CORNER_PERIOD:
-        if t <= b.t1:
-            lower = "0 ≤ T" if not ramp else "0.1 < T"
-            return f"Table 6.4 class {c}, {lower} ≤ T_c1 = {b.t1:.3f} s: Ch = {b.cap:g} (plateau)"
+    if branch.formula is shape_factor_plateau:
+        lower = "0 ≤ T" if not ramp else "0.1 < T"
+        return f"Table 6.4 class {c}, {lower} ≤ T_c1 = {b.t1:.3f} s: Ch = {b.cap:g} (plateau)"
+    if branch.formula is shape_factor_velocity:
         return f"Table 6.4 class {c}, T_c1 < T ≤ 1.5 s: Ch = {b.c2:g}/T"
     return f"Table 6.4 class {c}, T > 1.5 s: Ch = {b.c3:g}/T²"
 
@@ -482,12 +569,47 @@ def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> st
     ref="AS 1170.4–2007 Cl 6.4, Table 6.4",
     latex=r"S_a = k_pZ\,C_h(T)\,g",
     subst=r"<kpz> \times <ch> \times g",
-    units={"kpz": "", "ch": ""},
-    result_unit="g0",
+    units={"kpz": "", "ch": "", "g": "m/s**2"},
+    result_unit="m/s**2",
+    display="g0",
 )
-def elastic_spectral_acceleration(kpz, ch):
-    """Elastic site hazard spectral acceleration kpZ·Ch(T), a number in g."""
-    return kpz * ch
+def elastic_spectral_acceleration(kpz, ch, g=STANDARD_GRAVITY):
+    """Elastic site hazard spectral acceleration kpZ·Ch(T)·g (m/s²)."""
+    return kpz * ch * g
+
+
+@formula(
+    ref="AS 1170.4–2007 Cl 6.4 (RSA = kpZ·Ch(T)·g)",
+    latex=r"C_h = \frac{RSA}{k_pZ\,g}",
+    subst=r"\frac{<rsa>}{<kpz> \times g}",
+    units={"rsa": "m/s**2", "kpz": "", "g": "m/s**2"},
+    result_unit="",
+    show={"rsa": "g0"},
+)
+def shape_factor_from_acceleration(rsa, kpz, g=STANDARD_GRAVITY):
+    """The spectral shape factor equivalent to a spectral acceleration RSA (m/s²) at kpZ."""
+    return rsa / (kpz * g)
+
+
+def standard_spectrum(kpz: float, site_class: str, step: avd.Step = avd.evaluate) -> avd.TrilinearSpectrum:
+    """A–V–D form of AS 1170.4–2007 Table 6.4 scaled by kpZ (model "as1170.4"; Unified model, Sec. 2).
+
+    T_c1 = c2/cap; Amax = kpZ·cap·g; Vmax = kpZ·c2·g/(2π); Dmax = kpZ·c3·g/(4π²);
+    C1 = Amax; C2 = C1·T_c1 (= kpZ·c2·g); C3 = kpZ·c3·g (= C2·T_c2 except for Ce, see
+    :func:`~actions_cli.mechanics.spectrum.standard_coefficient_c3`); T_c2 = 1.5 s. SI
+    throughout. The tri-linear RSA equals kpZ·Ch(T)·g with ``ramp=False`` (the plateau runs
+    down to T = 0). Each value is computed by ``step`` (see
+    :mod:`actions_cli.mechanics.spectrum`), in this order: t1, amax, vmax, dmax, c2, c3.
+    Unknown class: ProvisionLookupError.
+    """
+    b = spectral_shape_coefficients(site_class)
+    t1 = step("t1", first_corner_period, c2=b.c2, cap=b.cap)
+    amax = step("amax", avd.standard_max_acceleration, kpz=kpz, cap=b.cap)
+    vmax = step("vmax", avd.standard_max_velocity, kpz=kpz, c2=b.c2)
+    dmax = step("dmax", avd.standard_max_displacement, kpz=kpz, c3=b.c3)
+    c2 = step("c2", avd.coefficient_c2, c1=amax, t1=t1)
+    c3 = step("c3", avd.standard_coefficient_c3, kpz=kpz, c3=b.c3)
+    return avd.TrilinearSpectrum("as1170.4", amax, vmax, dmax, t1, b.t2, amax, c2, c3)
 
 
 # ---------------------------------------------------------------------------------------
@@ -527,6 +649,7 @@ def period_coefficient(system: str) -> float:
     subst=r"1.25 \times <kt> \times <hn>^{0.75}",
     units={"kt": "", "hn": "m"},
     result_unit="s",
+    empirical=True,
 )
 def fundamental_period(kt, hn):
     """Fundamental natural period T1 (s) from kt and the structure height hn (m)."""
@@ -564,20 +687,27 @@ def base_shear(coefficient, wt):
     subst=r"\min\!\left(2,\ \max\!\left(1,\ 1 + \frac{<t1> - 0.5}{2}\right)\right)",
     units={"t1": "s"},
     result_unit="",
+    empirical=True,
 )
 def distribution_exponent(t1):
     """Exponent k of the vertical distribution: 1 for T1 ≤ 0.5 s, 2 for T1 ≥ 2.5 s, linear
-    between (k = 1 + (T1 − 0.5)/2). Vectorised; a scalar gives a float."""
+    between (k = 1 + (T1 − 0.5)/2, T1 in s: an empirical rule, its constants in seconds).
+    Vectorised; a scalar gives a float."""
     k = np.clip(1.0 + (np.asarray(t1, dtype=float) - 0.5) / 2.0, 1.0, 2.0)
     return float(k) if k.ndim == 0 else k
 
 
-def _levels(weights, heights) -> tuple[np.ndarray, np.ndarray]:
-    w = np.asarray(weights, dtype=float)
-    h = np.asarray(heights, dtype=float)
-    if w.ndim != 1 or w.shape != h.shape or w.size == 0:
+def _array(x):
+    """``x`` as an array; an array-like that has a shape already (numpy, or one carrying
+    units) is kept as it is, so a quantity keeps its unit."""
+    return x if hasattr(x, "shape") else np.asarray(x, dtype=float)
+
+
+def _levels(weights, heights):
+    w, h = _array(weights), _array(heights)
+    if len(np.shape(w)) != 1 or np.shape(w) != np.shape(h) or np.size(w) == 0:
         raise ValueError("weights and heights must be 1-D arrays of the same, non-zero length")
-    if np.any(w < 0) or np.any(h < 0) or not (np.all(np.isfinite(w)) and np.all(np.isfinite(h))):
+    if np.any(w < 0 * w) or np.any(h < 0 * h) or not (np.all(np.isfinite(w)) and np.all(np.isfinite(h))):
         raise ValueError("level weights and heights must be finite and >= 0")
     return w, h
 
@@ -599,7 +729,7 @@ def level_forces(v, weights, heights, k):
     w, h = _levels(weights, heights)
     share = w * h**k
     total = share.sum()
-    if not total > 0:
+    if not total > 0 * total:
         raise ValueError("sum of Wi·hi^k is zero: at least one level needs weight and height")
     return v * share / total
 
@@ -648,8 +778,7 @@ def edc1_level_force(weight):
     """EDC I simplified horizontal force Fi = 0.1·Wi (N) at a level.
 
     Vectorised over the level weights Wi (N): a scalar gives a float, an array an array."""
-    f = EDC1_FORCE_COEFFICIENT * np.asarray(weight, dtype=float)
-    return float(f) if f.ndim == 0 else f
+    return EDC1_FORCE_COEFFICIENT * weight
 
 
 @formula(
@@ -677,6 +806,18 @@ SP_MU_STEEL_CONCRETE: tuple[tuple[float, float], ...] = (
     (2.0, 0.77),
     (1.0, 0.77),
 )
+
+
+@formula(
+    ref="AS 1170.4–2007 Table 6.5(A) (steel and concrete)",
+    latex=r"\frac{S_p}{\mu}",
+    subst=r"\frac{<sp>}{<mu>}",
+    units={"sp": "", "mu": ""},
+    result_unit="",
+)
+def performance_over_ductility(sp, mu):
+    """The ratio Sp/μ of the structural performance factor to the ductility (Cl 6.2.1)."""
+    return sp / mu
 
 
 def is_listed_sp_mu(mu: float, sp: float) -> bool:

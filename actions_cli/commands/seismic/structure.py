@@ -17,7 +17,6 @@ from actions_cli import units
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.commands.seismic._common import STD, check, dimless, num
 from actions_cli.commands.seismic.spectrum import at_period
-from actions_cli.formula import Formula
 from actions_cli.mechanics import spectrum as avd
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity, Table
@@ -28,40 +27,20 @@ NOT_DETERMINED = "not determined"
 NOT_REQUIRED = "not required (IL1)"
 
 
-def _record_vector(
-    sheet: CaseSheet,
-    title: str,
-    f: Formula,
-    values,
-    display: str,
-    note: str = "",
-    substituted: str | None = None,
-    **kwargs,
-) -> list[Quantity]:
-    """Record a formula evaluated for every level (its result is a list, bottom level first)."""
-    if substituted is None:
-        rendered = {
-            name: Quantity.from_si(float(kwargs[name]), f.units[name], f.show.get(name)).latex()
-            for name in f.placeholders
-        }
-        substituted = f.substitute(rendered)
-    result = [Quantity.from_si(float(v), f.result_unit, display) for v in values]
-    sheet.record(title, f.ref, f.latex, result, substituted=substituted, note=note)
-    return result
-
-
 def _period(sheet: CaseSheet, case: SeismicCase) -> float:
     st = case.structure
     formula_period = None
     if st.height is not None and st.system is not None:
         kt = as1170_4.period_coefficient(st.system)
         sheet.given("k_t", "period coefficient", kt, "", "AS 1170.4 Cl 6.2.3")
+        # a table look-up: kt of Cl 6.2.3 for the structural system
         sheet.record(f"Period coefficient for the system '{st.system}'", f"{STD} Cl 6.2.3", "k_t", dimless(kt))
         note = "for comparison only: the given period is used" if st.period is not None else ""
         formula_period = sheet.step(
             "Fundamental natural period", as1170_4.fundamental_period, kt=kt, hn=st.height, note=note
         )
     if st.period is not None:
+        # a given value: the user's period replaces the formula's
         sheet.record(
             "Fundamental natural period: value given by user", "Value given by user", "T_1", Quantity(st.period, "s")
         )
@@ -82,12 +61,11 @@ def _sp_mu(sheet: CaseSheet, case: SeismicCase) -> None:
     mu, sp = st.ductility, st.performance_factor
     listed = as1170_4.is_listed_sp_mu(mu, sp)
     pairs = ", ".join(f"μ = {m:g} with Sp = {s:g}" for m, s in as1170_4.SP_MU_STEEL_CONCRETE)
-    sheet.record(
+    sheet.step(
         "Structural performance factor over ductility",
-        f"{STD} Table 6.5(A) (steel and concrete)",
-        r"\frac{S_p}{\mu}",
-        dimless(sp / mu),
-        substituted=rf"\frac{{{num(sp, 3)}}}{{{num(mu, 3)}}}",
+        as1170_4.performance_over_ductility,
+        sp=sp,
+        mu=mu,
         note="a combination listed in Table 6.5(A)" if listed else "not a listed combination",
     )
     if not listed:
@@ -110,6 +88,34 @@ def il1_exempt(case: SeismicCase) -> bool:
     return il is not None and as1170_4.exempt_from_earthquake_design(il) and case.earthquake_design_category is None
 
 
+def _edc_from_table(sheet: CaseSheet, il: int, kpz: float, cls: str, hn: float, kpz_floor: float | None) -> str:
+    """The category of Table 2.1 (2007 form), recorded with the row taken and the amendment note."""
+    cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
+    # a table look-up: Table 2.1 (the row taken is the note)
+    sheet.record(
+        "Earthquake design category",
+        f"{STD} {as1170_4.TABLE_2_1}",
+        r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
+        cat,
+        note=rule.removeprefix(f"{STD} {as1170_4.TABLE_2_1}: "),
+    )
+    rows = as1170_4.unreachable_edc_rows(il, kpz_floor)
+    lost = ""
+    if rows:
+        which = "one band" if len(rows) == 1 else f"{len(rows)} bands"
+        lost = (
+            f" With kpZ ≥ {kpz_floor:.3g} in this case, {which} of the 2007 table can no longer be "
+            f"reached ({'; '.join(rows)})."
+        )
+    sheet.notes.append(
+        f"The earthquake design category is looked up in {as1170_4.TABLE_2_1}: Amendment 2 amended "
+        "Table 2.1 and the amended table is not built in, while the Amendment 2 minimum values of Z "
+        f"and kpZ are applied.{lost} Check the category against the current Table 2.1, and state "
+        "earthquake_design_category in the case to override it."
+    )
+    return cat
+
+
 def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_floor: float | None) -> str | None:
     """EDC from Table 2.1 and/or as stated; returns "I", "II", "III" or None (not determined).
 
@@ -120,6 +126,7 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_
     cls = case.site.subsoil_class
     computed, reason = None, ""
     if il is not None and as1170_4.exempt_from_earthquake_design(il):
+        # a rule: the scope exempts importance level 1
         sheet.record(
             "Earthquake design: importance level 1",
             as1170_4.SCOPE,
@@ -128,35 +135,14 @@ def _edc(sheet: CaseSheet, case: SeismicCase, kpz: float, hn: float | None, kpz_
             note="importance level 1 structures are exempt from earthquake design",
         )
     elif il is not None and hn is not None:
-        cat, rule = as1170_4.earthquake_design_category(il, kpz, cls, hn)
-        sheet.record(
-            "Earthquake design category",
-            f"{STD} {as1170_4.TABLE_2_1}",
-            r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
-            cat,
-            note=rule.removeprefix(f"{STD} {as1170_4.TABLE_2_1}: "),
-        )
-        computed = cat
-        rows = as1170_4.unreachable_edc_rows(il, kpz_floor)
-        lost = ""
-        if rows:
-            which = "one band" if len(rows) == 1 else f"{len(rows)} bands"
-            lost = (
-                f" With kpZ ≥ {kpz_floor:.3g} in this case, {which} of the 2007 table can no longer be "
-                f"reached ({'; '.join(rows)})."
-            )
-        sheet.notes.append(
-            f"The earthquake design category is looked up in {as1170_4.TABLE_2_1}: Amendment 2 amended "
-            "Table 2.1 and the amended table is not built in, while the Amendment 2 minimum values of Z "
-            f"and kpZ are applied.{lost} Check the category against the current Table 2.1, and state "
-            "earthquake_design_category in the case to override it."
-        )
+        computed = _edc_from_table(sheet, il, kpz, cls, hn, kpz_floor)
     else:
         reason = "no structure height hn" if hn is None else "no importance level"
         if hn is None and il is None:
             reason = "no structure height hn and no importance level"
     stated = case.earthquake_design_category
     if stated is not None:
+        # a given value: the category stated in the case
         sheet.record(
             "Earthquake design category: value given by user",
             f"{STD} Table 2.1 (value given by user)",
@@ -193,6 +179,7 @@ def _weight(sheet: CaseSheet, case: SeismicCase) -> float | None:
         return st.seismic_weight
     wt_levels = float(sum(lv.weight for lv in st.levels))
     terms = " + ".join(units.format_number(lv.weight / 1e3, 6, True) for lv in st.levels)
+    # a rule of Cl 6.2: Wt is the sum of the stated level weights, written out term by term
     sheet.record(
         "Seismic weight as the sum of the level weights",
         f"{STD} Cl 6.2 (Wt = Σ Wi)",
@@ -204,6 +191,7 @@ def _weight(sheet: CaseSheet, case: SeismicCase) -> float | None:
     if st.seismic_weight is None:
         return wt_levels
     diff = abs(wt_levels - st.seismic_weight) / st.seismic_weight
+    # a rule: the input consistency check (1 %) of the two stated weights
     sheet.record(
         "Check: the level weights agree with the given seismic weight",
         "Input consistency (within 1 %)",
@@ -236,6 +224,63 @@ def _level_table(
     sheet.tables.append(Table(title, ref, header, rows))
 
 
+def _edc1_level_forces(sheet: CaseSheet, heights, weights) -> float:
+    """EDC I, Cl 5.3: Fi = 0.1 Wi at each level, their sum V and the level table; returns V."""
+    forces = np.asarray(
+        sheet.step_vector(
+            "EDC I: horizontal force at each level (simplified method)",
+            as1170_4.edc1_level_force,
+            substituted=r"0.1 \times W_i",
+            weight=weights,
+        )
+    )
+    sheet.result("level_forces", "Level forces Fi (bottom level first)", sheet.steps[-1].result)
+    v = float(np.sum(forces))
+    # a rule (statics): V is the sum of the level forces recorded in the step above
+    sheet.record(
+        "EDC I: total horizontal force",
+        f"{STD} Cl 5.3 (statics: sum of Fi)",
+        r"V = \sum_i F_i",
+        Quantity.from_si(v, "N", "kN"),
+    )
+    _level_table(
+        sheet,
+        "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
+        f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics",
+        heights,
+        weights,
+        forces,
+    )
+    return v
+
+
+def _level_forces(sheet: CaseSheet, v: float, t: float, heights, weights) -> None:
+    """Cl 6.3: the exponent k, Fi at each level (summing to V) and the level table."""
+    k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
+    forces = np.asarray(
+        sheet.step_vector(
+            "Horizontal equivalent static force at each level",
+            as1170_4.level_forces,
+            v=v,
+            weights=weights,
+            heights=heights,
+            k=k,
+        )
+    )
+    check(float(np.sum(forces)), v, "level forces sum to V")
+    sheet.result("level_forces", "Level forces Fi (bottom level first)", sheet.steps[-1].result)
+    _level_table(
+        sheet,
+        "Level forces, storey shears and overturning moments (level 1 = bottom)",
+        f"{STD} Cl 6.3; statics",
+        heights,
+        weights,
+        forces,
+        share=weights * heights**k,
+        k=k,
+    )
+
+
 def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: str | None) -> float | None:
     st = case.structure
     wt = _weight(sheet, case)
@@ -251,31 +296,7 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
         weights = np.array([lv.weight for lv in st.levels])
     if edc == "I":
         if weights is not None:
-            forces = as1170_4.edc1_level_force(weights)
-            fq = _record_vector(
-                sheet,
-                "EDC I: horizontal force at each level (simplified method)",
-                as1170_4.edc1_level_force,
-                forces,
-                "kN",
-                substituted=r"0.1 \times W_i",
-            )
-            v = float(np.sum(forces))
-            sheet.record(
-                "EDC I: total horizontal force",
-                f"{STD} Cl 5.3 (statics: sum of Fi)",
-                r"V = \sum_i F_i",
-                Quantity.from_si(v, "N", "kN"),
-            )
-            sheet.result("level_forces", "Level forces Fi (bottom level first)", fq)
-            _level_table(
-                sheet,
-                "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
-                f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics",
-                heights,
-                weights,
-                forces,
-            )
+            v = _edc1_level_forces(sheet, heights, weights)
         else:
             v = sheet.step("EDC I: total horizontal force (simplified method)", as1170_4.edc1_base_shear, wt=wt)
         sheet.result("base_shear", "Base shear V", v, "N", "kN")
@@ -283,23 +304,7 @@ def _base_shear(sheet: CaseSheet, case: SeismicCase, cd: float, t: float, edc: s
     v_esa = sheet.step("Equivalent static base shear", as1170_4.base_shear, coefficient=cd, wt=wt)
     sheet.result("base_shear", "Base shear V", v_esa, "N", "kN")
     if weights is not None:
-        k = sheet.step("Exponent of the vertical distribution", as1170_4.distribution_exponent, t1=t)
-        forces = as1170_4.level_forces(v_esa, weights, heights, k)
-        check(float(np.sum(forces)), v_esa, "level forces sum to V")
-        fq = _record_vector(
-            sheet, "Horizontal equivalent static force at each level", as1170_4.level_forces, forces, "kN", v=v_esa, k=k
-        )
-        sheet.result("level_forces", "Level forces Fi (bottom level first)", fq)
-        _level_table(
-            sheet,
-            "Level forces, storey shears and overturning moments (level 1 = bottom)",
-            f"{STD} Cl 6.3; statics",
-            heights,
-            weights,
-            forces,
-            share=weights * heights**k,
-            k=k,
-        )
+        _level_forces(sheet, v_esa, t, heights, weights)
     return v_esa
 
 
@@ -309,6 +314,7 @@ def _height(sheet: CaseSheet, case: SeismicCase) -> float | None:
     hn = st.height
     if hn is None and st.levels is not None:
         hn = st.levels[-1].height
+        # a rule: without structure.height, hn is the height of the top level
         sheet.record(
             "Structure height taken as the height of the top level",
             f"{STD} (hn: height of the structure above the base)",
@@ -343,6 +349,7 @@ def _design_coefficient(sheet: CaseSheet, case: SeismicCase, kpz: float, ch: flo
         sheet.result("design_coefficient", "Design coefficient kpZ·Ch(T1)·Sp/μ", dimless(cd))
         return cd
     c1 = as1170_4.EDC1_FORCE_COEFFICIENT
+    # a rule of Cl 5.3: Fi = 0.1 Wi makes V/Wt = 0.1 (a constant, nothing computed)
     sheet.record(
         "EDC I: design coefficient of the simplified method",
         f"{STD} Cl 5.3 (EDC I: Fi = 0.1 Wi)",

@@ -13,25 +13,24 @@ import math
 from actions_cli import units
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.cases.seismic import SeismicCase
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
-from actions_cli.mechanics import spectrum as avd
+from actions_cli.mechanics.spectrum import G_LATEX
 from actions_cli.provisions import as1170_4
 from actions_cli.sheet import CaseSheet, Quantity
-
-G = avd.G
 
 
 @formula(
     ref="Seismic weight as mass (W = M g)",
     latex=r"M = \frac{W_t}{g}",
-    subst=r"\frac{<wt>}{9.80665\ \mathrm{m/s^2}}",
+    subst=rf"\frac{{<wt>}}{{{G_LATEX}}}",
     units={"wt": "N"},
     result_unit="kg",
     display="t",
 )
 def mass_from_weight(wt):
     """Effective mass (kg) of a structure of seismic weight Wt (N)."""
-    return wt / G
+    return wt / STANDARD_GRAVITY
 
 
 def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | None) -> dict:
@@ -46,6 +45,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     wt = case.structure.total_weight
     if imp.target_mass is not None:
         mass = imp.target_mass
+        # a given value
         sheet.record(
             "Impact: effective mass of the structure: value given by user",
             "Value given by user",
@@ -63,6 +63,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
             "Impact: the structure's effective mass is taken as Wt/g (default). For an impact on "
             "a member, use the effective mass at the point of impact (impact.target_mass)."
         )
+    # a rule of the unified view: the target's period is T1
     sheet.record(
         "Impact: the target's period is the structure's period",
         "Unified model, Sec. 6 (Table 2)",
@@ -79,6 +80,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     sub = impact_command.build(sub_case)
     for s in sub.steps:
         extra = {"symbol": s.symbol} if getattr(s, "symbol", "") else {}
+        # a copy of a step the impact command recorded (by its formulas or its own rules)
         sheet.record(
             "Impact: " + s.title[0].lower() + s.title[1:],
             s.reference,
@@ -101,6 +103,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
     if v_base is None:
         governing = "impact (no earthquake design: importance level 1)"
+        # a rule: with no earthquake design the impact governs
         sheet.record(
             "Governing action: the impact (importance level 1 is exempt from earthquake design)",
             f"Unified model, Sec. 6, Table 2; {as1170_4.SCOPE}",
@@ -114,6 +117,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
             governing = "earthquake and impact (equal)"
         else:
             governing = "impact" if force > v_base else "earthquake"
+        # a rule: the larger of V and F governs
         sheet.record(
             "Governing action: base shear against the impact reaction force",
             "Unified model, Sec. 6, Table 2 (one action diagram for both)",
@@ -131,7 +135,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
     return {
         "mass": mass,
-        "seismic_mass": wt / G,
+        "seismic_mass": mass_from_weight(wt),
         "V": _si(r["target_velocity"].value, "m/s"),
         "Tm": tm,
         "design": (design[0], design[1] / mass),
