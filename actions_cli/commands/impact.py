@@ -425,7 +425,7 @@ def _design_values(sheet: CaseSheet, case: ImpactCase, *, simplified, th) -> tup
 def _time_history_figure(case: ImpactCase, run) -> str:
     import numpy as np
 
-    from actions_cli.report import figures
+    from actions_cli.report.figures import impact as figures
 
     end = float(case.time_history.duration or 1.25 * run.end_time)
     times = np.linspace(0.0, end, 1201)
@@ -486,7 +486,7 @@ def _nonlinear(sheet: CaseSheet, case: ImpactCase, V: float) -> tuple[float, flo
 
 
 def _figure(*, V, M, T, Tm, design, hard, case: ImpactCase, nonlinear, extra) -> str:
-    from actions_cli.report import figures
+    from actions_cli.report.figures import impact as figures
 
     capacity = None
     if case.target.capacity is not None:

@@ -185,23 +185,23 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
             FigureSpec(
                 "sweep-action-diagram",
                 "Sweep: 2DOF peak reactions against the generalised model on the action diagram (cf. paper Figure 12)",
-                lambda: _fig("action_diagram", data),
+                lambda: _figures().action_diagram(data),
             ),
             FigureSpec(
                 "sweep-acceleration",
                 "Sweep: acceleration demand (peak reaction / M) against the target period for each Tm (cf. Figure 14a)",
-                lambda: _fig("acceleration_spectrum", data),
+                lambda: _figures().acceleration_spectrum(data),
             ),
             FigureSpec(
                 "sweep-force-ratio",
                 "Sweep: force ratio (peak reaction / peak contact force) against T/Tm (cf. Figure 14b)",
-                lambda: _fig("force_ratio", data),
+                lambda: _figures().force_ratio(data),
             ),
             FigureSpec(
                 "sweep-displacement",
                 "Sweep: displacement demand against the target period for each Tm, "
                 "with the hard benchmark Δ = V·T/2π (cf. Figure 15)",
-                lambda: _fig("displacement_spectrum", data),
+                lambda: _figures().displacement_spectrum(data),
             ),
             FigureSpec("sweep-data", "every analysis of the sweep (SI units)", lambda: to_csv(data), kind="csv"),
         ]
@@ -209,7 +209,8 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
     return data
 
 
-def _fig(name: str, data: SweepData) -> str:
-    from actions_cli.report import sweep_figures
+def _figures():
+    """The sweep's figure module, imported only when a figure is rendered (matplotlib)."""
+    from actions_cli.report.figures import sweep
 
-    return getattr(sweep_figures, name)(data)
+    return sweep

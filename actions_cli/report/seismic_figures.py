@@ -19,18 +19,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
-from actions_cli.report.figures import (
-    CAPACITY,
-    DEMAND,
-    G,
-    GREY,
-    add_g_axis,
-    demand_curve,
-    label_point,
-    new_figure,
-    styled,
-    to_svg,
-)
+from actions_cli.constants import STANDARD_GRAVITY as G
+from actions_cli.report.figures.impact import demand_curve
+from actions_cli.report.figures.style import CAPACITY, DEMAND, GREY, add_g_axis, label_point, new_figure, styled, to_svg
 
 IMPACT = "#8e44ad"
 

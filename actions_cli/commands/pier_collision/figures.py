@@ -1,7 +1,7 @@
 """The sheet's figures as FigureSpecs: the acceleration–displacement action diagram (Unified
 model, Sections 4–5), the 2DOF time history (Section 5, Figure 9) and the design chart (design
 force against impact speed for several vehicle masses, code loads as lines). The drawing is in
-:mod:`actions_cli.report.pier_figures`, imported only when a figure is rendered."""
+:mod:`actions_cli.report.figures.pier`, imported only when a figure is rendered."""
 
 from __future__ import annotations
 
@@ -107,7 +107,7 @@ def add_no_impact_figure(
 
 
 def _action_figure(d: Demands, pier: PierModel) -> str:
-    from actions_cli.report import pier_figures
+    from actions_cli.report.figures import pier as pier_figures
 
     return pier_figures.pier_action_diagram(
         V=d.V,
@@ -124,7 +124,7 @@ def _action_figure(d: Demands, pier: PierModel) -> str:
 
 
 def _time_history_figure(d: Demands, *, m, k, vr, pier: PierModel) -> str:
-    from actions_cli.report import figures
+    from actions_cli.report.figures import impact as figures
 
     th, T, Tm = d.th, pier.T, d.Tm
     t_end = 1.25 * th.end_time
@@ -144,7 +144,7 @@ def _time_history_figure(d: Demands, *, m, k, vr, pier: PierModel) -> str:
 
 
 def _design_chart_figure(chart, *, m, vr, F_d, loads, speeds) -> str:
-    from actions_cli.report import pier_figures
+    from actions_cli.report.figures import pier as pier_figures
 
     masses, v, forces = chart
     keep = ~np.isnan(forces).any(axis=1)

@@ -1,10 +1,10 @@
-"""Figures of the pier-collision sheet, in the house style of :mod:`actions_cli.report.figures`.
+"""Figures of the pier-collision sheet, in the house style of :mod:`.style`.
 
-- :func:`pier_action_diagram`: a sibling of ``figures.impact_action_diagram`` — it shares the
-  demand curve and style helpers, but marks several models' forces on the capacity line,
+- :func:`pier_action_diagram`: a sibling of :func:`.impact.impact_action_diagram` — it shares
+  the demand curve and style helpers, but marks several models' forces on the capacity line,
   each with its own marker and legend entry, and leaves an off-scale hard-model point out
   of the axes limits (naming it in the legend) instead of squashing the figure.
-- the 2DOF time history is drawn by the shared ``figures.time_history_figure``.
+- the 2DOF time history is drawn by the shared :func:`.impact.time_history_figure`.
 - :func:`design_chart`: design force against impact speed for several vehicle masses, code
   loads as horizontal lines, this case marked.
 
@@ -15,13 +15,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from actions_cli.report.figures import (
+from actions_cli.report.figures.impact import demand_curve
+from actions_cli.report.figures.style import (
     CAPACITY,
+    CODE_STYLES,
+    CURVE_COLORS,
     DEMAND,
+    EN_COLOR,
     GREY,
     SOFT,
     add_g_axis,
-    demand_curve,
     label_point,
     new_figure,
     styled,
@@ -29,16 +32,6 @@ from actions_cli.report.figures import (
 )
 from actions_cli.units import format_number
 
-EN_COLOR = "#8e44ad"
-CURVE_COLORS = ("#1f4e79", "#27864a", "#8e44ad", "#d68910", "#5d6d7e", "#17a2b8", "#6e2c00")
-CODE_STYLES = (
-    ("#000000", "--"),
-    ("#7f8c8d", "-."),
-    ("#000000", ":"),
-    ("#7f8c8d", "--"),
-    ("#000000", "-."),
-    ("#7f8c8d", ":"),
-)
 HARD_IN_VIEW = 3.0  # show the hard-model point only if it is within this multiple of the others
 
 

@@ -1,103 +1,26 @@
-"""Figures of the calculation sheets, drawn by matplotlib (Agg/SVG, no pyplot state).
+"""Figures of the impact sheet (paper Sections 4–5): the acceleration–displacement action
+diagram (Figures 8 and 13) and the time history of the 2DOF model (Figures 10–11).
 
-Every figure is built on its own :class:`matplotlib.figure.Figure` and returned as SVG text
-with fixed hash salt and no date metadata, so the same input gives the same bytes.
+The demand curve (:func:`demand_curve`) is shared by the pier and seismic action diagrams,
+the time history by the pier sheet. House style from :mod:`.style`.
 """
 
 from __future__ import annotations
 
-import io
-import math
-from contextlib import contextmanager
-
 import numpy as np
-from cycler import cycler
-from matplotlib import rc_context
-from matplotlib.backends.backend_svg import FigureCanvasSVG
-from matplotlib.figure import Figure
 
-G = 9.80665  # m/s², for the secondary g axis
-
-STYLE = {
-    "svg.hashsalt": "actions-cli",
-    "svg.fonttype": "none",
-    "font.family": "DejaVu Sans",
-    "font.size": 8.5,
-    "axes.grid": True,
-    "grid.color": "#d9d9d9",
-    "grid.linewidth": 0.6,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "axes.prop_cycle": cycler(color=["#1f4e79", "#c0392b", "#27864a", "#8e44ad", "#d68910", "#5d6d7e"]),
-    "legend.frameon": False,
-    "legend.fontsize": 7.5,
-    "path.simplify": False,
-}
-
-DEMAND = "#c0392b"
-CAPACITY = "#1f4e79"
-SOFT = "#27864a"
-GREY = "#7f8c8d"
-
-
-@contextmanager
-def styled():
-    """The house style, applied to figures created inside the block."""
-    with rc_context(STYLE):
-        yield
-
-
-def new_figure(width_in: float = 6.3, height_in: float = 3.9) -> Figure:
-    fig = Figure(figsize=(width_in, height_in), layout="constrained")
-    FigureCanvasSVG(fig)
-    return fig
-
-
-def to_svg(fig: Figure) -> str:
-    """SVG text of a figure, deterministic (no date, fixed ids)."""
-    buf = io.StringIO()
-    with rc_context(STYLE):
-        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": "actions-cli"})
-    return buf.getvalue()
-
-
-class FigureRangeError(ValueError):
-    """An axis of a figure would not have finite limits: the values are beyond what can be drawn."""
-
-
-def set_limits(ax, *, x: tuple[float, float] | None = None, y: tuple[float, float] | None = None) -> None:
-    """Set the axis limits of the house style, refusing limits that are not finite numbers
-    (matplotlib's own "Axis limits cannot be NaN or Inf" names neither axis nor value)."""
-    for axis, limits, setter in (("horizontal", x, ax.set_xlim), ("vertical", y, ax.set_ylim)):
-        if limits is None:
-            continue
-        lo, hi = (float(v) for v in limits)
-        if not (math.isfinite(lo) and math.isfinite(hi)):
-            raise FigureRangeError(
-                f"the {axis} axis would run from {lo:.4g} to {hi:.4g}: the values are too large to draw"
-            )
-        setter(lo, hi)
-
-
-def add_g_axis(ax) -> None:
-    """Secondary y axis in standard gravities for an axis in m/s²."""
-    sec = ax.secondary_yaxis("right", functions=(lambda a: a / G, lambda g: g * G))
-    sec.set_ylabel("acceleration (g)")
-
-
-def label_point(ax, x: float, y: float, text: str, color: str, dx: int = 8, dy: int = 8, ha: str = "left") -> None:
-    """Mark a point and label it (offset in points)."""
-    ax.plot([x], [y], "o", color=color, ms=5, zorder=5)
-    ax.annotate(
-        text,
-        (x, y),
-        xytext=(dx, dy),
-        textcoords="offset points",
-        fontsize=7.5,
-        color=color,
-        ha=ha,
-        bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.85},
-    )
+from actions_cli.report.figures.style import (
+    CAPACITY,
+    DEMAND,
+    GREY,
+    SOFT,
+    add_g_axis,
+    label_point,
+    new_figure,
+    set_limits,
+    styled,
+    to_svg,
+)
 
 
 def demand_curve(ax, V: float, dmax_mm: float, Tm: float | None, label: str | None = None, color: str = DEMAND) -> None:

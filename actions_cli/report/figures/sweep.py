@@ -1,27 +1,21 @@
-"""Figures of a 2DOF design-chart sweep (paper Figures 12, 14a, 14b and 15), house style."""
+"""Figures of a 2DOF design-chart sweep (paper Figures 12, 14a, 14b and 15), house style (:mod:`.style`)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from actions_cli.report.figures import (
+from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
     GREY,
     add_g_axis,
     new_figure,
+    sequential_colours,
     styled,
     to_svg,
 )
 
 TWO_PI = 2 * np.pi
-
-
-def _colours(n: int) -> list:
-    from matplotlib import colormaps
-
-    cmap = colormaps["viridis"]
-    return [cmap(x) for x in np.linspace(0.05, 0.85, n)]
 
 
 def action_diagram(data) -> str:
@@ -34,7 +28,7 @@ def action_diagram(data) -> str:
         ax.plot(d * 1e3, data.V**2 / d, color=DEMAND, lw=1.2, ls=":", label=r"hard demand $A\Delta = V^2$")
         amax = 0.0
         for colour, tm, dd, rr, gd, gf in zip(
-            _colours(len(data.Tm)),
+            sequential_colours(len(data.Tm)),
             data.Tm,
             data.displacement,
             data.reaction,
@@ -62,7 +56,7 @@ def acceleration_spectrum(data) -> str:
         fig = new_figure(6.3, 3.6)
         ax = fig.add_subplot()
         for colour, tm, rr, gf in zip(
-            _colours(len(data.Tm)), data.Tm, data.reaction, data.generalised_force, strict=True
+            sequential_colours(len(data.Tm)), data.Tm, data.reaction, data.generalised_force, strict=True
         ):
             ax.plot(data.T, rr / data.M, color=colour, lw=1.6, label=f"2DOF, Tm = {tm:.3g} s")
             ax.plot(data.T, gf / data.M, color=colour, lw=0.9, ls="--")
@@ -80,7 +74,9 @@ def force_ratio(data) -> str:
     with styled():
         fig = new_figure(6.3, 3.4)
         ax = fig.add_subplot()
-        for colour, tm, rr, cc in zip(_colours(len(data.Tm)), data.Tm, data.reaction, data.contact, strict=True):
+        for colour, tm, rr, cc in zip(
+            sequential_colours(len(data.Tm)), data.Tm, data.reaction, data.contact, strict=True
+        ):
             ax.plot(data.T / tm, rr / cc, "o-", color=colour, lw=1.0, ms=2.5, label=f"Tm = {tm:.3g} s")
         ax.set_xscale("log")
         ax.axvline(1.0, color=GREY, lw=0.8, ls="--")
@@ -95,7 +91,7 @@ def displacement_spectrum(data) -> str:
     with styled():
         fig = new_figure(6.3, 3.6)
         ax = fig.add_subplot()
-        for colour, tm, dd in zip(_colours(len(data.Tm)), data.Tm, data.displacement, strict=True):
+        for colour, tm, dd in zip(sequential_colours(len(data.Tm)), data.Tm, data.displacement, strict=True):
             ax.plot(data.T, dd * 1e3, color=colour, lw=1.6, label=f"2DOF, Tm = {tm:.3g} s")
         ax.plot(
             data.T, data.V * data.T / TWO_PI * 1e3, color=CAPACITY, lw=1.0, ls="--", label="hard benchmark Δ = V·T/2π"

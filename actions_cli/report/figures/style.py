@@ -1,0 +1,130 @@
+"""The house style of every figure: matplotlib settings, colours, figure creation, SVG output.
+
+Every figure is built on its own :class:`matplotlib.figure.Figure` (Agg/SVG, no pyplot state)
+and returned as SVG text with a fixed hash salt and no date metadata, so the same input gives
+the same bytes. The figure modules (:mod:`.impact`, :mod:`.sweep`, :mod:`.pier` and
+:mod:`actions_cli.report.seismic_figures`) take their settings, colours and helpers from here
+only.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from contextlib import contextmanager
+
+import numpy as np
+from cycler import cycler
+from matplotlib import rc_context
+from matplotlib.backends.backend_svg import FigureCanvasSVG
+from matplotlib.figure import Figure
+
+from actions_cli.constants import STANDARD_GRAVITY
+
+STYLE = {
+    "svg.hashsalt": "actions-cli",
+    "svg.fonttype": "none",
+    "font.family": "DejaVu Sans",
+    "font.size": 8.5,
+    "axes.grid": True,
+    "grid.color": "#d9d9d9",
+    "grid.linewidth": 0.6,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "axes.prop_cycle": cycler(color=["#1f4e79", "#c0392b", "#27864a", "#8e44ad", "#d68910", "#5d6d7e"]),
+    "legend.frameon": False,
+    "legend.fontsize": 7.5,
+    "path.simplify": False,
+}
+"""matplotlib rcParams of every figure (``svg.hashsalt`` fixes the SVG ids)."""
+
+DEMAND = "#c0392b"
+"""Colour of demand curves and of the design point."""
+CAPACITY = "#1f4e79"
+"""Colour of capacity lines and backbones."""
+SOFT = "#27864a"
+"""Colour of the soft projectile's radial line and of 2DOF results."""
+GREY = "#7f8c8d"
+"""Colour of reference-only values (the hard model where it does not govern)."""
+EN_COLOR = "#8e44ad"
+"""Colour of the EN 1991-1-7 Annex C force on the pier action diagram."""
+CURVE_COLORS = ("#1f4e79", "#27864a", "#8e44ad", "#d68910", "#5d6d7e", "#17a2b8", "#6e2c00")
+"""Colours of a family of curves (the design chart's other vehicle masses), in turn."""
+CODE_STYLES = (
+    ("#000000", "--"),
+    ("#7f8c8d", "-."),
+    ("#000000", ":"),
+    ("#7f8c8d", "--"),
+    ("#000000", "-."),
+    ("#7f8c8d", ":"),
+)
+"""(colour, line style) of horizontal code-load lines, in turn."""
+
+
+def sequential_colours(n: int) -> list:
+    """``n`` colours of a sequential family (viridis, its light and dark ends left out)."""
+    from matplotlib import colormaps
+
+    cmap = colormaps["viridis"]
+    return [cmap(x) for x in np.linspace(0.05, 0.85, n)]
+
+
+@contextmanager
+def styled():
+    """The house style, applied to figures created inside the block."""
+    with rc_context(STYLE):
+        yield
+
+
+def new_figure(width_in: float = 6.3, height_in: float = 3.9) -> Figure:
+    """An empty figure of the given size (inches), constrained layout, SVG canvas."""
+    fig = Figure(figsize=(width_in, height_in), layout="constrained")
+    FigureCanvasSVG(fig)
+    return fig
+
+
+def to_svg(fig: Figure) -> str:
+    """SVG text of a figure, deterministic (no date, fixed ids)."""
+    buf = io.StringIO()
+    with rc_context(STYLE):
+        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": "actions-cli"})
+    return buf.getvalue()
+
+
+class FigureRangeError(ValueError):
+    """An axis of a figure would not have finite limits: the values are beyond what can be drawn."""
+
+
+def set_limits(ax, *, x: tuple[float, float] | None = None, y: tuple[float, float] | None = None) -> None:
+    """Set the axis limits of the house style, refusing limits that are not finite numbers
+    (matplotlib's own "Axis limits cannot be NaN or Inf" names neither axis nor value)."""
+    for axis, limits, setter in (("horizontal", x, ax.set_xlim), ("vertical", y, ax.set_ylim)):
+        if limits is None:
+            continue
+        lo, hi = (float(v) for v in limits)
+        if not (math.isfinite(lo) and math.isfinite(hi)):
+            raise FigureRangeError(
+                f"the {axis} axis would run from {lo:.4g} to {hi:.4g}: the values are too large to draw"
+            )
+        setter(lo, hi)
+
+
+def add_g_axis(ax) -> None:
+    """Secondary y axis in standard gravities for an axis in m/s²."""
+    sec = ax.secondary_yaxis("right", functions=(lambda a: a / STANDARD_GRAVITY, lambda g: g * STANDARD_GRAVITY))
+    sec.set_ylabel("acceleration (g)")
+
+
+def label_point(ax, x: float, y: float, text: str, color: str, dx: int = 8, dy: int = 8, ha: str = "left") -> None:
+    """Mark a point and label it (offset in points)."""
+    ax.plot([x], [y], "o", color=color, ms=5, zorder=5)
+    ax.annotate(
+        text,
+        (x, y),
+        xytext=(dx, dy),
+        textcoords="offset points",
+        fontsize=7.5,
+        color=color,
+        ha=ha,
+        bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.85},
+    )
