@@ -106,6 +106,19 @@ def hard_acceleration(V, T):
 
 
 @formula(
+    ref="Unified model, Section 4 (capacity line of a linear target, Figure 8a)",
+    latex=r"A = \left(\frac{2\pi}{T}\right)^2 \Delta",
+    subst=r"\left(\frac{2\pi}{<T>}\right)^2 \times <displacement>",
+    units={"T": "s", "displacement": "m"},
+    result_unit="m/s^2",
+)
+def capacity_acceleration(T, displacement):
+    """Acceleration on the capacity line A = (2π/T)²·Δ of a linear oscillator of period T
+    (the radial line of the action diagram); with T = Tm, the soft projectile's radial line."""
+    return (TWO_PI / T) ** 2 * displacement
+
+
+@formula(
     ref="Unified model, Section 4; Section 5, Eq. (5) for Δ",
     latex=r"\Delta = V \frac{T}{2\pi}",
     subst=r"<V> \times \frac{<T>}{2\pi}",

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement
+from actions_cli.mechanics.spectrum import hyperbola_acceleration
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -26,9 +28,9 @@ from actions_cli.report.figures.style import (
 def demand_curve(ax, V: float, dmax_mm: float, Tm: float | None, label: str | None = None, color: str = DEMAND) -> None:
     """The demand hyperbola A·Δ = V² (Eq. 3), capped flat at 2πV/Tm for a soft projectile."""
     d = np.linspace(dmax_mm / 400, dmax_mm, 400) / 1e3
-    a = V**2 / d
+    a = hyperbola_acceleration(V, d)
     if Tm is not None:
-        a_cap = 2 * np.pi * V / Tm
+        a_cap = hard_acceleration(V, Tm)  # the radial line for Tm meets the hyperbola
         ax.plot(d * 1e3, a, ls=":", lw=1.0, color=color, alpha=0.6)
         ax.plot(
             d * 1e3,
@@ -37,11 +39,11 @@ def demand_curve(ax, V: float, dmax_mm: float, Tm: float | None, label: str | No
             lw=1.8,
             label=label or rf"demand, capped at $2\pi V/T_m$ = {a_cap:.3g} m/s²",
         )
-        dm = V * Tm / (2 * np.pi)
+        dm = hard_displacement(V, Tm)
         rad = np.array([0, min(dm * 1.6, dmax_mm / 1e3)])
         ax.plot(
             rad * 1e3,
-            (2 * np.pi / Tm) ** 2 * rad,
+            capacity_acceleration(Tm, rad),
             ls="--",
             lw=1.0,
             color=SOFT,
@@ -77,13 +79,13 @@ def impact_action_diagram(
         dmax = 1.5 * max(xs) * 1e3
         ys = [design[1], hard[1]] + [p[1] for p in extra_points or []]
         if Tm is not None:  # show where the radial line for Tm meets the hyperbola (Figure 13)
-            xs.append(V * Tm / (2 * np.pi))
-            ys.append(2 * np.pi * V / Tm / 1.3)
+            xs.append(hard_displacement(V, Tm))
+            ys.append(hard_acceleration(V, Tm) / 1.3)
         amax = 1.5 * max(ys)
         set_limits(ax, x=(0, dmax), y=(0, amax))  # before drawing: no arithmetic on infinite limits
         demand_curve(ax, V, dmax, Tm)
         d = np.array([0.0, dmax / 1e3])
-        ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4, label=rf"capacity line, T = {T:.3g} s")
+        ax.plot(d * 1e3, capacity_acceleration(T, d), color=CAPACITY, lw=1.4, label=rf"capacity line, T = {T:.3g} s")
         if capacity:
             cd, ca = zip(*capacity, strict=True)
             ax.plot(np.array(cd) * 1e3, ca, color=CAPACITY, lw=1.6, ls="-.", marker=".", label="capacity backbone F/M")

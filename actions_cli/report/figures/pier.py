@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from actions_cli.mechanics.impact import capacity_acceleration
 from actions_cli.report.figures.impact import demand_curve
 from actions_cli.report.figures.style import (
     CAPACITY,
@@ -73,7 +74,7 @@ def pier_action_diagram(
         amax = 1.5 * f_top / M
         demand_curve(ax, V, dmax, Tm)
         d = np.array([0.0, dmax / 1e3])
-        ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.3g} s")
+        ax.plot(d * 1e3, capacity_acceleration(T, d), color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.3g} s")
         for label, F, color, marker in points.values():
             ax.plot([F / K * 1e3], [F / M], marker, color=color, ms=6, zorder=6, label=f"{label}: {kn(F)}")
         label, F, color, _ = points[governing]

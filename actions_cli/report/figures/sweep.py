@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from actions_cli.mechanics.impact import hard_acceleration, hard_displacement
+from actions_cli.mechanics.spectrum import hyperbola_acceleration
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -15,8 +17,6 @@ from actions_cli.report.figures.style import (
     to_svg,
 )
 
-TWO_PI = 2 * np.pi
-
 
 def action_diagram(data) -> str:
     """2DOF points (Δ, R/M) per Tm against the simplified generalised line (Figure 12)."""
@@ -25,7 +25,14 @@ def action_diagram(data) -> str:
         ax = fig.add_subplot()
         dmax = 1.15 * max(float(data.displacement.max()), float(data.generalised_displacement.max()))
         d = np.linspace(dmax / 300, dmax, 300)
-        ax.plot(d * 1e3, data.V**2 / d, color=DEMAND, lw=1.2, ls=":", label=r"hard demand $A\Delta = V^2$")
+        ax.plot(
+            d * 1e3,
+            hyperbola_acceleration(data.V, d),
+            color=DEMAND,
+            lw=1.2,
+            ls=":",
+            label=r"hard demand $A\Delta = V^2$",
+        )
         amax = 0.0
         for colour, tm, dd, rr, gd, gf in zip(
             sequential_colours(len(data.Tm)),
@@ -38,8 +45,8 @@ def action_diagram(data) -> str:
         ):
             ax.plot(gd * 1e3, gf / data.M, color=colour, lw=1.2)
             ax.plot(dd * 1e3, rr / data.M, "o", color=colour, ms=3.5, label=f"2DOF, Tm = {tm:.3g} s")
-            dm = data.V * tm / TWO_PI
-            ax.plot([dm * 1e3], [data.V**2 / dm], "o", mfc="white", mec=colour, ms=6)
+            dm = hard_displacement(data.V, tm)  # the radial line for Tm meets the hyperbola
+            ax.plot([dm * 1e3], [hyperbola_acceleration(data.V, dm)], "o", mfc="white", mec=colour, ms=6)
             amax = max(amax, float((rr / data.M).max()), float((gf / data.M).max()))
         ax.set_xlim(0, dmax * 1e3)
         ax.set_ylim(0, 1.15 * amax)
@@ -60,7 +67,7 @@ def acceleration_spectrum(data) -> str:
         ):
             ax.plot(data.T, rr / data.M, color=colour, lw=1.6, label=f"2DOF, Tm = {tm:.3g} s")
             ax.plot(data.T, gf / data.M, color=colour, lw=0.9, ls="--")
-        ax.plot(data.T, TWO_PI * data.V / data.T, color=GREY, lw=0.9, ls=":", label="hard model 2πV/T")
+        ax.plot(data.T, hard_acceleration(data.V, data.T), color=GREY, lw=0.9, ls=":", label="hard model 2πV/T")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("target natural period T (s)")
@@ -94,7 +101,12 @@ def displacement_spectrum(data) -> str:
         for colour, tm, dd in zip(sequential_colours(len(data.Tm)), data.Tm, data.displacement, strict=True):
             ax.plot(data.T, dd * 1e3, color=colour, lw=1.6, label=f"2DOF, Tm = {tm:.3g} s")
         ax.plot(
-            data.T, data.V * data.T / TWO_PI * 1e3, color=CAPACITY, lw=1.0, ls="--", label="hard benchmark Δ = V·T/2π"
+            data.T,
+            hard_displacement(data.V, data.T) * 1e3,
+            color=CAPACITY,
+            lw=1.0,
+            ls="--",
+            label="hard benchmark Δ = V·T/2π",
         )
         ax.set_xlabel("target natural period T (s)")
         ax.set_ylabel("displacement demand (mm)")
