@@ -414,10 +414,13 @@ def test_extreme_inputs_never_crash(tmp_path, cli, case_file):
 
 def test_axis_guard_names_the_axis():
     with pytest.raises(figures.FigureRangeError, match="horizontal axis would run from 0 to inf"):
-        figures.impact_action_diagram(V=2.0, T=1e306, Tm=None, M=100.0, design=(1e306, 1.0), hard=(1e306, 1.0))
+        figures.impact_action_diagram(
+            figures.ActionDiagramData(V=2.0, T=1e306, Tm=None, M=100.0, design=(1e306, 1.0), hard=(1e306, 1.0))
+        )
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a finite figure draws without a warning
-        assert figures.impact_action_diagram(V=2.0, T=1.0, Tm=None, M=100.0, design=(0.3, 13.0), hard=(0.3, 13.0))
+        diagram = figures.ActionDiagramData(V=2.0, T=1.0, Tm=None, M=100.0, design=(0.3, 13.0), hard=(0.3, 13.0))
+        assert figures.impact_action_diagram(diagram)
 
 
 # -- progress ----------------------------------------------------------------------------

@@ -432,13 +432,15 @@ def _time_history_figure(case: ImpactCase, run) -> str:
     h = run.time_history(times)
     soft = case.projectile.is_soft
     return figures.time_history_figure(
-        t=times,
-        contact_force=h["contact_force"] if soft else None,
-        reaction_force=h["reaction_force"],
-        displacement=h["x_target"],
-        peak_reaction=(run.time_of_peak_reaction, run.reaction_force),
-        peak_contact=(run.time_of_peak_contact, run.contact_force) if soft else None,
-        rebound=(run.time_of_min_reaction, run.reaction_force_min),
+        figures.TimeHistoryData(
+            t=times,
+            contact_force=h["contact_force"] if soft else None,
+            reaction_force=h["reaction_force"],
+            displacement=h["x_target"],
+            peak_reaction=(run.time_of_peak_reaction, run.reaction_force),
+            peak_contact=(run.time_of_peak_contact, run.contact_force) if soft else None,
+            rebound=(run.time_of_min_reaction, run.reaction_force_min),
+        )
     )
 
 
@@ -492,14 +494,16 @@ def _figure(*, V, M, T, Tm, design, hard, case: ImpactCase, nonlinear, extra) ->
     if case.target.capacity is not None:
         capacity = [(d, f / M) for d, f in case.target.capacity]
     return figures.impact_action_diagram(
-        V=V,
-        T=T,
-        Tm=Tm,
-        M=M,
-        design=design,
-        hard=hard,
-        capacity=capacity,
-        nonlinear=None if nonlinear is None else (nonlinear[0], nonlinear[1] / M),
-        energy_displacement=None if nonlinear is None else nonlinear[2],
-        extra_points=extra,
+        figures.ActionDiagramData(
+            V=V,
+            T=T,
+            Tm=Tm,
+            M=M,
+            design=design,
+            hard=hard,
+            capacity=capacity,
+            nonlinear=None if nonlinear is None else (nonlinear[0], nonlinear[1] / M),
+            energy_displacement=None if nonlinear is None else nonlinear[2],
+            extra_points=extra,
+        )
     )

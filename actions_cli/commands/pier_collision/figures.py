@@ -110,16 +110,18 @@ def _action_figure(d: Demands, pier: PierModel) -> str:
     from actions_cli.report.figures import pier as pier_figures
 
     return pier_figures.pier_action_diagram(
-        V=d.V,
-        T=pier.T,
-        Tm=d.Tm,
-        M=pier.M,
-        K=pier.K,
-        hard=d.F_h,
-        generalised=d.F_gen,
-        en_annex_c=d.F_en,
-        th_reaction=d.F_th,
-        governing=d.governing,
+        pier_figures.PierDiagramData(
+            V=d.V,
+            T=pier.T,
+            Tm=d.Tm,
+            M=pier.M,
+            K=pier.K,
+            hard=d.F_h,
+            generalised=d.F_gen,
+            en_annex_c=d.F_en,
+            th_reaction=d.F_th,
+            governing=d.governing,
+        )
     )
 
 
@@ -132,14 +134,16 @@ def _time_history_figure(d: Demands, *, m, k, vr, pier: PierModel) -> str:
     t = np.linspace(0.0, t_end, n)
     h = th.time_history(t)
     return figures.time_history_figure(
-        t=t,
-        contact_force=h["contact_force"],
-        reaction_force=h["reaction_force"],
-        displacement=h["x_target"],
-        peak_reaction=(th.time_of_peak_reaction, th.reaction_force),
-        peak_contact=(th.time_of_peak_contact, th.contact_force),
-        rebound=(th.time_of_min_reaction, th.reaction_force_min),
-        body="pier",
+        figures.TimeHistoryData(
+            t=t,
+            contact_force=h["contact_force"],
+            reaction_force=h["reaction_force"],
+            displacement=h["x_target"],
+            peak_reaction=(th.time_of_peak_reaction, th.reaction_force),
+            peak_contact=(th.time_of_peak_contact, th.contact_force),
+            rebound=(th.time_of_min_reaction, th.reaction_force_min),
+            body="pier",
+        )
     )
 
 
@@ -153,11 +157,13 @@ def _design_chart_figure(chart, *, m, vr, F_d, loads, speeds) -> str:
     if speeds:
         covered = [(vc, r.force) for vc, r in zip(speeds, loads, strict=True) if vc <= v_max]
     return pier_figures.design_chart(
-        masses=masses,
-        speeds=v,
-        forces=forces,
-        case_mass=m,
-        case_point=(vr, F_d) if vr > 0 else None,
-        code_loads=[(f"{r.key}: {q(r.force, 'N')}", r.force) for r in loads],
-        covered=covered,
+        pier_figures.DesignChartData(
+            masses=masses,
+            speeds=v,
+            forces=forces,
+            case_mass=m,
+            case_point=(vr, F_d) if vr > 0 else None,
+            code_loads=[(f"{r.key}: {q(r.force, 'N')}", r.force) for r in loads],
+            covered=covered,
+        )
     )

@@ -14,7 +14,13 @@ NAME`` keeps working for the names other modules used before the package existed
 from __future__ import annotations
 
 from actions_cli.constants import STANDARD_GRAVITY as G
-from actions_cli.report.figures.impact import demand_curve, impact_action_diagram, time_history_figure
+from actions_cli.report.figures.impact import (
+    ActionDiagramData,
+    TimeHistoryData,
+    demand_curve,
+    impact_action_diagram,
+    time_history_figure,
+)
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -36,8 +42,10 @@ __all__ = [
     "GREY",
     "SOFT",
     "STYLE",
+    "ActionDiagramData",
     "FigureRangeError",
     "G",
+    "TimeHistoryData",
     "add_g_axis",
     "demand_curve",
     "impact_action_diagram",

@@ -7,6 +7,9 @@ the time history by the pier sheet. House style from :mod:`.style`.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from dataclasses import dataclass
+
 import numpy as np
 
 from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement
@@ -53,31 +56,47 @@ def demand_curve(ax, V: float, dmax_mm: float, Tm: float | None, label: str | No
         ax.plot(d * 1e3, a, color=color, lw=1.8, label=label or rf"demand $A\Delta = V^2$, V = {V:.3g} m/s")
 
 
-def impact_action_diagram(
-    *,
-    V: float,
-    T: float,
-    Tm: float | None,
-    M: float,
-    design: tuple[float, float],
-    hard: tuple[float, float],
-    capacity: list[tuple[float, float]] | None = None,
-    nonlinear: tuple[float, float] | None = None,
-    energy_displacement: float | None = None,
-    extra_points: list[tuple[float, float, str]] | None = None,
-) -> str:
-    """Action diagram of an impact case (paper Figures 8 and 13), as SVG text.
+@dataclass(frozen=True)
+class ActionDiagramData:
+    """What the impact action diagram draws (paper Figures 8 and 13), in SI units.
 
-    ``design`` and ``hard`` are (Δ [m], A [m/s²]); ``capacity`` is (Δ [m], A = F/M [m/s²]);
-    ``extra_points`` are (Δ, A, label) drawn as further markers (for example a 2DOF result).
+    Points are (Δ [m], A [m/s²]), A = F/M the target's acceleration.
     """
+
+    V: float
+    """Target velocity after the impact (Eq. 4a), m/s: the demand hyperbola A·Δ = V²."""
+    T: float
+    """Target natural period, s: the capacity line A = (2π/T)²Δ."""
+    Tm: float | None
+    """Projectile period (Eq. 5), s, whose radial line caps the demand; None for a hard projectile."""
+    M: float
+    """Target effective mass, kg (labels the design force F = M·A)."""
+    design: tuple[float, float]
+    """The design point."""
+    hard: tuple[float, float]
+    """The hard-projectile point (Section 4), labelled where it differs from the design point."""
+    capacity: Sequence[tuple[float, float]] | None = None
+    """A non-linear target's backbone as (Δ, F/M) points, or None."""
+    nonlinear: tuple[float, float] | None = None
+    """Where the backbone meets the demand hyperbola (Figure 8b), or None."""
+    energy_displacement: float | None = None
+    """Displacement (m) at which the area under the backbone equals ½MV², or None."""
+    extra_points: Sequence[tuple[float, float, str]] = ()
+    """Further markers (Δ, A, legend label), for example the 2DOF peak reaction."""
+
+
+def impact_action_diagram(data: ActionDiagramData) -> str:
+    """Action diagram of an impact case (paper Figures 8 and 13), as SVG text."""
+    V, T, Tm, M, design, hard = data.V, data.T, data.Tm, data.M, data.design, data.hard
+    capacity, nonlinear, energy_displacement = data.capacity, data.nonlinear, data.energy_displacement
+    extra_points = data.extra_points
     with styled():
         fig = new_figure()
         ax = fig.add_subplot()
         xs = [design[0], hard[0]] + ([p[0] for p in capacity] if capacity else [])
-        xs += [p[0] for p in extra_points or []]
+        xs += [p[0] for p in extra_points]
         dmax = 1.5 * max(xs) * 1e3
-        ys = [design[1], hard[1]] + [p[1] for p in extra_points or []]
+        ys = [design[1], hard[1]] + [p[1] for p in extra_points]
         if Tm is not None:  # show where the radial line for Tm meets the hyperbola (Figure 13)
             xs.append(hard_displacement(V, Tm))
             ys.append(hard_acceleration(V, Tm) / 1.3)
@@ -111,7 +130,7 @@ def impact_action_diagram(
                 lw=1.0,
                 label=f"energy balance Δ = {energy_displacement * 1e3:.3g} mm",
             )
-        for x, y, text in extra_points or []:
+        for x, y, text in extra_points:
             ax.plot([x * 1e3], [y], "D", color=SOFT, ms=5, zorder=6, label=text)
         ax.set_xlabel("displacement Δ (mm)")
         ax.set_ylabel("acceleration A = F/M (m/s²)")
@@ -120,24 +139,36 @@ def impact_action_diagram(
         return to_svg(fig)
 
 
-def time_history_figure(
-    *,
-    t,
-    contact_force,
-    reaction_force,
-    displacement,
-    peak_reaction: tuple[float, float],
-    peak_contact: tuple[float, float] | None = None,
-    rebound: tuple[float, float] | None = None,
-    body: str = "target",
-) -> str:
-    """Contact and reaction force against time, the struck body's displacement on a second
-    axis (paper Figures 10–11), as SVG text.
+@dataclass(frozen=True, eq=False)
+class TimeHistoryData:
+    """What the time-history figure draws (paper Figures 10–11), in SI units (s, N, m).
 
-    SI inputs (s, N, m); ``peak_reaction``, ``peak_contact`` and ``rebound`` (the largest
-    reverse reaction) are (time, force) of the exact peaks; ``contact_force`` None (rigid
-    contact: impulses) draws no contact force; ``body`` names the struck body in the labels.
+    Peaks are (time [s], force [N]) of the exact extremes, not of the sampled curves.
     """
+
+    t: np.ndarray
+    """Sample times, s (ascending from 0)."""
+    contact_force: np.ndarray | None
+    """Contact force at ``t``, N; None for a rigid contact (impulses: no contact force drawn)."""
+    reaction_force: np.ndarray
+    """Support reaction K·x at ``t``, N."""
+    displacement: np.ndarray
+    """Struck body's displacement at ``t``, m (right-hand axis)."""
+    peak_reaction: tuple[float, float]
+    """The largest support reaction."""
+    peak_contact: tuple[float, float] | None = None
+    """The largest contact force, or None."""
+    rebound: tuple[float, float] | None = None
+    """The largest reverse (negative) reaction; drawn only if negative."""
+    body: str = "target"
+    """Name of the struck body in the labels ("target", "pier")."""
+
+
+def time_history_figure(data: TimeHistoryData) -> str:
+    """Contact and reaction force against time, the struck body's displacement on a second
+    axis (paper Figures 10–11), as SVG text."""
+    t, contact_force, reaction_force, displacement = data.t, data.contact_force, data.reaction_force, data.displacement
+    peak_reaction, peak_contact, rebound, body = data.peak_reaction, data.peak_contact, data.rebound, data.body
     with styled():
         fig = new_figure(6.3, 3.6)
         ax = fig.add_subplot()

@@ -13,6 +13,10 @@ Inputs are SI floats/arrays; every function returns deterministic SVG text.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
 import numpy as np
 
 from actions_cli.mechanics.impact import capacity_acceleration
@@ -41,24 +45,45 @@ def kn(F: float) -> str:
     return f"{format_number(F / 1e3, 4)} kN"
 
 
-def pier_action_diagram(
-    *,
-    V: float,
-    T: float,
-    Tm: float,
-    M: float,
-    K: float,
-    hard: float,
-    generalised: float,
-    en_annex_c: float,
-    th_reaction: float,
-    governing: str,
-) -> str:
-    """Action diagram of a pier collision: demand (Eq. 3 capped at 2πV/Tm), capacity line
-    A = (2π/T)²Δ, and each model's force F as the point (F/K, F/M) on the capacity line.
+@dataclass(frozen=True)
+class PierDiagramData:
+    """What the pier action diagram draws, in SI units (m/s, s, kg, N/m, N).
 
-    Forces in N; ``governing`` is "generalised", "en" or "th" (labelled as the design point).
+    Each model's force F is drawn as the point (F/K, F/M) on the capacity line.
     """
+
+    V: float
+    """Pier velocity after the impact (Eq. 4a), m/s: the demand hyperbola A·Δ = V²."""
+    T: float
+    """Pier natural period, s: the capacity line A = (2π/T)²Δ."""
+    Tm: float
+    """Vehicle period (Eq. 5), s: the demand is capped at 2πV/Tm."""
+    M: float
+    """Pier effective mass, kg."""
+    K: float
+    """Pier stiffness at the impact point, N/m."""
+    hard: float
+    """Hard-model force (Section 4), N: reference only, left off the axes if far off scale."""
+    generalised: float
+    """Generalised-model force (Section 5), N."""
+    en_annex_c: float
+    """EN 1991-1-7 Annex C force, N."""
+    th_reaction: float
+    """2DOF peak support reaction, N."""
+    governing: Literal["generalised", "en", "th"]
+    """The model labelled as the design point."""
+
+
+def pier_action_diagram(data: PierDiagramData) -> str:
+    """Action diagram of a pier collision: demand (Eq. 3 capped at 2πV/Tm), capacity line
+    A = (2π/T)²Δ, and each model's force F as the point (F/K, F/M) on the capacity line."""
+    V, T, Tm, M, K, hard = data.V, data.T, data.Tm, data.M, data.K, data.hard
+    generalised, en_annex_c, th_reaction, governing = (
+        data.generalised,
+        data.en_annex_c,
+        data.th_reaction,
+        data.governing,
+    )
     points = {
         "generalised": ("generalised model (Section 5)", generalised, DEMAND, "o"),
         "en": ("EN 1991-1-7 Annex C", en_annex_c, EN_COLOR, "s"),
@@ -100,22 +125,31 @@ def pier_action_diagram(
         return to_svg(fig)
 
 
-def design_chart(
-    *,
-    masses,
-    speeds,
-    forces,
-    case_mass: float,
-    case_point: tuple[float, float] | None,
-    code_loads: list[tuple[str, float]],
-    covered: list[tuple[float, float]],
-) -> str:
-    """Design force against impact speed, one curve per vehicle mass.
+@dataclass(frozen=True, eq=False)
+class DesignChartData:
+    """What the design chart draws: design force against impact speed, one curve per vehicle
+    mass, in SI units (kg, m/s, N)."""
 
-    ``masses`` (kg), ``speeds`` (m/s, ascending, > 0) and ``forces`` (N, masses × speeds);
-    ``case_point`` (speed m/s, force N) of this case; ``code_loads`` (label, force N) drawn as
-    horizontal lines; ``covered`` (speed, force) where this vehicle's curve meets them.
-    """
+    masses: np.ndarray
+    """Vehicle masses of the curves, kg (nm,)."""
+    speeds: np.ndarray
+    """Impact speeds at the pier, m/s, ascending, > 0 (nv,)."""
+    forces: np.ndarray
+    """Design force at each mass (rows) and speed (columns), N (nm, nv)."""
+    case_mass: float
+    """This vehicle's mass, kg: its curve is highlighted."""
+    case_point: tuple[float, float] | None
+    """(speed m/s, force N) of this case; None if the vehicle stops before the pier."""
+    code_loads: Sequence[tuple[str, float]]
+    """(label, force N) of the code loads, drawn as horizontal lines."""
+    covered: Sequence[tuple[float, float]]
+    """(speed m/s, force N) where this vehicle's curve meets a code load."""
+
+
+def design_chart(data: DesignChartData) -> str:
+    """Design force against impact speed, one curve per vehicle mass, code loads as lines."""
+    masses, speeds, forces, case_mass = data.masses, data.speeds, data.forces, data.case_mass
+    case_point, code_loads, covered = data.case_point, data.code_loads, data.covered
     speeds_kmh = np.concatenate([[0.0], np.asarray(speeds) * 3.6])
     forces = np.asarray(forces, dtype=float)
     with styled():

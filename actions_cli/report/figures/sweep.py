@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from actions_cli.mechanics.impact import hard_acceleration, hard_displacement
@@ -17,8 +19,11 @@ from actions_cli.report.figures.style import (
     to_svg,
 )
 
+if TYPE_CHECKING:
+    from actions_cli.commands.impact_sweep import SweepData
 
-def action_diagram(data) -> str:
+
+def action_diagram(data: SweepData) -> str:
     """2DOF points (Δ, R/M) per Tm against the simplified generalised line (Figure 12)."""
     with styled():
         fig = new_figure()
@@ -57,7 +62,7 @@ def action_diagram(data) -> str:
         return to_svg(fig)
 
 
-def acceleration_spectrum(data) -> str:
+def acceleration_spectrum(data: SweepData) -> str:
     """Acceleration demand R/M against the target period for each Tm (Figure 14a)."""
     with styled():
         fig = new_figure(6.3, 3.6)
@@ -76,7 +81,7 @@ def acceleration_spectrum(data) -> str:
         return to_svg(fig)
 
 
-def force_ratio(data) -> str:
+def force_ratio(data: SweepData) -> str:
     """Peak reaction / peak contact force against T/Tm (Figure 14b)."""
     with styled():
         fig = new_figure(6.3, 3.4)
@@ -93,7 +98,7 @@ def force_ratio(data) -> str:
         return to_svg(fig)
 
 
-def displacement_spectrum(data) -> str:
+def displacement_spectrum(data: SweepData) -> str:
     """Peak target displacement against T for each Tm, with Δ = V·T/2π (Figure 15)."""
     with styled():
         fig = new_figure(6.3, 3.6)
