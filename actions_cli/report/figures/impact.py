@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement
+from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement, inertia_force
 from actions_cli.mechanics.spectrum import hyperbola_acceleration
 from actions_cli.report.figures.style import (
     CAPACITY,
@@ -108,10 +108,10 @@ def impact_action_diagram(data: ActionDiagramData) -> str:
         if capacity:
             cd, ca = zip(*capacity, strict=True)
             ax.plot(np.array(cd) * 1e3, ca, color=CAPACITY, lw=1.6, ls="-.", marker=".", label="capacity backbone F/M")
-        F = M * design[1]
+        F = inertia_force(M, design[1])
         label_point(ax, design[0] * 1e3, design[1], f"F = {F / 1e3:.3g} kN\nΔ = {design[0] * 1e3:.3g} mm", DEMAND)
         if abs(hard[1] - design[1]) > 1e-9 * max(1.0, hard[1]):
-            label_point(ax, hard[0] * 1e3, hard[1], f"hard model\nF = {M * hard[1] / 1e3:.3g} kN", GREY)
+            label_point(ax, hard[0] * 1e3, hard[1], f"hard model\nF = {inertia_force(M, hard[1]) / 1e3:.3g} kN", GREY)
         if nonlinear:
             label_point(
                 ax,
