@@ -205,3 +205,18 @@ def test_typed_inputs_are_immutable():
     data = INPUTS[0][1]
     with pytest.raises(dataclasses.FrozenInstanceError):
         data.V = 3.0  # type: ignore[misc]
+
+
+def test_the_pier_diagram_and_the_sweep_use_the_axis_guard():
+    # a stiffness of 1e-300 N/m puts the forces at displacements beyond the float range
+    far = dataclasses.replace(INPUTS[2][1], K=1e-300)
+    with (
+        pytest.raises(style.FigureRangeError, match="horizontal axis would run from 0 to inf"),
+        np.errstate(all="ignore"),
+    ):
+        pier.pier_action_diagram(far)  # (the curves drawn before the limits overflow to inf)
+    wide = dataclasses.replace(
+        _sweep_data(), displacement=np.full((2, 3), 1e308), generalised_displacement=np.full((2, 3), 1e308)
+    )
+    with pytest.raises(style.FigureRangeError, match="horizontal axis"), np.errstate(all="ignore"):
+        sweep.action_diagram(wide)

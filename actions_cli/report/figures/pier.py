@@ -32,6 +32,7 @@ from actions_cli.report.figures.style import (
     add_g_axis,
     label_point,
     new_figure,
+    set_limits,
     styled,
     to_svg,
 )
@@ -116,8 +117,7 @@ def pier_action_diagram(data: PierDiagramData) -> str:
             )
         else:
             ax.plot([], [], "v", color=GREY, ms=6, label=f"hard model (reference only, off scale): {kn(hard)}")
-        ax.set_xlim(0, dmax)
-        ax.set_ylim(0, amax)
+        set_limits(ax, x=(0, dmax), y=(0, amax))
         ax.set_xlabel("pier displacement Δ (mm)")
         ax.set_ylabel("acceleration A = F/M (m/s²)")
         add_g_axis(ax)
@@ -185,8 +185,7 @@ def design_chart(data: DesignChartData) -> str:
                 dx=10,
                 dy=-28,
             )
-        ax.set_xlim(0, speeds_kmh[-1])
-        ax.set_ylim(0, 1.1 * top / 1e3)
+        set_limits(ax, x=(0, speeds_kmh[-1]), y=(0, 1.1 * top / 1e3))
         ax.set_xlabel("impact speed at the pier (km/h)")
         ax.set_ylabel("design force (kN)")
         ax.legend(loc="upper left", ncols=2)

@@ -15,6 +15,7 @@ from actions_cli.report.figures.style import (
     add_g_axis,
     new_figure,
     sequential_colours,
+    set_limits,
     styled,
     to_svg,
 )
@@ -53,8 +54,7 @@ def action_diagram(data: SweepData) -> str:
             dm = hard_displacement(data.V, tm)  # the radial line for Tm meets the hyperbola
             ax.plot([dm * 1e3], [hyperbola_acceleration(data.V, dm)], "o", mfc="white", mec=colour, ms=6)
             amax = max(amax, float((rr / data.M).max()), float((gf / data.M).max()))
-        ax.set_xlim(0, dmax * 1e3)
-        ax.set_ylim(0, 1.15 * amax)
+        set_limits(ax, x=(0, dmax * 1e3), y=(0, 1.15 * amax))
         ax.set_xlabel("displacement Δ (mm)")
         ax.set_ylabel("acceleration A = F/M (m/s²)")
         add_g_axis(ax)
@@ -115,7 +115,7 @@ def displacement_spectrum(data: SweepData) -> str:
         )
         ax.set_xlabel("target natural period T (s)")
         ax.set_ylabel("displacement demand (mm)")
-        ax.set_xlim(0, float(data.T.max()))
+        set_limits(ax, x=(0, float(data.T.max())))
         ax.set_ylim(0, None)
         ax.legend(loc="upper left")
         return to_svg(fig)
