@@ -13,6 +13,7 @@ import stat
 import subprocess
 import sys
 import time
+import types
 import urllib.parse
 import warnings
 import weakref
@@ -414,10 +415,13 @@ def test_extreme_inputs_never_crash(tmp_path, cli, case_file):
 
 def test_axis_guard_names_the_axis():
     with pytest.raises(figures.FigureRangeError, match="horizontal axis would run from 0 to inf"):
-        figures.impact_action_diagram(V=2.0, T=1e306, Tm=None, M=100.0, design=(1e306, 1.0), hard=(1e306, 1.0))
+        figures.impact_action_diagram(
+            figures.ActionDiagramData(V=2.0, T=1e306, Tm=None, M=100.0, design=(1e306, 1.0), hard=(1e306, 1.0))
+        )
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a finite figure draws without a warning
-        assert figures.impact_action_diagram(V=2.0, T=1.0, Tm=None, M=100.0, design=(0.3, 13.0), hard=(0.3, 13.0))
+        diagram = figures.ActionDiagramData(V=2.0, T=1.0, Tm=None, M=100.0, design=(0.3, 13.0), hard=(0.3, 13.0))
+        assert figures.impact_action_diagram(diagram)
 
 
 # -- progress ----------------------------------------------------------------------------
@@ -553,3 +557,22 @@ def test_md_text_leaves_ordinary_text_alone():
     assert md_text("- item") == r"\- item" and md_text("1. item") == r"1\. item"
     assert md_text("see www.example.com") == r"see www\.example.com"
     assert md_code("a.yaml") == "`a.yaml`" and md_code("a`b") == "``a`b``" and md_code("`x") == "`` `x ``"
+
+
+def test_a_figure_beyond_its_axis_range_is_a_calculation_failure(tmp_path, cli, case_file, monkeypatch):
+    """A figure that cannot be drawn because of the inputs fails the run (exit 1) naming the
+    figure's axis; any other exception would be an internal error."""
+    from actions_cli.report.figures import impact as impact_figures
+    from actions_cli.report.figures import style
+
+    def too_large(data):
+        axes = types.SimpleNamespace(set_xlim=lambda *a: None, set_ylim=lambda *a: None)
+        style.set_limits(axes, x=(0.0, float("inf")))
+
+    monkeypatch.setattr(impact_figures, "time_history_figure", too_large)
+    out = tmp_path / "r"
+    result = cli("impact", case_file(SECTION4), "-o", out)
+    assert result.exit_code == 1, result.output
+    assert "calculation failed" in result.stderr and "horizontal axis" in result.stderr
+    assert "internal error" not in result.stderr and "Traceback" not in result.output
+    assert not out.exists() or not list(out.rglob("*.md"))

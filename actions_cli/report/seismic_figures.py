@@ -23,17 +23,8 @@ from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.constants import STANDARD_GRAVITY as G
 from actions_cli.mechanics.spectrum import rsa_from_rsd, rsd_from_rsa
-from actions_cli.report.figures import (
-    CAPACITY,
-    DEMAND,
-    GREY,
-    add_g_axis,
-    demand_curve,
-    label_point,
-    new_figure,
-    styled,
-    to_svg,
-)
+from actions_cli.report.figures.impact import demand_curve
+from actions_cli.report.figures.style import CAPACITY, DEMAND, GREY, add_g_axis, label_point, new_figure, styled, to_svg
 
 IMPACT = "#8e44ad"
 

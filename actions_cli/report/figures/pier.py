@@ -1,10 +1,10 @@
-"""Figures of the pier-collision sheet, in the house style of :mod:`actions_cli.report.figures`.
+"""Figures of the pier-collision sheet, in the house style of :mod:`.style`.
 
-- :func:`pier_action_diagram`: a sibling of ``figures.impact_action_diagram`` — it shares the
-  demand curve and style helpers, but marks several models' forces on the capacity line,
+- :func:`pier_action_diagram`: a sibling of :func:`.impact.impact_action_diagram` — it shares
+  the demand curve and style helpers, but marks several models' forces on the capacity line,
   each with its own marker and legend entry, and leaves an off-scale hard-model point out
   of the axes limits (naming it in the legend) instead of squashing the figure.
-- the 2DOF time history is drawn by the shared ``figures.time_history_figure``.
+- the 2DOF time history is drawn by the shared :func:`.impact.time_history_figure`.
 - :func:`design_chart`: design force against impact speed for several vehicle masses, code
   loads as horizontal lines, this case marked.
 
@@ -13,32 +13,31 @@ Inputs are SI floats/arrays; every function returns deterministic SVG text.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
 import numpy as np
 
-from actions_cli.report.figures import (
+from actions_cli.mechanics.impact import capacity_acceleration
+from actions_cli.report.figures.impact import demand_curve
+from actions_cli.report.figures.style import (
     CAPACITY,
+    CODE_STYLES,
+    CURVE_COLORS,
     DEMAND,
+    EN_COLOR,
     GREY,
     SOFT,
     add_g_axis,
-    demand_curve,
     label_point,
     new_figure,
+    set_limits,
     styled,
     to_svg,
 )
 from actions_cli.units import format_number
 
-EN_COLOR = "#8e44ad"
-CURVE_COLORS = ("#1f4e79", "#27864a", "#8e44ad", "#d68910", "#5d6d7e", "#17a2b8", "#6e2c00")
-CODE_STYLES = (
-    ("#000000", "--"),
-    ("#7f8c8d", "-."),
-    ("#000000", ":"),
-    ("#7f8c8d", "--"),
-    ("#000000", "-."),
-    ("#7f8c8d", ":"),
-)
 HARD_IN_VIEW = 3.0  # show the hard-model point only if it is within this multiple of the others
 
 
@@ -47,24 +46,45 @@ def kn(F: float) -> str:
     return f"{format_number(F / 1e3, 4)} kN"
 
 
-def pier_action_diagram(
-    *,
-    V: float,
-    T: float,
-    Tm: float,
-    M: float,
-    K: float,
-    hard: float,
-    generalised: float,
-    en_annex_c: float,
-    th_reaction: float,
-    governing: str,
-) -> str:
-    """Action diagram of a pier collision: demand (Eq. 3 capped at 2πV/Tm), capacity line
-    A = (2π/T)²Δ, and each model's force F as the point (F/K, F/M) on the capacity line.
+@dataclass(frozen=True)
+class PierDiagramData:
+    """What the pier action diagram draws, in SI units (m/s, s, kg, N/m, N).
 
-    Forces in N; ``governing`` is "generalised", "en" or "th" (labelled as the design point).
+    Each model's force F is drawn as the point (F/K, F/M) on the capacity line.
     """
+
+    V: float
+    """Pier velocity after the impact (Eq. 4a), m/s: the demand hyperbola A·Δ = V²."""
+    T: float
+    """Pier natural period, s: the capacity line A = (2π/T)²Δ."""
+    Tm: float
+    """Vehicle period (Eq. 5), s: the demand is capped at 2πV/Tm."""
+    M: float
+    """Pier effective mass, kg."""
+    K: float
+    """Pier stiffness at the impact point, N/m."""
+    hard: float
+    """Hard-model force (Section 4), N: reference only, left off the axes if far off scale."""
+    generalised: float
+    """Generalised-model force (Section 5), N."""
+    en_annex_c: float
+    """EN 1991-1-7 Annex C force, N."""
+    th_reaction: float
+    """2DOF peak support reaction, N."""
+    governing: Literal["generalised", "en", "th"]
+    """The model labelled as the design point."""
+
+
+def pier_action_diagram(data: PierDiagramData) -> str:
+    """Action diagram of a pier collision: demand (Eq. 3 capped at 2πV/Tm), capacity line
+    A = (2π/T)²Δ, and each model's force F as the point (F/K, F/M) on the capacity line."""
+    V, T, Tm, M, K, hard = data.V, data.T, data.Tm, data.M, data.K, data.hard
+    generalised, en_annex_c, th_reaction, governing = (
+        data.generalised,
+        data.en_annex_c,
+        data.th_reaction,
+        data.governing,
+    )
     points = {
         "generalised": ("generalised model (Section 5)", generalised, DEMAND, "o"),
         "en": ("EN 1991-1-7 Annex C", en_annex_c, EN_COLOR, "s"),
@@ -80,7 +100,7 @@ def pier_action_diagram(
         amax = 1.5 * f_top / M
         demand_curve(ax, V, dmax, Tm)
         d = np.array([0.0, dmax / 1e3])
-        ax.plot(d * 1e3, (2 * np.pi / T) ** 2 * d, color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.3g} s")
+        ax.plot(d * 1e3, capacity_acceleration(T, d), color=CAPACITY, lw=1.4, label=f"capacity line, T = {T:.3g} s")
         for label, F, color, marker in points.values():
             ax.plot([F / K * 1e3], [F / M], marker, color=color, ms=6, zorder=6, label=f"{label}: {kn(F)}")
         label, F, color, _ = points[governing]
@@ -97,8 +117,7 @@ def pier_action_diagram(
             )
         else:
             ax.plot([], [], "v", color=GREY, ms=6, label=f"hard model (reference only, off scale): {kn(hard)}")
-        ax.set_xlim(0, dmax)
-        ax.set_ylim(0, amax)
+        set_limits(ax, x=(0, dmax), y=(0, amax))
         ax.set_xlabel("pier displacement Δ (mm)")
         ax.set_ylabel("acceleration A = F/M (m/s²)")
         add_g_axis(ax)
@@ -106,22 +125,31 @@ def pier_action_diagram(
         return to_svg(fig)
 
 
-def design_chart(
-    *,
-    masses,
-    speeds,
-    forces,
-    case_mass: float,
-    case_point: tuple[float, float] | None,
-    code_loads: list[tuple[str, float]],
-    covered: list[tuple[float, float]],
-) -> str:
-    """Design force against impact speed, one curve per vehicle mass.
+@dataclass(frozen=True, eq=False)
+class DesignChartData:
+    """What the design chart draws: design force against impact speed, one curve per vehicle
+    mass, in SI units (kg, m/s, N)."""
 
-    ``masses`` (kg), ``speeds`` (m/s, ascending, > 0) and ``forces`` (N, masses × speeds);
-    ``case_point`` (speed m/s, force N) of this case; ``code_loads`` (label, force N) drawn as
-    horizontal lines; ``covered`` (speed, force) where this vehicle's curve meets them.
-    """
+    masses: np.ndarray
+    """Vehicle masses of the curves, kg (nm,)."""
+    speeds: np.ndarray
+    """Impact speeds at the pier, m/s, ascending, > 0 (nv,)."""
+    forces: np.ndarray
+    """Design force at each mass (rows) and speed (columns), N (nm, nv)."""
+    case_mass: float
+    """This vehicle's mass, kg: its curve is highlighted."""
+    case_point: tuple[float, float] | None
+    """(speed m/s, force N) of this case; None if the vehicle stops before the pier."""
+    code_loads: Sequence[tuple[str, float]]
+    """(label, force N) of the code loads, drawn as horizontal lines."""
+    covered: Sequence[tuple[float, float]]
+    """(speed m/s, force N) where this vehicle's curve meets a code load."""
+
+
+def design_chart(data: DesignChartData) -> str:
+    """Design force against impact speed, one curve per vehicle mass, code loads as lines."""
+    masses, speeds, forces, case_mass = data.masses, data.speeds, data.forces, data.case_mass
+    case_point, code_loads, covered = data.case_point, data.code_loads, data.covered
     speeds_kmh = np.concatenate([[0.0], np.asarray(speeds) * 3.6])
     forces = np.asarray(forces, dtype=float)
     with styled():
@@ -157,8 +185,7 @@ def design_chart(
                 dx=10,
                 dy=-28,
             )
-        ax.set_xlim(0, speeds_kmh[-1])
-        ax.set_ylim(0, 1.1 * top / 1e3)
+        set_limits(ax, x=(0, speeds_kmh[-1]), y=(0, 1.1 * top / 1e3))
         ax.set_xlabel("impact speed at the pier (km/h)")
         ax.set_ylabel("design force (kN)")
         ax.legend(loc="upper left", ncols=2)
