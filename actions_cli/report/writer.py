@@ -141,9 +141,10 @@ class Transaction:
             if self.out.exists() and not self.out.is_dir():
                 raise NotADirectoryError(errno.ENOTDIR, "not a folder")
             self._mkdirs(self.out)
-            fd, probe = self._temp(self.out / "probe")
-            os.close(fd)
-            probe.unlink()
+            with _signals_held():
+                fd, probe = self._temp(self.out / "probe")
+                os.close(fd)
+                probe.unlink()
         except OSError as exc:
             why = "it is not a folder" if exc.errno == errno.ENOTDIR and self.out.exists() else reason(exc)
             raise OutputError(f"cannot write to {self.out}: {why}", 2) from None
@@ -194,8 +195,9 @@ class Transaction:
             _refuse_link(self.out / part)
         try:
             self._mkdirs(target.parent)
-            fd, temp = self._temp(target)
-            self.pending.append(_Pending(target, temp))
+            with _signals_held():  # a signal between creating and recording would orphan the file
+                fd, temp = self._temp(target)
+                self.pending.append(_Pending(target, temp))
             _write(fd, text)
         except OSError as exc:
             raise OutputError(f"cannot write {target}: {reason(exc)}", 1) from None
