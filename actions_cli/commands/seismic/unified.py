@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from actions_cli import units
-from actions_cli.cases.impact import ImpactCase
+from actions_cli.cases.impact import ImpactCase, Target
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
@@ -70,12 +70,9 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
         "T = T_1",
         Quantity(t, "s"),
     )
-    sub_case = ImpactCase.model_validate(
-        {
-            "name": case.name,
-            "projectile": imp.projectile,
-            "target": {"mass": f"{mass!r} kg", "period": f"{t!r} s"},
-        }
+    # the impact case from SI values already validated (the projectile) or computed (M, T): no text round trip
+    sub_case = ImpactCase.model_construct(
+        name=case.name, projectile=imp.projectile, target=Target.model_construct(mass=mass, period=t)
     )
     sub = impact_command.build(sub_case)
     for s in sub.steps:
