@@ -7,7 +7,7 @@ paper's Fa, Fv), structure (T1, hn, system, μ, Sp, Wt, levels) and the impact's
 
 from __future__ import annotations
 
-from actions_cli.cases.seismic import SeismicCase
+from actions_cli.cases.seismic import SeismicCase, Structure
 from actions_cli.commands.impact import projectile_inputs
 from actions_cli.commands.seismic._common import probability_text
 from actions_cli.sheet import CaseSheet
@@ -51,30 +51,34 @@ def record_inputs(sheet: CaseSheet, case: SeismicCase) -> None:
     if spec.model == "trilinear":
         sheet.given("F_a", "site factor for acceleration (paper Sec. 2)", spec.fa, "")
         sheet.given("F_v", "site factor for velocity (paper Sec. 2)", spec.fv, "")
-    st = case.structure
-    if st is not None:
-        if st.period is not None:
-            sheet.given("T_1", "fundamental natural period", st.period, "s")
-        if st.height is not None:
-            sheet.given("h_n", "structure height above the base", st.height, "m")
-        if st.system is not None:
-            sheet.given_text(r"\text{system}", "structural system (for kt)", st.system)
-        sheet.given(
-            r"\mu", "structural ductility factor", st.ductility, "", "given" if st.given("ductility") else "default"
-        )
-        sheet.given(
-            "S_p",
-            "structural performance factor",
-            st.performance_factor,
-            "",
-            "given" if st.given("performance_factor") else "default",
-        )
-        if st.seismic_weight is not None:
-            sheet.given("W_t", "seismic weight", st.seismic_weight, "N")
-        if st.levels is not None:
-            text = "; ".join(f"{i + 1}: {lv.height:g} m, {lv.weight / 1e3:g} kN" for i, lv in enumerate(st.levels))
-            sheet.given_text(r"h_i, W_i", "levels, bottom first (height above base, weight)", text)
+    if case.structure is not None:
+        _structure_inputs(sheet, case.structure)
     if case.impact is not None:
         projectile_inputs(sheet, case.impact.projectile, prefix="impact: ")
         if case.impact.target_mass is not None:
             sheet.given("M", "impact: effective mass of the structure", case.impact.target_mass, "kg", display="t")
+
+
+def _structure_inputs(sheet: CaseSheet, st: Structure) -> None:
+    """The structure's given values (period or height and system, μ, Sp, weights)."""
+    if st.period is not None:
+        sheet.given("T_1", "fundamental natural period", st.period, "s")
+    if st.height is not None:
+        sheet.given("h_n", "structure height above the base", st.height, "m")
+    if st.system is not None:
+        sheet.given_text(r"\text{system}", "structural system (for kt)", st.system)
+    sheet.given(
+        r"\mu", "structural ductility factor", st.ductility, "", "given" if st.given("ductility") else "default"
+    )
+    sheet.given(
+        "S_p",
+        "structural performance factor",
+        st.performance_factor,
+        "",
+        "given" if st.given("performance_factor") else "default",
+    )
+    if st.seismic_weight is not None:
+        sheet.given("W_t", "seismic weight", st.seismic_weight, "N")
+    if st.levels is not None:
+        text = "; ".join(f"{i + 1}: {lv.height:g} m, {lv.weight / 1e3:g} kN" for i, lv in enumerate(st.levels))
+        sheet.given_text(r"h_i, W_i", "levels, bottom first (height above base, weight)", text)

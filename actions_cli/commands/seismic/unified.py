@@ -43,6 +43,49 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
 
     imp = case.impact
     wt = case.structure.total_weight
+    mass = _effective_mass(sheet, case)
+    # a rule of the unified view: the target's period is T1
+    sheet.record(
+        "Impact: the target's period is the structure's period",
+        "Unified model, Sec. 6 (Table 2)",
+        "T = T_1",
+        Quantity(t, "s"),
+    )
+    # the impact case from SI values already validated (the projectile) or computed (M, T): no text round trip
+    sub_case = ImpactCase.model_construct(
+        name=case.name, projectile=imp.projectile, target=Target.model_construct(mass=mass, period=t)
+    )
+    sub = impact_command.build(sub_case)
+    _copy_steps(sheet, sub)
+    r = sub.results
+    # the impact sheet's design values: the envelope of its simplified model and its time history
+    force_q, disp_q = r["reaction_force"].value, r["displacement"].value
+    source = r["governing_model"].value
+    design = (_si(disp_q, "m"), _si(force_q, "N"))
+    th = (_si(r["th_displacement"].value, "m"), _si(r["th_reaction_force"].value, "N"))
+    force = _si(force_q, "N")
+    sheet.result("impact_reaction_force", "Impact reaction force F", force_q)
+    sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
+    governing, compared = _governing(sheet, force=force, force_q=force_q, v_base=v_base, t=t, source=source)
+    sheet.result("governing_action", "Governing action", governing)
+    sheet.notes.append(f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. {compared}.")
+    tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
+    return {
+        "mass": mass,
+        "seismic_mass": mass_from_weight(wt),
+        "V": _si(r["target_velocity"].value, "m/s"),
+        "Tm": tm,
+        "design": (design[0], design[1] / mass),
+        "force": design[1],
+        "th": (th[0], th[1] / mass, th[1]),
+        "base_shear": v_base,
+        "governing": governing,
+    }
+
+
+def _effective_mass(sheet: CaseSheet, case: SeismicCase) -> float:
+    """The impact target's effective mass: given, or the seismic weight as mass (with a warning)."""
+    imp, wt = case.impact, case.structure.total_weight
     if imp.target_mass is not None:
         mass = imp.target_mass
         # a given value
@@ -63,41 +106,12 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
             "Impact: the structure's effective mass is taken as Wt/g (default). For an impact on "
             "a member, use the effective mass at the point of impact (impact.target_mass)."
         )
-    # a rule of the unified view: the target's period is T1
-    sheet.record(
-        "Impact: the target's period is the structure's period",
-        "Unified model, Sec. 6 (Table 2)",
-        "T = T_1",
-        Quantity(t, "s"),
-    )
-    # the impact case from SI values already validated (the projectile) or computed (M, T): no text round trip
-    sub_case = ImpactCase.model_construct(
-        name=case.name, projectile=imp.projectile, target=Target.model_construct(mass=mass, period=t)
-    )
-    sub = impact_command.build(sub_case)
-    for s in sub.steps:
-        extra = {"symbol": s.symbol} if getattr(s, "symbol", "") else {}
-        # a copy of a step the impact command recorded (by its formulas or its own rules)
-        sheet.record(
-            "Impact: " + s.title[0].lower() + s.title[1:],
-            s.reference,
-            s.latex,
-            s.result,
-            substituted=s.substituted,
-            note=s.note,
-            **extra,
-        )
-    for w in sub.warnings:
-        sheet.warn("Impact: " + w)
-    r = sub.results
-    # the impact sheet's design values: the envelope of its simplified model and its time history
-    force_q, disp_q = r["reaction_force"].value, r["displacement"].value
-    source = r["governing_model"].value
-    design = (_si(disp_q, "m"), _si(force_q, "N"))
-    th = (_si(r["th_displacement"].value, "m"), _si(r["th_reaction_force"].value, "N"))
-    force = _si(force_q, "N")
-    sheet.result("impact_reaction_force", "Impact reaction force F", force_q)
-    sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
+    return mass
+
+
+def _governing(sheet: CaseSheet, *, force: float, force_q: Quantity, v_base: float | None, t: float, source: str):
+    """Which action governs, the base shear V or the impact reaction F (paper Table 2); returns
+    (governing action, the sentence that compares them)."""
     if v_base is None:
         governing = "impact (no earthquake design: importance level 1)"
         # a rule: with no earthquake design the impact governs
@@ -127,20 +141,25 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
             f"The base shear V = {v_base / 1e3:.4g} kN and the impact reaction F = {force / 1e3:.4g} kN act on "
             f"the same structure (T = {t:.3g} s): {governing} governs"
         )
-    sheet.result("governing_action", "Governing action", governing)
-    sheet.notes.append(f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. {compared}.")
-    tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
-    return {
-        "mass": mass,
-        "seismic_mass": mass_from_weight(wt),
-        "V": _si(r["target_velocity"].value, "m/s"),
-        "Tm": tm,
-        "design": (design[0], design[1] / mass),
-        "force": design[1],
-        "th": (th[0], th[1] / mass, th[1]),
-        "base_shear": v_base,
-        "governing": governing,
-    }
+    return governing, compared
+
+
+def _copy_steps(sheet: CaseSheet, sub: CaseSheet) -> None:
+    """The impact sheet's steps and warnings, prefixed "Impact:", on the seismic sheet."""
+    for s in sub.steps:
+        extra = {"symbol": s.symbol} if getattr(s, "symbol", "") else {}
+        # a copy of a step the impact command recorded (by its formulas or its own rules)
+        sheet.record(
+            "Impact: " + s.title[0].lower() + s.title[1:],
+            s.reference,
+            s.latex,
+            s.result,
+            substituted=s.substituted,
+            note=s.note,
+            **extra,
+        )
+    for w in sub.warnings:
+        sheet.warn("Impact: " + w)
 
 
 def _si(q: Quantity, unit: str) -> float:
