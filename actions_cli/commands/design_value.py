@@ -54,7 +54,7 @@ def record_design_force(
     symbols = r",\ ".join(model.symbol for model in models)
     result = Quantity.from_si(chosen.force, "N", display)
     if design_model == ENVELOPE:
-        sheet.record(
+        sheet.record(  # a rule: the envelope of the models
             title,
             "Design rule of this sheet: the envelope of the models it runs",
             rf"{symbol} = \max({symbols})",
@@ -63,7 +63,7 @@ def record_design_force(
             note=f"governed by the {chosen.name}",
         )
     else:
-        sheet.record(
+        sheet.record(  # a rule: the model the case chose
             title,
             f"Design rule chosen by the case: design_model: {design_model}",
             rf"{symbol} = {chosen.symbol}",

@@ -116,14 +116,12 @@ def _target_stiffness(sheet: CaseSheet, case: ImpactCase) -> tuple[float, float]
         T = sheet.step("Target natural period", mech.natural_period, M=t.mass, K=t.stiffness)
         return T, t.stiffness
     d, f = t.capacity[1]  # type: ignore[index]
-    K = f / d
-    sheet.record(
+    K = sheet.step(
         "Target stiffness: initial slope of the capacity backbone",
-        "Capacity backbone, first segment",
-        r"K = F_1/\Delta_1",
-        Quantity.from_si(K, "N/m"),
+        mech.initial_stiffness,
+        F1=f,
+        D1=d,
         note="no period or stiffness given",
-        symbol="K",
     )
     T = sheet.step("Target natural period", mech.natural_period, M=t.mass, K=K)
     return T, K
@@ -429,7 +427,7 @@ def _design_values(sheet: CaseSheet, case: ImpactCase, *, simplified, th) -> tup
         A, D = max(A_s, th.reaction_force / M), max(D_s, th.displacement)
         D_step = r"\Delta = \max(\Delta_s,\ \Delta_{TH})"
         shown = ", ".join(Quantity.from_si(x, "m", "mm").latex() for x in (D_s, th.displacement))
-        sheet.record(
+        sheet.record(  # a rule: the envelope of the two models' displacements
             "Design displacement",
             "Design rule of this sheet: the envelope of the models it runs",
             D_step,
@@ -482,7 +480,7 @@ def _nonlinear(sheet: CaseSheet, case: ImpactCase, V: float) -> tuple[float, flo
             "target does not survive the impact"
         )
     mv2 = Quantity.from_si(t.mass * V**2, "J", "J").latex()
-    sheet.record(
+    sheet.record(  # a solve on the given backbone (mechanics.backbone_demand_intersection): no closed form
         "Non-linear target: displacement where the backbone meets the demand hyperbola",
         "Unified model, Section 4, Figure 8b (linearisation)",
         rf"F(\Delta)\,\Delta = M V^2 = {mv2}",
@@ -490,7 +488,7 @@ def _nonlinear(sheet: CaseSheet, case: ImpactCase, V: float) -> tuple[float, flo
         symbol=r"\Delta",
         note="the paper's linearisation: the secant through the point meets Eq. (3)",
     )
-    sheet.record(
+    sheet.record(  # a look-up on the given backbone
         "Non-linear target: force on the backbone at that displacement",
         "Capacity backbone (given), interpolated",
         r"F(\Delta)",
@@ -498,7 +496,7 @@ def _nonlinear(sheet: CaseSheet, case: ImpactCase, V: float) -> tuple[float, flo
         symbol="F",
     )
     half = Quantity.from_si(0.5 * t.mass * V**2, "J", "J").latex()
-    sheet.record(
+    sheet.record(  # a solve on the given backbone (mechanics.backbone_energy_displacement)
         "Non-linear target: displacement at which the area under the backbone equals ½MV²",
         "Energy balance (work of the backbone = kinetic energy)",
         rf"\int_0^{{\Delta}} F\,d\Delta = \tfrac{{1}}{{2}} M V^2 = {half}",

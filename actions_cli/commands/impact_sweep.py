@@ -135,7 +135,7 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
             "summary and the charts and are empty in the CSV."
         )
     r = case.sweep.target_period  # type: ignore[union-attr]
-    sheet.record(
+    sheet.record(  # a rule: the grid of the sweep (its values are in the table and the CSV)
         "Design-chart sweep of the 2DOF model",
         "Unified model, Section 5, Figures 12, 14 and 15",
         r"K_j = M\left(\frac{2\pi}{T_j}\right)^2,\; k_i = m\left(\frac{2\pi}{T_{m,i}}\right)^2",

@@ -82,6 +82,19 @@ def stiffness_from_period(M, T):
 
 
 @formula(
+    ref="Capacity backbone, first segment (initial slope)",
+    latex=r"K = \frac{F_1}{\Delta_1}",
+    subst=r"\frac{<F1>}{<D1>}",
+    units={"F1": "N", "D1": "m"},
+    result_unit="N/m",
+    show={"D1": "mm"},
+)
+def initial_stiffness(F1, D1):
+    """Stiffness of a target given by its backbone alone: the slope of the first segment."""
+    return F1 / D1
+
+
+@formula(
     ref="Unified model, Eq. (5)",
     latex=r"T_m = 2\pi\sqrt{m/k}",
     subst=r"2\pi\sqrt{<m> / <k>}",

@@ -238,7 +238,7 @@ def _covered_speeds(
     if not miss <= 1e-6:
         raise CalculationError(f"could not solve for the speeds covered by the code loads (miss {miss:.3g})")
     drift = float(np.max(np.abs(np.asarray(speeds) / np.asarray(speeds_ratio) - 1.0)))
-    sheet.record(
+    sheet.record(  # a numerical check of the solve above (no closed form)
         "Check: every model re-run at each covered speed (2DOF included) gives F_d(v_c) = F_code",
         "Numerical check of the linearity in speed (one vectorised 2DOF run)",
         r"\max_i \left|F_d(v_{c,i})/F_{code,i} - 1\right|",

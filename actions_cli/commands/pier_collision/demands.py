@@ -146,7 +146,7 @@ def _two_dof(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel):
         f"{'k' if nu == 1 else 'rigid' if nu == 0 else 'k/ν²'}: restitution ν = {nu:g}), support spring K with "
         "dashpot c; exact piecewise solution"
     )
-    sheet.record(
+    sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: peak support reaction",
         ref_2dof,
         r"F_R = \max_t K\,x_t(t)",
@@ -155,14 +155,14 @@ def _two_dof(sheet: CaseSheet, *, m, k, nu, vr, pier: PierModel):
         rf"{Quantity.from_si(x_th, 'm', 'mm').latex()}",
         note=f"at t = {t_th:.4g} s; peak pier displacement {q(x_th, 'm', 'mm')}",
     )
-    sheet.record(
+    sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: peak contact force",
         ref_2dof,
         r"F_c = \max_t k\,(x_p - x_t)",
         Quantity.from_si(F_c, "N"),
         note=f"at t = {t_c:.4g} s; {th.contacts} contact(s); the run ends at t = {th.end_time:.4g} s",
     )
-    sheet.record(
+    sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: largest reverse (rebound) support reaction",
         ref_2dof,
         r"F_{R,min} = \min_t K\,x_t(t)",
@@ -210,7 +210,7 @@ def no_impact(sheet: CaseSheet, *, v0, a, s) -> None:
     )
     sheet.warn(message)
     sheet.model = "Vehicle collision on a pier: no impact (the vehicle stops before the pier)"
-    sheet.record(
+    sheet.record(  # a rule: no impact, no force (Annex C, C.3)
         "Design force: no impact",
         "EN 1991-1-7:2006 Annex C, C.3 (v_r = 0)",
         r"F_d = 0",

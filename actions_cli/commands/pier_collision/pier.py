@@ -119,7 +119,7 @@ def _effective_mass(sheet: CaseSheet, col: Column, *, A, rho, L, a, m_top) -> fl
     mu = sheet.step("Mass per unit length", shown(members.mass_per_length), rho=rho, A=A)
     m_c = sheet.step("Mass of the column", members.column_mass, mu=mu, L=L)
     alpha = float(members.mass_participation(col.support, L, a))
-    sheet.record(
+    sheet.record(  # an integral of the shape (members.mass_participation, Gauss–Legendre)
         "Mass participation of the static deflected shape, normalised at the impact point",
         "Rayleigh; static deflected shape under a point load at a, ψ(a) = 1 (Biggs' generalised SDOF)",
         r"\alpha = \frac{1}{L}\int_0^L \psi(z)^2\,dz",
@@ -130,7 +130,7 @@ def _effective_mass(sheet: CaseSheet, col: Column, *, A, rho, L, a, m_top) -> fl
         psi_L = sheet.step("Deflected shape at the column top", members.cantilever_top_shape, L=L, a=a)
     else:
         psi_L = 0.0
-        sheet.record(
+        sheet.record(  # a rule of the support: the top is held
             "Deflected shape at the column top",
             f"{col.support} support: the top is held laterally",
             r"\psi_L = 0",

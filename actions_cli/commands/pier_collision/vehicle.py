@@ -53,7 +53,7 @@ def impact_speed(sheet: CaseSheet, case: PierCollisionCase, v0: float) -> tuple[
     """Speed at the pier (EN 1991-1-7 Annex C, C.3); returns (vr, a, s)."""
     ap = case.approach
     if ap is None:
-        sheet.record(
+        sheet.record(  # a rule: no approach, no speed lost
             "Speed of the vehicle at the pier: no approach given",
             "EN 1991-1-7:2006 Annex C, C.3 with s = 0",
             r"v_r = v_0",
@@ -75,7 +75,7 @@ def impact_speed(sheet: CaseSheet, case: PierCollisionCase, v0: float) -> tuple[
     if a > 0:
         s_b = sheet.step("Stopping distance of the vehicle", shown(en.stopping_distance), v0=v0, a=a)
         if en.stops_before(v0, a, s):
-            sheet.record(
+            sheet.record(  # a rule (Annex C, C.3)
                 "The vehicle stops before it reaches the pier",
                 "EN 1991-1-7:2006 Annex C, C.3",
                 r"s \geq s_b \;\Rightarrow\; v_r = 0",
