@@ -174,7 +174,7 @@ INPUTS = [
 
 
 def _sweep_data():
-    from actions_cli.commands.impact_sweep import SweepData
+    from actions_cli.commands.impact.sweep import SweepData
 
     grid = np.array([[1e3, 1.5e3, 1.2e3], [8e2, 1e3, 9e2]])
     return SweepData(

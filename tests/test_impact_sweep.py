@@ -9,7 +9,7 @@ import pytest
 from conftest import EXAMPLES
 
 from actions_cli import runner
-from actions_cli.commands import impact_sweep
+from actions_cli.commands.impact import sweep as impact_sweep
 
 
 @pytest.fixture(scope="module")

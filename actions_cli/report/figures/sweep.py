@@ -21,7 +21,7 @@ from actions_cli.report.figures.style import (
 )
 
 if TYPE_CHECKING:
-    from actions_cli.commands.impact_sweep import SweepData
+    from actions_cli.commands.impact.sweep import SweepData
 
 
 def action_diagram(data: SweepData) -> str:
