@@ -107,6 +107,13 @@ class Piecewise:
     ref: str
     branches: tuple[Branch, ...]
 
+    @property
+    def latex(self) -> str:
+        """The whole rule as one LaTeX ``cases`` block: ``F = \\begin{cases} … & cond \\\\ … \\end{cases}``."""
+        lhs = self.branches[0].formula.latex.split("=", 1)[0].strip()
+        rows = [rf"{b.formula.latex.split('=', 1)[1].strip()} & {b.when}" for b in self.branches]
+        return lhs + r" = \begin{cases} " + r" \\ ".join(rows) + r" \end{cases}"
+
     def choose(self, **values: Any) -> Branch:
         for branch in self.branches:
             if bool(branch.test(**values)):

@@ -83,7 +83,7 @@ def _standard(sheet: CaseSheet, kpz: float, cls: str) -> avd.TrilinearSpectrum:
     sheet.record(
         f"Spectral shape factor branches, site class {cls}",
         f"{STD} Cl 6.4, Table 6.4",
-        r";\quad ".join(rf"{br.formula.latex}\ ({br.when})" for br in as1170_4.SHAPE_FACTOR.branches),
+        as1170_4.SHAPE_FACTOR.latex,
         f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
         f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
     )
