@@ -147,6 +147,7 @@ class CaseSheet:
     notes: list[str] = field(default_factory=list)
     tables: list[Table] = field(default_factory=list)
     figures: list[FigureSpec] = field(default_factory=list)
+    solution: Any = None  # the command's typed result in SI (e.g. ImpactSolution), for other commands
 
     # -- recording -------------------------------------------------------------------
     def given(

@@ -193,24 +193,24 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
         fig = new_figure(6.3, 4.2)
         ax = fig.add_subplot()
         T, a_seis, _, disp = c["point"]
-        mass = unified["mass"]
-        d_imp, a_imp = unified["design"]
-        v_base = unified["base_shear"]  # None: importance level 1, no earthquake design
-        a_base = 0.0 if v_base is None else v_base / unified["seismic_mass"]
-        th = unified.get("th")
+        mass = unified.mass
+        d_imp, a_imp = unified.design
+        v_base = unified.base_shear  # None: importance level 1, no earthquake design
+        a_base = 0.0 if v_base is None else v_base / unified.seismic_mass
+        th = unified.th
         x_max = 1.6 * max(disp, d_imp, th[0] if th else 0.0)
         y_max = 1.5 * max(a_seis, a_imp, a_base, th[1] if th else 0.0)
         d, a = c["adrs"]
         ax.plot(d * 1e3, a, color=DEMAND, lw=1.8, label="seismic demand (elastic spectrum)")
         demand_curve(
             ax,
-            unified["V"],
+            unified.V,
             x_max * 1e3,
-            unified["Tm"],
+            unified.Tm,
             color=IMPACT,
             label=(
-                rf"impact demand $A\Delta = V^2$, V = {unified['V']:.4g} m/s"
-                + (" (capped)" if unified["Tm"] is not None else "")
+                rf"impact demand $A\Delta = V^2$, V = {unified.V:.4g} m/s"
+                + (" (capped)" if unified.Tm is not None else "")
             ),
         )
         x = np.array([0.0, x_max])
@@ -235,23 +235,23 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
                 fontsize=7.5,
                 color=DEMAND,
             )
-        if not np.isclose(mass, unified["seismic_mass"], rtol=1e-9):
+        if not np.isclose(mass, unified.seismic_mass, rtol=1e-9):
             ax.plot(
                 [],
                 [],
                 " ",
-                label=f"A = F/M with M = {unified['seismic_mass'] / 1e3:.4g} t (earthquake), "
+                label=f"A = F/M with M = {unified.seismic_mass / 1e3:.4g} t (earthquake), "
                 f"{mass / 1e3:.4g} t (impact): compare the forces",
             )
         label_point(
             ax,
             d_imp * 1e3,
             a_imp,
-            f"impact F = {unified['force'] / 1e3:.4g} kN\nΔ = {d_imp * 1e3:.4g} mm",
+            f"impact F = {unified.force / 1e3:.4g} kN\nΔ = {d_imp * 1e3:.4g} mm",
             IMPACT,
             dy=-26,
         )
-        th = unified.get("th")
+        th = unified.th
         if th is not None:
             ax.plot(
                 [th[0] * 1e3],
@@ -262,7 +262,7 @@ def unified_diagram(c: dict, *, unified: dict, ductility: float, performance: fl
                 zorder=6,
                 label=f"impact, 2DOF peak reaction {th[2] / 1e3:.4g} kN",
             )
-        ax.plot([], [], " ", label=f"governing: {unified['governing']}")
+        ax.plot([], [], " ", label=f"governing: {unified.governing}")
         ax.set_xlim(0, x_max * 1e3)
         ax.set_ylim(0, y_max)
         ax.set_xlabel("displacement Δ (mm)")

@@ -12,6 +12,7 @@ history with contact honouring ν is :mod:`.time_history`, the design values (en
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from actions_cli.cases.impact import ImpactCase, Projectile
 from actions_cli.commands import TEXT, Command
@@ -51,6 +52,19 @@ RESULT_KEYS = {  # result key → the unit it is reported in (commands.RESULT_KE
 }
 
 SUMMARY_KEYS = ("target_velocity", "acceleration", "displacement", "reaction_force")
+
+
+@dataclass(frozen=True)
+class ImpactSolution:
+    """The impact case's values in SI units, for other commands (the seismic unified view)."""
+
+    target_velocity: float  # V [m/s], Eq. (4a)
+    projectile_period: float | None  # Tm [s] (None: a hard projectile)
+    design_force: float  # the design reaction F [N]
+    design_displacement: float  # Δ [m]
+    th_force: float  # the time history's peak reaction [N]
+    th_displacement: float  # [m]
+    governing_model: str
 
 
 LIGHT_PROJECTILE_RATIO = 0.1  # "an order of magnitude smaller" (Section 4, Eq. 4b)
@@ -160,6 +174,8 @@ def build(case: ImpactCase) -> CaseSheet:
             "history, which does not assume it, is part of the design envelope."
         )
     add_figures(sheet, case, v0=v0, V=V, T=T, Tm=Tm, design=(D, A), hard=hard, nonlinear=nonlinear, th=th)
+    governing = sheet.results["governing_model"].value
+    sheet.solution = ImpactSolution(V, Tm, F, D, th.reaction_force, th.displacement, governing)  # type: ignore[arg-type]
     return sheet
 
 

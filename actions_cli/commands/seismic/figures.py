@@ -90,7 +90,7 @@ def add_figures(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t, unifie
             FigureSpec(
                 "unified-action-diagram",
                 "Unified action diagram (paper Table 2): the structure's capacity line against the seismic "
-                "demand and the impact demand (" + unified["governing"] + " governs)",
+                "demand and the impact demand (" + unified.governing + " governs)",
                 _renderer(
                     "unified_diagram",
                     case,

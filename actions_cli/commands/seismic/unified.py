@@ -8,6 +8,8 @@ Figure 9) give the reaction force, which is compared with the base shear V.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import math
 
 from actions_cli import units
@@ -33,7 +35,22 @@ def mass_from_weight(wt):
     return wt / STANDARD_GRAVITY
 
 
-def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | None) -> dict:
+@dataclass(frozen=True)
+class UnifiedView:
+    """The impact and the earthquake on one action diagram (paper Table 2), SI units, for the figure."""
+
+    mass: float  # the impact target's effective mass [kg]
+    seismic_mass: float  # Wt/g [kg]
+    V: float  # target velocity after the impact [m/s]
+    Tm: float | None  # projectile period [s] (None: hard)
+    design: tuple[float, float]  # the impact's design point (Δ [m], A = F/M [m/s²])
+    force: float  # the impact's design reaction [N]
+    th: tuple[float, float, float]  # the time history's peak (Δ [m], A [m/s²], F [N])
+    base_shear: float | None  # V of the earthquake [N] (None: importance level 1)
+    governing: str  # the governing action
+
+
+def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | None) -> UnifiedView:
     """The impact on the structure, compared with the base shear V.
 
     ``v_base`` is None for an importance level 1 structure (exempt from earthquake design):
@@ -57,30 +74,27 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     )
     sub = impact_command.build(sub_case)
     _copy_steps(sheet, sub)
-    r = sub.results
-    # the impact sheet's design values: the envelope of its simplified model and its time history
-    force_q, disp_q = r["reaction_force"].value, r["displacement"].value
-    source = r["governing_model"].value
-    design = (_si(disp_q, "m"), _si(force_q, "N"))
-    th = (_si(r["th_displacement"].value, "m"), _si(r["th_reaction_force"].value, "N"))
-    force = _si(force_q, "N")
+    imp_si = sub.solution  # the impact sheet's values in SI (design values: the envelope of its models)
+    force, source = imp_si.design_force, imp_si.governing_model
+    force_q = Quantity.from_si(force, "N")
     sheet.result("impact_reaction_force", "Impact reaction force F", force_q)
-    sheet.result("impact_displacement", "Impact displacement Δ", disp_q)
+    sheet.result(
+        "impact_displacement", "Impact displacement Δ", Quantity.from_si(imp_si.design_displacement, "m", "mm")
+    )
     governing, compared = _governing(sheet, force=force, force_q=force_q, v_base=v_base, t=t, source=source)
     sheet.result("governing_action", "Governing action", governing)
     sheet.notes.append(f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. {compared}.")
-    tm = _si(r["projectile_period"].value, "s") if "projectile_period" in r else None
-    return {
-        "mass": mass,
-        "seismic_mass": mass_from_weight(wt),
-        "V": _si(r["target_velocity"].value, "m/s"),
-        "Tm": tm,
-        "design": (design[0], design[1] / mass),
-        "force": design[1],
-        "th": (th[0], th[1] / mass, th[1]),
-        "base_shear": v_base,
-        "governing": governing,
-    }
+    return UnifiedView(
+        mass=mass,
+        seismic_mass=mass_from_weight(wt),
+        V=imp_si.target_velocity,
+        Tm=imp_si.projectile_period,
+        design=(imp_si.design_displacement, force / mass),
+        force=force,
+        th=(imp_si.th_displacement, imp_si.th_force / mass, imp_si.th_force),
+        base_shear=v_base,
+        governing=governing,
+    )
 
 
 def _effective_mass(sheet: CaseSheet, case: SeismicCase) -> float:
