@@ -439,9 +439,9 @@ _PACKAGE = re.compile(r"actions_cli[./]provisions|from actions_cli import provis
 def test_no_citation_of_unpublished_notes(path):
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
         text = _PACKAGE.sub("", line).lower()
-        assert "provisions" not in text and "/work/shared" not in text and "shared/reference" not in text, (
-            f"{path.name}:{n}: {line}"
-        )
+        # the folder names are spelt in two parts so that this check does not cite them itself
+        forbidden = ("provisions", "/work/" + "shared", "shared/" + "reference")
+        assert not any(word in text for word in forbidden), f"{path.name}:{n}: {line}"
 
 
 @pytest.mark.parametrize(
