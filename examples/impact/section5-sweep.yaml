@@ -5,8 +5,10 @@
 # Hand calculation of the simplified values checked below (T = 0.28 s given for the case):
 #   V = 1.81818 m/s; Tm = 2π√(10/25000) = 0.12566 s < T, so F = 100 × 2π/0.28 × 1.81818 = 4080.0 N
 # Trends the sweep must show (paper Section 5): the reaction stays below the generalised cap
-# M·V·2π/Tm for m ≪ M, approaches the hard model for T ≫ Tm, and the force ratio
-# reaction/contact rises with T/Tm towards the hard-impact limit.
+# M·V·2π/Tm for m ≪ M and approaches the hard model for T ≫ Tm; the force ratio
+# reaction/contact (Figure 14b) starts near 1 for T ≪ Tm (the target follows the slow contact
+# force), peaks at about 1.7 near T/Tm ≈ 0.7 (dynamic amplification) and falls for T > Tm (about
+# 0.2 at T/Tm = 10), the shape of a response spectrum, as the paper notes.
 command: impact
 project:
   title: Design charts from the 2DOF model (Section 5 sweep)
