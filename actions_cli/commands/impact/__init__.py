@@ -150,10 +150,10 @@ def _target_stiffness(sheet: CaseSheet, case: ImpactCase) -> tuple[float, float]
     return T, K
 
 
-def build(case: ImpactCase) -> CaseSheet:
-    """The calculation sheet of one impact case."""
+def build(case: ImpactCase, sheet: CaseSheet | None = None) -> CaseSheet:
+    """The calculation sheet of one impact case (recorded on ``sheet`` if one is given)."""
     p, t = case.projectile, case.target
-    sheet = CaseSheet(name=case.name, command=COMMAND)
+    sheet = sheet if sheet is not None else CaseSheet(name=case.name, command=COMMAND)
     _inputs(sheet, case)
     v0, V = _momentum(sheet, case)
     T, K = _target_stiffness(sheet, case)

@@ -12,7 +12,6 @@ from dataclasses import dataclass
 
 import math
 
-from actions_cli import units
 from actions_cli.cases.impact import ImpactCase, Target
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.constants import STANDARD_GRAVITY
@@ -33,6 +32,23 @@ from actions_cli.sheet import CaseSheet, Quantity
 def mass_from_weight(wt):
     """Effective mass (kg) of a structure of seismic weight Wt (N)."""
     return wt / STANDARD_GRAVITY
+
+
+class _OnTheSeismicSheet(CaseSheet):
+    """The impact command's sheet inside the seismic one: its steps and warnings are recorded on
+    the seismic sheet, prefixed "Impact:"; its inputs, results, notes and figures stay here (the
+    view reads its typed solution)."""
+
+    def __init__(self, parent: CaseSheet):
+        super().__init__(name=parent.name, command="impact")
+        self._parent = parent
+
+    def _append(self, title, reference, latex, substituted, result, note, symbol="") -> None:
+        title = "Impact: " + title[0].lower() + title[1:]
+        self._parent._append(title, reference, latex, substituted, result, note, symbol)
+
+    def warn(self, message: str) -> None:
+        self._parent.warn("Impact: " + message)
 
 
 @dataclass(frozen=True)
@@ -72,8 +88,7 @@ def impact_view(sheet: CaseSheet, case: SeismicCase, t: float, v_base: float | N
     sub_case = ImpactCase.model_construct(
         name=case.name, projectile=imp.projectile, target=Target.model_construct(mass=mass, period=t)
     )
-    sub = impact_command.build(sub_case)
-    _copy_steps(sheet, sub)
+    sub = impact_command.build(sub_case, _OnTheSeismicSheet(sheet))
     imp_si = sub.solution  # the impact sheet's values in SI (design values: the envelope of its models)
     force, source = imp_si.design_force, imp_si.governing_model
     force_q = Quantity.from_si(force, "N")
@@ -156,25 +171,3 @@ def _governing(sheet: CaseSheet, *, force: float, force_q: Quantity, v_base: flo
             f"the same structure (T = {t:.3g} s): {governing} governs"
         )
     return governing, compared
-
-
-def _copy_steps(sheet: CaseSheet, sub: CaseSheet) -> None:
-    """The impact sheet's steps and warnings, prefixed "Impact:", on the seismic sheet."""
-    for s in sub.steps:
-        extra = {"symbol": s.symbol} if getattr(s, "symbol", "") else {}
-        # a copy of a step the impact command recorded (by its formulas or its own rules)
-        sheet.record(
-            "Impact: " + s.title[0].lower() + s.title[1:],
-            s.reference,
-            s.latex,
-            s.result,
-            substituted=s.substituted,
-            note=s.note,
-            **extra,
-        )
-    for w in sub.warnings:
-        sheet.warn("Impact: " + w)
-
-
-def _si(q: Quantity, unit: str) -> float:
-    return units.convert(q.value, q.unit, unit)
