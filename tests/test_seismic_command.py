@@ -16,6 +16,7 @@ import textwrap
 import pytest
 
 from conftest import EXAMPLES, assert_rejected
+from test_contract import CONTRACT_KEYS as CONTRACTS
 
 G = 9.80665
 
@@ -399,28 +400,7 @@ def test_unified_view_writes_the_combined_figure(cli, case_file, tmp_path):
 # JSON, reports, determinism, laziness
 # ---------------------------------------------------------------------------------------
 
-CONTRACT_KEYS = {
-    "probability_factor",
-    "hazard_factor",
-    "kpz",
-    "period",
-    "spectral_shape_factor",
-    "spectral_acceleration",
-    "spectral_velocity",
-    "spectral_displacement",
-    "max_acceleration",
-    "max_velocity",
-    "max_displacement",
-    "corner_period_1",
-    "corner_period_2",
-    "c1",
-    "c2",
-    "c3",
-    "earthquake_design_category",
-    "design_coefficient",
-    "base_shear",
-    "level_forces",
-}
+CONTRACT_KEYS = set(CONTRACTS["seismic"])  # the DESIGN.md list, declared once in test_contract
 
 
 def test_json_output_keys(cli):
