@@ -106,6 +106,15 @@ def test_damping_never_adds_energy():
     assert all(b <= a * (1 + 1e-9) for a, b in itertools.pairwise(energies))
 
 
+def test_critically_damped_target_after_an_elastic_impact():
+    # ζ = 1: x(t) = V·t·e^(−ωt), peak V/(ω·e) at t = 1/ω (closed form of the critically damped oscillator)
+    m, M, K, v0 = 10.0, 100.0, 1e5, 10.0
+    w, V = math.sqrt(K / M), m * 2.0 * v0 / (m + M)
+    run = contact.rigid_contact(m, M, K, 1.0, v0, 1.0)
+    assert run.displacement == pytest.approx(V / (w * math.e), rel=1e-12)
+    assert run.time_of_peak_reaction == pytest.approx(1.0 / w, rel=1e-9)
+
+
 def test_run_ends_after_the_rebound():
     m, M, T = 10.0, 100.0, 0.28
     K = M * (TWO_PI / T) ** 2

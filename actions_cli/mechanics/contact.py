@@ -42,6 +42,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from actions_cli.mechanics import twodof
+from actions_cli.mechanics.twodof import overdamped_parts
+
 __all__ = ["BatchPeaks", "ContactRun", "IncompleteRunError", "hysteretic_contact", "rigid_contact", "soft_peaks"]
 
 TWO_PI = 2.0 * math.pi
@@ -71,17 +74,8 @@ def _oscillator(w, zeta, x0, v0, tau):
         wd = w * math.sqrt(1.0 - zeta * zeta)
         decay = np.exp(-sigma * tau)
         cos_part, sin_part = decay * np.cos(wd * tau), decay * np.sin(wd * tau) / wd
-    else:  # ζ ≥ 1: e^(−στ)cosh(aτ) and e^(−στ)sinh(aτ)/a, a = ω√(ζ²−1), overflow-safe
-        a = w * math.sqrt(zeta * zeta - 1.0)
-        with np.errstate(over="ignore"):
-            slow, fast = np.exp((a - sigma) * tau), np.exp(-(a + sigma) * tau)
-        at = a * tau
-        small = at < 1.0
-        decay = np.exp(-sigma * tau)
-        ats = np.where(small, at, 1.0)
-        cos_part = np.where(small, decay * np.cosh(np.where(small, at, 0.0)), 0.5 * (slow + fast))
-        sinhc = np.where(ats > 0, np.sinh(ats) / np.where(ats > 0, ats, 1.0), 1.0)
-        sin_part = np.where(small, decay * tau * sinhc, (slow - fast) / (2.0 * max(a, 1e-300)))
+    else:  # ζ ≥ 1: e^(−στ)cosh(aτ) and e^(−στ)sinh(aτ)/a, a = ω√(ζ²−1), the elastic engine's closed form
+        cos_part, sin_part = overdamped_parts(w, zeta, sigma, tau)
     x = x0 * cos_part + (v0 + sigma * x0) * sin_part
     v = v0 * cos_part - (w * w * x0 + sigma * v0) * sin_part
     a_ = -w * w * x - 2.0 * sigma * v
@@ -617,8 +611,6 @@ def soft_peaks(m, k, M, K, zeta, v0, nu) -> BatchPeaks:
     vectorised call of :func:`actions_cli.mechanics.twodof.peaks`, which reports no rebound
     (``reaction_force_min`` NaN); otherwise each case runs through :func:`hysteretic_contact`.
     """
-    from actions_cli.mechanics import twodof
-
     arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (m, k, M, K, zeta, v0, nu)))
     shape = arrays[0].shape
     if np.all(arrays[6] == 1.0):

@@ -249,7 +249,7 @@ class _ApartPhase:
         if self.still or self.over:
             sin_part = np.where(self.wd > 0, sin_part, decay * tau)
         if self.over:
-            cos_o, sin_o = _overdamped_parts(self.w, self.zeta, self.sigma, tau)
+            cos_o, sin_o = overdamped_parts(self.w, self.zeta, self.sigma, tau)
             cos_part = np.where(self.zeta >= 1, cos_o, cos_part)
             sin_part = np.where(self.zeta >= 1, sin_o, sin_part)
         return self.x0 * cos_part + self.b * sin_part, self.v0 * cos_part - self.c * sin_part
@@ -280,7 +280,7 @@ class _ApartPhase:
         return y, F
 
 
-def _overdamped_parts(w, zeta, sigma, tau):
+def overdamped_parts(w, zeta, sigma, tau):
     """e^(−στ)·cosh(aτ) and e^(−στ)·sinh(aτ)/a for ζ ≥ 1, a = ω√(ζ²−1), overflow-safe."""
     a = w * np.sqrt(np.maximum(zeta**2 - 1.0, 0.0))
     at = a * tau
