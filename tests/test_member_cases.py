@@ -17,6 +17,7 @@ from actions_cli import yamlio
 from actions_cli.cases.base import CaseBase, validate_file
 from actions_cli.cases.member import Member
 from actions_cli.errors import InputError
+from actions_cli.provisions import as4100
 
 
 class _Case(CaseBase):
@@ -62,7 +63,7 @@ def test_a_good_member_parses_to_si():
     assert model.support == "pinned-pinned"
     assert (model.L, model.a) == (6.0, 3.0)
     assert model.E == 200e9 and model.rho == 7850.0
-    assert m.material.modulus().source == "AS 4100-1998 Cl 2.2.4"
+    assert m.material.modulus().source == as4100.REFERENCE
     assert model.A == pytest.approx(5210e-6, rel=2e-3)
     assert model.I == pytest.approx(86.4e-6, rel=5e-3)
     assert model.mu == pytest.approx(7850 * model.A)

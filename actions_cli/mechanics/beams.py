@@ -9,7 +9,9 @@ from compatibility of the deflections; the tests check them against equilibrium 
 independent finite-element model.
 
 Coordinates: x from the first support (the fixed end of a cantilever or of a propped member);
-the load F acts at x = a, b = L − a. Reactions are the support forces opposing F (positive
+the load F acts at x = a, b = L − a. Roark's cases 1a and 1c measure from the other end (the
+free end of 1a, the simply supported end of 1c): here they are mirrored, and their steps say
+"fixed at the first support". Reactions are the support forces opposing F (positive
 when F is positive); moments are magnitudes, ``hogging`` at a fixed support, ``sagging``
 under the load. Under a point load the bending moment is linear between the supports and the
 load point, so its largest magnitude is at one of them.
@@ -70,7 +72,7 @@ def simply_supported_load_moment(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1a",
+    ref=f"{_TABLE}, case 1a (fixed at the first support)",
     latex=r"R_1 = F",
     subst=r"<F>",
     units={"F": "N"},
@@ -82,7 +84,7 @@ def cantilever_reaction(F):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1a",
+    ref=f"{_TABLE}, case 1a (fixed at the first support)",
     latex=r"M_1 = F\,a",
     subst=r"<F> \cdot <a>",
     units={"F": "N", "a": "m"},

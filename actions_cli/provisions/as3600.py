@@ -44,7 +44,7 @@ def elastic_modulus(grade: float) -> float:
 
 
 STEEL_DENSITY = as4100.DENSITY
-"""Density of the reinforcing steel displacing concrete, kg/m³ (AS 4100-1998 Cl 2.2.4)."""
+"""Density of the reinforcing steel displacing concrete, kg/m³ (AS 4100:2020; the value of AS 4100-1998 Cl 2.2.4)."""
 
 
 @formula(

@@ -88,6 +88,30 @@ DOCUMENTS: tuple[Document, ...] = (
         "J. M. Biggs, Introduction to Structural Dynamics. McGraw-Hill, New York, 1964.",
         ("Biggs",),
     ),
+    Document(
+        "roark",
+        "W. C. Young, R. G. Budynas and A. M. Sadegh, Roark's Formulas for Stress and Strain, 8th edition. "
+        "McGraw-Hill, 2012 (Table 8.1, beams: the support reactions and moments of a point load).",
+        ("Roark's Formulas for Stress and Strain, 8th ed.", "Roark's Formulas for Stress and Strain", "Roark"),
+    ),
+    Document(
+        "przemieniecki",
+        "J. S. Przemieniecki, Theory of Matrix Structural Analysis. McGraw-Hill, 1968 (the beam element "
+        "stiffness and consistent mass matrices).",
+        ("Przemieniecki, Theory of Matrix Structural Analysis, 1968", "Przemieniecki"),
+    ),
+    Document(
+        "as4100",
+        "AS 4100:2020, Steel structures. Standards Australia, 2020. The steel properties used (E = 200 GPa, "
+        "ρ = 7850 kg/m³) are those of AS 4100-1998 Cl 2.2.4, unchanged in the 2020 edition.",
+        ("AS 4100:2020", "AS 4100-1998", "AS 4100"),
+    ),
+    Document(
+        "as3600",
+        "AS 3600:2018, Concrete structures. Standards Australia, 2018 (Cl 3.1.3, density; Table 3.1.2, "
+        "modulus of elasticity of the standard strength grades).",
+        ("AS 3600:2018", "AS 3600"),
+    ),
 )
 BY_KEY = {d.key: d for d in DOCUMENTS}
 
