@@ -27,6 +27,7 @@ def main(path: str, pages: list[int]) -> None:
         ppi=100,
         sys_inputs=pdf.figure_inputs(doc),
         ignore_system_fonts=True,
+        font_paths=list(pdf.font_paths()),
     )
     images = images if isinstance(images, list) else [images]
     for n in pages:

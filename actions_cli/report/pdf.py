@@ -2,15 +2,19 @@
 by the ``typst`` package (its compiler and fonts are bundled: no browser, no TeX).
 
 Each formula's LaTeX is converted to Typst math by the ``tex2typst`` package; SVG figures
-are embedded as they are (passed to the compiler as inputs, not re-drawn). The PDF is A4
-with its fonts embedded (only the bundled fonts are used, whatever the machine has), its
+are embedded as drawn (passed to the compiler as inputs, not re-drawn), their text set in the
+DejaVu fonts matplotlib ships and drew them with. The PDF is A4 with its fonts embedded (only
+Typst's bundled fonts and matplotlib's are used, whatever the machine has), its
 metadata set (title, author = engineer, subject = calculation number) and no date, so the
 same input gives the same bytes. typst and tex2typst are imported here only, on demand.
 """
 
 from __future__ import annotations
 
+import importlib.util
+import re
 from functools import lru_cache
+from pathlib import Path
 from typing import Any
 
 import jinja2
@@ -79,13 +83,55 @@ def environment(checked: bool = False) -> jinja2.Environment:
     )
 
 
+_SVG_TEXT = re.compile(r"<text>((?:\s*<tspan [^>]*>[^<]*</tspan>)+\s*)</text>")
+_SVG_TSPAN = re.compile(r'<tspan x="([-+0-9.eE]+)" y="([-+0-9.eE]+)" style="([^"]*)">([^<]*)</tspan>')
+
+
+def _joined_text(svg: str) -> str:
+    """The figure's SVG with each run of glyphs of one style on one baseline in one ``<tspan>``.
+
+    matplotlib writes a label with math (``$T_m$``, a log axis' ``10²``) one positioned
+    ``<tspan>`` per glyph, grouped by font: placed one by one, the PDF's text then reads
+    letter-spaced and out of order ("d e m a n d … π V T m"). Joined, in order of position,
+    each run is one word of text, drawn where the first glyph was (the glyphs keep their own
+    advances, those of the DejaVu fonts the figure was laid out with: :func:`font_paths`)."""
+
+    def joined(match: re.Match) -> str:
+        spans = sorted(
+            ((float(x), y, style, t) for x, y, style, t in _SVG_TSPAN.findall(match.group(1))), key=lambda s: s[0]
+        )
+        runs: list[list] = []
+        for x, y, style, t in spans:
+            if runs and runs[-1][1] == y and runs[-1][2] == style:
+                runs[-1][3] += t
+            else:
+                runs.append([x, y, style, t])
+        return (
+            "<text>" + "".join(f'<tspan x="{x!r}" y="{y}" style="{st}">{t}</tspan>' for x, y, st, t in runs) + "</text>"
+        )
+
+    return _SVG_TEXT.sub(joined, svg)
+
+
+@lru_cache(maxsize=1)
+def font_paths() -> tuple[str, ...]:
+    """The folder of the DejaVu fonts matplotlib ships and the figures are set in (found
+    without importing matplotlib), so that Typst sets the figures' text in their own font."""
+    spec = importlib.util.find_spec("matplotlib")
+    if spec is None or spec.origin is None:
+        return ()
+    folder = Path(spec.origin).parent / "mpl-data" / "fonts" / "ttf"
+    return (str(folder),) if (folder / "DejaVuSans.ttf").is_file() else ()
+
+
 def figure_inputs(doc: Document) -> dict[str, str]:
-    """The SVG figures of the document, keyed as the template reads them (``fig-<section>-<n>``)."""
+    """The SVG figures of the document, keyed as the template reads them (``fig-<section>-<n>``),
+    their text runs joined (:func:`_joined_text`)."""
     out = {}
     for sec in doc.sections:
         for n, fig in enumerate(sec.figures, start=1):
             if fig.kind == "svg":
-                out[f"fig-{sec.number}-{n}"] = fig.svg
+                out[f"fig-{sec.number}-{n}"] = _joined_text(fig.svg)
     return out
 
 
@@ -107,6 +153,7 @@ def pdf(doc: Document) -> bytes:
             format="pdf",
             sys_inputs=figure_inputs(doc),
             ignore_system_fonts=True,
+            font_paths=list(font_paths()),
         )
 
     try:
