@@ -24,12 +24,20 @@ class ResultSpec:
     dimensionless result), :data:`TEXT`, or a one-element tuple ("kN",) for a list of
     quantities. ``si_unit`` is the unit of the value the command computes (SI; defaults to
     ``unit``).
+
+    ``design_action=True`` puts the result on page 1 of the sheet, among the design actions a
+    designer carries forward (in the order the case reports them), with the step that gives it.
+    ``at`` says where it acts: a text in which ``{key}`` stands for the case's result ``key``
+    ("x = {max_moment_at} from the first support"); where the case has no such result, the
+    point is left blank rather than guessed.
     """
 
     key: str
     label: str
     unit: Any
     si_unit: str | None = None
+    design_action: bool = False
+    at: str = ""
 
     @property
     def computed_unit(self) -> str:
@@ -59,7 +67,8 @@ class PerItemSpec:
     ``<prefix><separator><id>`` (``spectral_acceleration@0.2s``).
 
     ``label`` is a template with ``{key}`` (the item's id) and any other fields the command
-    passes to :meth:`item` (e.g. ``{name}``).
+    passes to :meth:`item` (e.g. ``{name}``). ``design_action`` and ``at`` as for
+    :class:`ResultSpec`, for every item.
     """
 
     prefix: str
@@ -67,11 +76,15 @@ class PerItemSpec:
     unit: Any
     si_unit: str | None = None
     separator: str = ":"
+    design_action: bool = False
+    at: str = ""
 
     def item(self, key: str, **fields: Any) -> ResultSpec:
         """The result of one item."""
         label = self.label.format(key=key, **fields)
-        return ResultSpec(f"{self.prefix}{self.separator}{key}", label, self.unit, self.si_unit)
+        return ResultSpec(
+            f"{self.prefix}{self.separator}{key}", label, self.unit, self.si_unit, self.design_action, self.at
+        )
 
     @property
     def declared_prefix(self) -> str:

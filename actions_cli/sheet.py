@@ -101,11 +101,15 @@ class Step:
 
 @dataclass(frozen=True)
 class Result:
-    """A named result of the case (stable key in DESIGN.md) with its label."""
+    """A named result of the case (its stable key, as in the README) with its label; whether
+    page 1 lists it as a design action, and where it acts (see
+    :class:`actions_cli.results.ResultSpec`)."""
 
     key: str
     label: str
     value: Value
+    design_action: bool = False
+    at: str = ""
 
 
 @dataclass(frozen=True)
@@ -301,7 +305,10 @@ class CaseSheet:
             shown = [Quantity.from_si(float(v), spec.computed_unit, spec.unit[0]) for v in value]
         else:
             shown = Quantity.from_si(float(value), spec.computed_unit, spec.unit)
-        self.results[spec.key] = Result(spec.key, label if label is not None else spec.label, shown)
+        shown_label = label if label is not None else spec.label
+        self.results[spec.key] = Result(
+            spec.key, shown_label, shown, getattr(spec, "design_action", False), getattr(spec, "at", "")
+        )
 
     def warn(self, message: str) -> None:
         if message not in self.warnings:

@@ -34,8 +34,22 @@ RESULTS = declare(
 """The member's results (both commands; the target period is each command's own)."""
 
 EFFECT_RESULTS = declare(
-    ResultSpec("support_reactions", "Support reactions (from the first support)", ("kN",), "N"),
-    ResultSpec("max_moment", "Largest bending moment (equivalent static)", "kN*m", "N*m"),
+    ResultSpec(
+        "support_reactions",
+        "Support reactions (from the first support)",
+        ("kN",),
+        "N",
+        design_action=True,
+        at="the supports",
+    ),
+    ResultSpec(
+        "max_moment",
+        "Largest bending moment (equivalent static)",
+        "kN*m",
+        "N*m",
+        design_action=True,
+        at="x = {max_moment_at} from the first support",
+    ),
     ResultSpec("max_moment_at", "Position of the largest moment (from the first support)", "m"),
 )
 """The static action effects of the design force (a member, or a lumped target with a lever arm)."""

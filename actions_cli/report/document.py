@@ -18,7 +18,7 @@ from typing import Any
 from actions_cli import __version__
 from actions_cli.report.references import References
 from actions_cli.report.scope import SCOPES, Scope
-from actions_cli.sheet import CaseSheet, Quantity, Result, value_text
+from actions_cli.sheet import CaseSheet, Result, value_text
 
 TOOL = f"actions-cli {__version__}"
 
@@ -48,13 +48,14 @@ class SignOff:
 
 @dataclass(frozen=True)
 class SummaryRow:
-    """One governing design action on page 1."""
+    """One design action on page 1: what it is, its value, where it acts, what gives it."""
 
     file: str
     case: str
     label: str
     value: str
-    basis: str  # the governing model, or the cited step that gives the value
+    basis: str  # the cited step that gives the value
+    at: str = ""  # the point of application ("x = 2.5 m from the first support"), if it has one
 
 
 @dataclass(frozen=True)
@@ -209,32 +210,53 @@ def _texts(sheet: CaseSheet) -> list[str]:
     return out
 
 
-def _step_of(sheet: CaseSheet, result: Result) -> Any:
-    """The last step whose result is this result's value (the step that computed it)."""
+def _step_of(sheet: CaseSheet, value: Any) -> Any:
+    """The last step whose result is this value (the step that computed it)."""
     for step in reversed(sheet.steps):
-        if step.result == result.value:
+        if step.result == value:
             return step
     return None
 
 
+def _basis(sheet: CaseSheet, result: Result, refs: References, ci: int) -> str:
+    """The step that gives a result ("Step 1.12, [1] Eq. (4a)"); for a list (support reactions,
+    storey forces) the step of the list, or else the steps of its elements."""
+    step = _step_of(sheet, result.value)
+    if step is not None:
+        return f"Step {ci}.{step.number}, {refs.cite(step.reference)}"
+    if isinstance(result.value, list) and result.value:
+        steps: list[Any] = []
+        for v in result.value:  # each element's own step, the last not already taken
+            steps.append(next((s for s in reversed(sheet.steps) if s.result == v and s not in steps), None))
+        if all(steps):
+            numbers = ", ".join(f"{ci}.{s.number}" for s in steps)
+            return f"Steps {numbers}, {refs.cite(steps[0].reference)}"
+    return ""
+
+
+_AT_KEY = re.compile(r"\{([^{}]+)\}")
+
+
+def point_of_application(sheet: CaseSheet, result: Result) -> str:
+    """Where a design action acts: its declared ``at`` text with each ``{key}`` the case's
+    result of that key (blank when the case has no such result)."""
+    keys = _AT_KEY.findall(result.at)
+    if any(k not in sheet.results for k in keys):
+        return ""
+    return _AT_KEY.sub(lambda m: value_text(sheet.results[m.group(1)].value, trim=True), result.at)
+
+
 def summary_rows(part: Part, refs: References, first: int = 1) -> list[SummaryRow]:
-    """The governing design actions of every case of a part (its first case numbered
-    ``first`` on the document), with what governs each."""
+    """The design actions of every case of a part (its first case numbered ``first`` on the
+    document): every result its command declares a design action, in the order the case
+    reports them, with where it acts and the step that gives it."""
     rows = []
-    scope = part.scope
     for ci, sheet in enumerate(part.cases, start=first):
-        for key in scope.design_actions:
-            result = sheet.results.get(key)
-            if result is None or not isinstance(result.value, Quantity):
-                continue
-            step = _step_of(sheet, result)
-            basis = f"Step {ci}.{step.number}, {refs.cite(step.reference)}" if step else ""
-            rows.append(SummaryRow(part.file, sheet.name, result.label, value_text(result.value), basis))
-        governing = sheet.results.get(scope.governing_key) if scope.governing_key else None
-        if governing is not None:
-            step = _step_of(sheet, governing)
-            basis = f"Step {ci}.{step.number}, {refs.cite(step.reference)}" if step else ""
-            rows.append(SummaryRow(part.file, sheet.name, governing.label, value_text(governing.value), basis))
+        for result in sheet.results.values():
+            if result.design_action:
+                value = value_text(result.value)
+                at = point_of_application(sheet, result)
+                rows.append(SummaryRow(part.file, sheet.name, result.label, value, _basis(sheet, result, refs, ci), at))
     return rows
 
 

@@ -20,7 +20,7 @@ class Scope:
     scope: str  # one line, page 1
     assumptions: tuple[str, ...]
     limitations: tuple[str, ...]
-    design_actions: tuple[str, ...]  # result keys shown in the page-1 summary, when present
+    design_actions: tuple[str, ...]  # the package summary's governing action: the first of these a case gives
     governing_key: str | None  # the text result naming the governing model, if any
 
 

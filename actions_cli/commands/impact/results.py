@@ -1,4 +1,4 @@
-"""The impact command's results: key, label and reporting unit, declared once (DESIGN.md)."""
+"""The impact command's results: key, label and reporting unit, declared once (the README lists them)."""
 
 from __future__ import annotations
 
@@ -21,9 +21,9 @@ RESULTS = declare(
     ResultSpec("th_time_of_peak_reaction", "Time of the peak reaction", "s"),
     ResultSpec("th_reaction_force_min", "Largest reverse (rebound) reaction", "kN", "N"),
     ResultSpec("acceleration", "Design acceleration A", "m/s^2"),
-    ResultSpec("displacement", "Design displacement Δ", "mm", "m"),
-    ResultSpec("reaction_force", "Design reaction force F", "kN", "N"),
-    ResultSpec("governing_model", "Governing model", TEXT),
+    ResultSpec("displacement", "Design displacement Δ", "mm", "m", design_action=True, at="the point struck"),
+    ResultSpec("reaction_force", "Design reaction force F", "kN", "N", design_action=True, at="the point struck"),
+    ResultSpec("governing_model", "Governing model", TEXT, design_action=True),
     ResultSpec("nonlinear_displacement", "Non-linear displacement (linearisation)", "mm", "m"),
     ResultSpec("nonlinear_force", "Non-linear force (linearisation)", "kN", "N"),
     ResultSpec("energy_displacement", "Displacement by energy balance", "mm", "m"),

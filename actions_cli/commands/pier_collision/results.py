@@ -1,4 +1,4 @@
-"""The pier-collision command's results: key, label and reporting unit, declared once (DESIGN.md)."""
+"""The pier-collision command's results: key, label and reporting unit, declared once (the README lists them)."""
 
 from __future__ import annotations
 
@@ -18,8 +18,8 @@ RESULTS = declare(
     ResultSpec("th_reaction_force", "2DOF reaction", "kN", "N"),
     ResultSpec("th_contact_force", "2DOF contact force", "kN", "N"),
     ResultSpec("th_reaction_force_min", "2DOF reverse (rebound) reaction", "kN", "N"),
-    ResultSpec("design_force", "Design force F_d", "kN", "N"),
-    ResultSpec("governing_model", "Governing model", TEXT),
+    ResultSpec("design_force", "Design force F_d", "kN", "N", design_action=True, at="the point of impact on the pier"),
+    ResultSpec("governing_model", "Governing model", TEXT, design_action=True),
     *member_target.RESULTS.values(),
     ResultSpec("target_period", "Period of the pier's idealisation the design uses", "s"),
     *member_target.EFFECT_RESULTS.values(),

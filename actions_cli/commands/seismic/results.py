@@ -1,4 +1,4 @@
-"""The seismic command's results: key, label and reporting unit, declared once (DESIGN.md)."""
+"""The seismic command's results: key, label and reporting unit, declared once (the README lists them)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from actions_cli.results import TEXT, ResultSpec, declare
 RESULTS = declare(
     ResultSpec("hazard_factor", "Hazard design factor Z", ""),
     ResultSpec("probability_factor", "Probability factor kp", ""),
-    ResultSpec("kpz", "kpZ", ""),
+    ResultSpec("kpz", "kpZ", "", design_action=True),
     ResultSpec("max_acceleration", "Maximum spectral acceleration Amax", "g0", "m/s**2"),
     ResultSpec("max_velocity", "Maximum spectral velocity Vmax", "mm/s", "m/s"),
     ResultSpec("max_displacement", "Maximum spectral displacement Dmax", "mm", "m"),
@@ -18,17 +18,23 @@ RESULTS = declare(
     ResultSpec("c3", "Coefficient C3", "g0*s**2", "m"),
     ResultSpec("period", "Fundamental period T1", "s"),
     ResultSpec("spectral_shape_factor", "Spectral shape factor Ch(T1)", ""),
-    ResultSpec("spectral_acceleration", "Spectral acceleration RSA(T1)", "g0", "m/s**2"),
+    ResultSpec(
+        "spectral_acceleration", "Spectral acceleration RSA(T1)", "g0", "m/s**2", design_action=True, at="T1 = {period}"
+    ),
     ResultSpec("spectral_velocity", "Spectral velocity RSV(T1)", "mm/s", "m/s"),
     ResultSpec("spectral_displacement", "Spectral displacement RSD(T1)", "mm", "m"),
-    ResultSpec("earthquake_design_category", "Earthquake design category", TEXT),
+    ResultSpec("earthquake_design_category", "Earthquake design category", TEXT, design_action=True),
     ResultSpec("design_coefficient", "Design coefficient", ""),
-    ResultSpec("base_shear", "Base shear V", "kN", "N"),
-    ResultSpec("level_forces", "Level forces Fi (bottom level first)", ("kN",), "N"),
+    ResultSpec("base_shear", "Base shear V", "kN", "N", design_action=True, at="the base of the structure"),
+    ResultSpec(
+        "level_forces", "Level forces Fi (bottom level first)", ("kN",), "N", design_action=True, at="each level"
+    ),
     # unified view (a case with `impact:`)
-    ResultSpec("impact_reaction_force", "Impact reaction force F", "kN", "N"),
+    ResultSpec(
+        "impact_reaction_force", "Impact reaction force F", "kN", "N", design_action=True, at="the point struck"
+    ),
     ResultSpec("impact_displacement", "Impact displacement Δ", "mm", "m"),
-    ResultSpec("governing_action", "Governing action", TEXT),
+    ResultSpec("governing_action", "Governing action", TEXT, design_action=True),
 )
 """Every result a seismic sheet can give."""
 
