@@ -4,11 +4,14 @@ Shared by `actions impact` and `actions pier-collision`. A sheet that runs more 
 of the same action (the paper's simplified model, a time history, a code model) designs for
 the largest unless the case's ``design_model`` says otherwise; the choice and its consequence
 are stated on the sheet, and a warning is given whenever the design value is below another
-model's — the sheet never under-reports the governing action silently.
+model's — the sheet never under-reports the governing action silently. Two models within
+round-off of each other (``math.isclose``, relative 1e-9) are a tie, not one above the other:
+the first listed (the paper's model) governs and no warning is given.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from actions_cli.sheet import CaseSheet, Quantity
@@ -26,17 +29,23 @@ class ModelValue:
     force: float  # [N]
 
 
+def exceeds(force: float, other: float) -> bool:
+    """Whether ``force`` is above ``other`` by more than round-off (a tie is not)."""
+    return force > other and not math.isclose(force, other)
+
+
 def choose(models: list[ModelValue], design_model: str) -> tuple[ModelValue, list[ModelValue]]:
     """The model whose value is the design value, and the models whose values exceed it.
 
-    With ``envelope`` the largest force governs (the first listed wins a tie); otherwise the
-    model named by ``design_model``.
+    With ``envelope`` the largest force governs (the first listed of those tied with it within
+    round-off); otherwise the model named by ``design_model``.
     """
     if design_model == ENVELOPE:
-        chosen = max(models, key=lambda model: model.force)
+        largest = max(model.force for model in models)
+        chosen = next(model for model in models if not exceeds(largest, model.force))
     else:
         chosen = next(model for model in models if model.key == design_model)
-    return chosen, [model for model in models if model.force > chosen.force]
+    return chosen, [model for model in models if exceeds(model.force, chosen.force)]
 
 
 def record_design_force(
@@ -65,7 +74,7 @@ def record_choice(
     display: str = "kN",
 ) -> None:
     """Record the design-force step of a choice made by :func:`choose`, and its warnings."""
-    above = [model for model in models if model.force > chosen.force]
+    above = [model for model in models if exceeds(model.force, chosen.force)]
     forces = r",\ ".join(Quantity.from_si(model.force, "N", display).latex() for model in models)
     symbols = r",\ ".join(model.symbol for model in models)
     result = Quantity.from_si(chosen.force, "N", display)
@@ -97,7 +106,7 @@ def record_choice(
 
 def warn_if_paper_model_below(sheet: CaseSheet, paper: ModelValue, governing: ModelValue, why: str) -> None:
     """Say when the paper's simplified model is below the value the sheet designs for."""
-    if governing is not paper and paper.force < governing.force:
+    if governing is not paper and exceeds(governing.force, paper.force):
         sheet.warn(
             f"The {paper.name} ({Quantity.from_si(paper.force, 'N', 'kN').text()}) is below the {governing.name} "
             f"({Quantity.from_si(governing.force, 'N', 'kN').text()}; ratio {paper.force / governing.force:.3g}): "

@@ -341,6 +341,12 @@ def record_effects(sheet: CaseSheet, effects: Effects) -> None:
     sheet.report(EFFECT_RESULTS["support_reactions"], list(loads.reactions))
     sheet.report(EFFECT_RESULTS["max_moment"], loads.max_moment)
     sheet.report(EFFECT_RESULTS["max_moment_at"], loads.max_moment_at)
+    if len(loads.max_moment_positions) > 1:
+        where = ", ".join(Quantity.from_si(x, "m", "m").text(trim=True) for x in loads.max_moment_positions)
+        sheet.notes.append(
+            f"The largest moment, {Quantity.from_si(loads.max_moment, 'N*m', 'kN*m').text()}, occurs at "
+            f"x = {where} from the first support (equal within round-off); max_moment_at gives the first."
+        )
     sheet.notes.append(DYNAMIC_NOTE)
 
 

@@ -19,7 +19,8 @@ load point, so its largest magnitude is at one of them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 from actions_cli.formula import Formula, formula
 from actions_cli.mechanics.members import check_impact_height
@@ -276,12 +277,15 @@ MOMENTS: dict[str, tuple[Effect, ...]] = {
 @dataclass(frozen=True)
 class PointLoadEffects:
     """Reactions (N, from the first support), the candidate moments (N·m) with their
-    positions (m), and the largest moment with its position (the first of equal ones)."""
+    positions (m), and the largest moment with its position (the first of equal ones) and the
+    positions of every moment equal to it within round-off (a fixed-ended member struck at
+    midspan: both supports and the load point)."""
 
     reactions: tuple[float, ...]
     moments: tuple[tuple[str, float, float], ...]  # (symbol, value, x)
     max_moment: float
     max_moment_at: float
+    max_moment_positions: tuple[float, ...] = field(default=())
 
 
 def _evaluate(effect: Effect, F: float, L: float, a: float) -> float:
@@ -293,5 +297,6 @@ def point_load_effects(support: str, F: float, L: float, a: float) -> PointLoadE
     check_impact_height(support, L, a)
     reactions = tuple(_evaluate(e, F, L, a) for e in REACTIONS[support])
     moments = tuple((e.symbol, _evaluate(e, F, L, a), e.at(L, a)) for e in MOMENTS[support])
-    _, largest, at = max(moments, key=lambda m: abs(m[1]))  # max() keeps the first of equals
-    return PointLoadEffects(reactions, moments, largest, at)
+    _, largest, _ = max(moments, key=lambda m: abs(m[1]))
+    tied = tuple(x for _, M, x in moments if math.isclose(abs(M), abs(largest)))
+    return PointLoadEffects(reactions, moments, largest, tied[0], tied)
