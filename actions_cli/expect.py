@@ -1,6 +1,6 @@
 """`expect:` blocks: read expected results with tolerances, and compare them with a sheet.
 
-Forms (DESIGN.md): ``"4.08 kN ± 1%"`` (relative), ``"1.818 m/s ± 0.01 m/s"`` (absolute),
+Forms (README, "Case files"): ``"4.08 kN ± 1%"`` (relative), ``"1.818 m/s ± 0.01 m/s"`` (absolute),
 ``"4.08 kN"`` (default tolerance 0.1 %), a bare number for a dimensionless result, text for
 a text result (``II``), and a list of these for list results (``level_forces``). ``+/-``
 may be written for ``±``.

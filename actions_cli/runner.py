@@ -176,7 +176,7 @@ def compute(loaded: LoadedFile) -> list[CaseSheet]:
 
 
 def to_json(loaded: LoadedFile, sheets: list[CaseSheet]) -> dict[str, Any]:
-    """DESIGN.md's JSON form of one file's results."""
+    """The JSON form of one file's results (README, "JSON output")."""
     return {"command": loaded.command, "file": str(loaded.path), "cases": [s.to_json() for s in sheets]}
 
 

@@ -48,7 +48,7 @@ Value = Quantity | str | list[Quantity]
 
 
 def value_to_json(value: Value) -> Any:
-    """JSON form of a result value (DESIGN.md: quantities as {value, unit}, text as text)."""
+    """JSON form of a result value (README, "JSON output": quantities as {value, unit}, text as text)."""
     if isinstance(value, Quantity):
         return value.to_json()
     if isinstance(value, list):

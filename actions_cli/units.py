@@ -67,7 +67,7 @@ KINDS: dict[str, Kind] = {
     ]
 }
 
-# Display unit for each SI unit string used by the formulas (by kind, DESIGN.md).
+# Display unit for each SI unit string used by the formulas (by kind: docs/architecture.md, "Units").
 DISPLAY_FOR_SI = {
     "kg": "kg",
     "m": "m",
@@ -452,7 +452,7 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
 
 
 def display_unit(si_unit: str) -> str:
-    """The unit a sheet shows an SI quantity in (DESIGN.md: display units by kind)."""
+    """The unit a sheet shows an SI quantity in (by kind: docs/architecture.md, "Units")."""
     return DISPLAY_FOR_SI.get(si_unit, si_unit)
 
 

@@ -1,4 +1,4 @@
-"""Batch runs (issue 14): `--jobs N` gives byte for byte what a serial run gives, all or
+"""Batch runs: `--jobs N` gives byte for byte what a serial run gives, all or
 nothing still holds with workers, folders are accepted, the progress bar and the closing
 summary line."""
 

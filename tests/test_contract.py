@@ -1,4 +1,4 @@
-"""The JSON/YAML contract users' scripts rely on (DESIGN.md): result keys and value forms.
+"""The JSON/YAML contract users' scripts rely on (README: "Case files", "JSON output"): result keys and value forms.
 
 The key lists below are copied from the contract; a change here is a contract change and
 must be made deliberately.

@@ -1,4 +1,4 @@
-"""Every Formula of the seismic core is dimensionally consistent (issue 10, point 5).
+"""Every Formula of the seismic core is dimensionally consistent.
 
 Walks the formulas of ``mechanics/spectrum.py`` and ``provisions/as1170_4.py`` (module
 attributes and the branches of their piecewise formulas), calls each with pint Quantities in

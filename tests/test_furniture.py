@@ -1,4 +1,4 @@
-"""Sheet furniture (issue 13, item 1): title block, sign-off, revisions, page-1 summary,
+"""Sheet furniture: title block, sign-off, revisions, page-1 summary,
 assumptions and limitations, references and "[n] …" citations, in Markdown and HTML alike."""
 
 from __future__ import annotations

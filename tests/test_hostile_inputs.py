@@ -1,4 +1,4 @@
-"""Hostile and careless inputs (issue 9, input half; issue 8 §3).
+"""Hostile and careless inputs (the README, "Bad input").
 
 Each corpus entry is an audit reproducer or a variant of it. Every one must exit 2 with a
 located message (``FILE:LINE: key.path: ...``), print no traceback, finish within seconds,
@@ -391,7 +391,7 @@ CORPUS += [
         ["expected a force", "(a length)"],
     ),
 ]
-# --- §3 of issue 8: a per-cent slip beyond the range is an error with the % hint
+# --- a per-cent slip beyond the range is an error with the % hint
 CORPUS += [
     (
         "damping-five",
@@ -409,7 +409,7 @@ CORPUS += [
         "cases[0].pier.damping",
         ["write '5 %'"],
     ),
-    # issue 8: the design-model choice is one of three words
+    # the design-model choice is one of three words
     (
         "design-model-unknown",
         "impact",
@@ -504,7 +504,7 @@ def test_messages_echo_at_most_about_80_characters(tmp_path, cli):
 
 
 def test_every_case_and_every_rule_reported_in_one_run(tmp_path, cli):
-    """Issue 8 §3: a missing key in one case, both velocity and drop_height in another,
+    """A missing key in one case, both velocity and drop_height in another,
     stiffness and period in a third, and in a fourth the either/or rule with a missing field."""
     cases = [
         ("a", "{mass: 10 kg, velocity: 10 m/s}", TARGET),

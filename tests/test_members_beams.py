@@ -453,7 +453,7 @@ def test_member_target_lumped_terms_and_a_single_idealisation():
     assert [i.name for i in s.idealisations] == ["rayleigh"]
 
 
-# --------------------------------------------------------------------------- figures (issue 12, section 3)
+# --------------------------------------------------------------------------- figures
 
 
 def test_time_history_draws_a_linear_reaction_once_with_a_displacement_axis():

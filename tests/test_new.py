@@ -1,4 +1,4 @@
-"""`actions new` (issue 14): a commented starter case file that runs as it is, lists every
+"""`actions new`: a commented starter case file that runs as it is, lists every
 field, passes `actions check`, and is never written over an existing file."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""`actions package` (issue 13, item 4): one bound calculation package from many case files."""
+"""`actions package`: one bound calculation package from many case files."""
 
 from __future__ import annotations
 
@@ -75,7 +75,7 @@ def test_examples_package_page_count_and_contents(examples_pdf):
         assert title in pages[page - 1], (title, page)
     # page count: each file starts on a new page after the summary, appendices at the end
     assert len(pages) == top[-1][1]  # appendix B is the last page
-    assert 100 <= len(pages) <= 200  # the three member-target examples (issue 12) add about 19 pages
+    assert 100 <= len(pages) <= 200  # the three member-target examples add about 19 pages
 
 
 def test_every_page_is_numbered_continuously(examples_pdf):

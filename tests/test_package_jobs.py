@@ -1,4 +1,4 @@
-"""`actions package --jobs 2` writes the same bytes as a serial run (issue 14: batch commands)."""
+"""`actions package --jobs 2` writes the same bytes as a serial run."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""`--format pdf` (issue 13, item 2): Typst-typeset sheets, read back with pypdf."""
+"""`--format pdf`: Typst-typeset sheets, read back with pypdf."""
 
 from __future__ import annotations
 
@@ -36,7 +36,7 @@ def _pages(data: bytes) -> list[str]:
     return [page.extract_text() for page in pypdf.PdfReader(io.BytesIO(data)).pages]
 
 
-# --------------------------------------------------------------------------- the done-when of the issue
+# --------------------------------------------------------------------------- what a PDF sheet must be
 
 
 def test_every_page_has_the_header_and_sheet_number(tmp_path, cli):

@@ -1,4 +1,4 @@
-"""`actions pier-collision` (issue 5): case validation, the demand models, code loads, the CLI.
+"""`actions pier-collision`: case validation, the demand models, code loads, the CLI.
 
 Expected numbers are worked values of EN 1991-1-7:2006 Annex C, Eq. (C.1) and of the unified
 model's Section 5 (computed by hand), hand calculations shown next to each assertion, or an

@@ -1,4 +1,4 @@
-"""`actions schema` (issue 14): the JSON Schema of each command's case files, from the
+"""`actions schema`: the JSON Schema of each command's case files, from the
 validation models; the committed schemas/ are what it generates; every example validates
 and names its schema on its first line; the schema rejects structural mistakes."""
 

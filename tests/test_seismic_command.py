@@ -400,7 +400,7 @@ def test_unified_view_writes_the_combined_figure(cli, case_file, tmp_path):
 # JSON, reports, determinism, laziness
 # ---------------------------------------------------------------------------------------
 
-CONTRACT_KEYS = set(CONTRACTS["seismic"])  # the DESIGN.md list, declared once in test_contract
+CONTRACT_KEYS = set(CONTRACTS["seismic"])  # the README's list, declared once in test_contract
 
 
 def test_json_output_keys(cli):
@@ -410,7 +410,7 @@ def test_json_output_keys(cli):
     doc = json.loads(result.stdout)
     assert doc["command"] == "seismic" and doc["file"] == str(path)
     r = doc["cases"][0]["results"]
-    assert set(r) == CONTRACT_KEYS  # exactly the DESIGN.md keys for a case without an impact
+    assert set(r) == CONTRACT_KEYS  # exactly the README's keys for a case without an impact
     from actions_cli.units import registry
 
     assert r["spectral_acceleration"]["unit"] == "g0"

@@ -1,4 +1,4 @@
-"""What the seismic and pier-collision sheets say (issue 8, sections 4 and 5).
+"""What the seismic and pier-collision sheets say.
 
 The references are those of the published documents (AS 1170.4–2007 with Amendment 2,
 AS/NZS 1170.0 Appendix F, EN 1991-1-7:2006 Annex C), checked against secondary public

@@ -1,4 +1,4 @@
-"""The command shape of issue 10: solve (SI values, no sheet) → typed result → record (sheet).
+"""The command shape (docs/architecture.md): solve (SI values, no sheet) → typed result → record (sheet).
 
 Checks: impact's solve is pure and its result is what the sheet reports; a step recorded with a
 solved value is checked against its formula (CHECK_STEPS, set by conftest); results are

@@ -1,4 +1,4 @@
-"""The terminal (issue 14): the results table at 80 columns cuts nothing; wide terminals get
+"""The terminal: the results table at 80 columns cuts nothing; wide terminals get
 the full table; warnings as text on stderr; `actions check` one line per file."""
 
 from __future__ import annotations

@@ -72,7 +72,7 @@ def test_format_number():
     assert units.format_number(0.0) == "0"
 
 
-# --- one number and one unit (issue 9): traps refused, engineers' units accepted
+# --- one number and one unit: traps refused, engineers' units accepted
 
 
 @pytest.mark.parametrize(

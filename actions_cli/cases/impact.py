@@ -1,4 +1,4 @@
-"""The `actions impact` case: a projectile striking a target (DESIGN.md, "impact")."""
+"""The `actions impact` case: a projectile striking a target (README, "Case files", `impact`)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """A struck member described by its geometry (``member:``): the target of `actions impact` and
-the pier of `actions pier-collision` (DESIGN.md; README, "member targets").
+the pier of `actions pier-collision` (README, "Member targets").
 
 Fields (SI after parsing)::
 

@@ -1,4 +1,4 @@
-"""The `actions pier-collision` case: a vehicle striking a bridge pier (DESIGN.md, "pier-collision").
+"""The `actions pier-collision` case: a vehicle striking a bridge pier (README, "Case files", `pier-collision`).
 
 Fields (SI after parsing)::
 

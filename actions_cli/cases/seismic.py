@@ -1,6 +1,6 @@
-"""The `actions seismic` case: earthquake actions to AS 1170.4–2007 (DESIGN.md, "seismic").
+"""The `actions seismic` case: earthquake actions to AS 1170.4–2007 (README, "Case files", `seismic`).
 
-Fields (SI floats after parsing; see DESIGN.md for the YAML form)::
+Fields (SI floats after parsing; see the README for the YAML form)::
 
     site:            location (Table 3.2) or hazard_factor; subsoil_class Ae..Ee;
                      minimum_hazard_factor (default true: the Amendment 2 floor Z ≥ 0.08)
@@ -33,7 +33,7 @@ from actions_cli.cases.impact import Projectile
 from actions_cli.errors import shown
 from actions_cli.provisions import as1170_0, as1170_4
 
-#: Tolerance on Σ levels' weights against seismic_weight (the issue: agree within 1 %).
+#: Tolerance on Σ levels' weights against seismic_weight (README: they must agree within 1 %).
 WEIGHT_AGREEMENT = 0.01
 
 SECONDS_PER_YEAR = 365.25 * 86400.0  # pint's "year" (Julian year)

@@ -1,5 +1,5 @@
 """`actions pier-collision`: a vehicle striking a bridge pier, from first principles, against
-code loads (issue 5).
+code loads.
 
 Turns a validated :class:`~actions_cli.cases.pier_collision.PierCollisionCase` into a
 :class:`~actions_cli.sheet.CaseSheet`:
@@ -17,13 +17,13 @@ Turns a validated :class:`~actions_cli.cases.pier_collision.PierCollisionCase` i
    cover the first-principles demand; JSON key ``utilisation:<id>``) and the impact speed this
    vehicle may have for its demand to equal the load.
 
-Result keys (DESIGN.md): ``impact_speed``, ``vehicle_period``, ``pier_period``,
+Result keys (README, `pier-collision`): ``impact_speed``, ``vehicle_period``, ``pier_period``,
 ``pier_mass``, ``pier_stiffness``, ``target_velocity``, ``generalised_force``,
 ``en_annex_c_force``, ``en_annex_c_duration``, ``th_reaction_force``, ``th_contact_force``,
 ``design_force``, ``governing_model``, and per code load ``code_load:<id>`` and
 ``utilisation:<id>``.
 
-Additions to DESIGN.md's contract (issue 5):
+Contract details (README, `pier-collision`):
 
 - ``covered_speed:<id>``: the impact speed at the pier at which this vehicle's design force
   equals code load ``<id>`` (every model is linear in the speed for linear springs, so it is
