@@ -70,3 +70,43 @@ def test_the_figures_font_is_given_to_typst():
     (folder,) = pdf.font_paths()
     assert folder.endswith("ttf")
     assert (Path(folder) / "DejaVuSans.ttf").is_file()
+
+
+FOUR_CASES = """\
+command: impact
+project: {title: Headers, job: J-1}
+cases:
+""" + "".join(
+    f"""  - name: M{n}
+    projectile: {{mass: {5 * n} kg, velocity: 8 m/s, restitution: 0.5, stiffness: 40 kN/m}}
+    target: {{mass: 100 kg, period: 0.2 s}}
+"""
+    for n in range(1, 5)
+)
+
+
+def test_running_headers_name_the_cases_whose_content_is_on_the_page(case_file):
+    """Each page's header names every case with a step or a figure on the page (a page of case
+    3's figures on which case 4 starts names both), and no case that is not on it."""
+    path = case_file(FOUR_CASES)
+    loaded = runner.load_file(path, None)
+    sheets = runner.compute(loaded)
+    part = document.part(loaded, sheets, runner.figures(loaded, sheets))
+    data = pdf.pdf(document.build(runner.part_project(loaded), [part]))
+    pages = [page.extract_text() for page in pypdf.PdfReader(io.BytesIO(data)).pages]
+    seen_both, started = False, False
+    for n, text in enumerate(pages, start=1):
+        (header,) = [line for line in text.splitlines() if "Rev —" in line]
+        named = set(re.findall(r"([1-4])\. M\1", header))
+        body = text.replace(header, "")
+        headings = set(re.findall(r"^([1-4])\. M\1$", body, re.M))
+        started |= bool(headings)
+        if not started:  # the title block and summary: no case's content
+            assert not named, f"page {n}: header {header!r}"
+            continue
+        content = set(re.findall(r"^([1-4])\.\d+ [A-Z]", body, re.M)) | set(re.findall(r"Figure ([1-4])\.\d", body))
+        content |= headings
+        assert content <= named, f"page {n}: header {header!r} misses cases {content - named}"
+        assert named <= content or "References" in header, f"page {n}: header {header!r}, content {content}"
+        seen_both |= len(named) > 1
+    assert seen_both  # some page holds the end of one case and the start of the next
