@@ -102,6 +102,9 @@ def build(paths: list[Path], out: Path, jobs: int = 1) -> Package:
             outcomes += checked
             part = document.part(lf, sheets, drawn)
             part.expectations = (sum(o.ok for o in checked), len(checked))
+            part.unmet = [
+                document.UnmetExpectation(o.file, o.case, o.key, o.expected, o.got) for o in checked if not o.ok
+            ]
             parts.append(part)
     doc = document.build(project, parts, package=True)
     if fmt == "pdf":

@@ -70,6 +70,17 @@ class CaseRow:
     warnings: int
 
 
+@dataclass(frozen=True)
+class UnmetExpectation:
+    """One ``expect:`` value a case does not meet (the package's appendix B)."""
+
+    file: str
+    case: str
+    key: str
+    expected: str
+    got: str
+
+
 @dataclass
 class Part:
     """One input file's calculation: its cases and what its header says."""
@@ -83,6 +94,7 @@ class Part:
     cases: list[CaseSheet]
     figures: dict[int, list[Any]]
     expectations: tuple[int, int] = (0, 0)  # (met, checked), for the package's appendix B
+    unmet: list[UnmetExpectation] = field(default_factory=list)  # the package's appendix B
 
     @property
     def sha12(self) -> str:
@@ -201,6 +213,17 @@ class Document:
     def expectations(self) -> tuple[int, int]:
         met = sum(p.expectations[0] for p in self.parts)
         return met, sum(p.expectations[1] for p in self.parts)
+
+    @property
+    def unmet(self) -> list[UnmetExpectation]:
+        """Every expectation not met, file by file."""
+        return [u for p in self.parts for u in p.unmet]
+
+    @property
+    def not_met_statement(self) -> str:
+        """ "N of M expectations not met" when any is not met (the cover and the summary), else ""."""
+        met, total = self.expectations
+        return f"{total - met} of {total} expectations not met (appendix B)" if met < total else ""
 
 
 def _texts(sheet: CaseSheet) -> list[str]:
