@@ -34,8 +34,22 @@ RESULTS = declare(
 """The member's results (both commands; the target period is each command's own)."""
 
 EFFECT_RESULTS = declare(
-    ResultSpec("support_reactions", "Support reactions (from the first support)", ("kN",), "N"),
-    ResultSpec("max_moment", "Largest bending moment (equivalent static)", "kN*m", "N*m"),
+    ResultSpec(
+        "support_reactions",
+        "Support reactions (from the first support)",
+        ("kN",),
+        "N",
+        design_action=True,
+        at="the supports",
+    ),
+    ResultSpec(
+        "max_moment",
+        "Largest bending moment (equivalent static)",
+        "kN*m",
+        "N*m",
+        design_action=True,
+        at="x = {max_moment_at} from the first support",
+    ),
     ResultSpec("max_moment_at", "Position of the largest moment (from the first support)", "m"),
 )
 """The static action effects of the design force (a member, or a lumped target with a lever arm)."""
@@ -327,6 +341,12 @@ def record_effects(sheet: CaseSheet, effects: Effects) -> None:
     sheet.report(EFFECT_RESULTS["support_reactions"], list(loads.reactions))
     sheet.report(EFFECT_RESULTS["max_moment"], loads.max_moment)
     sheet.report(EFFECT_RESULTS["max_moment_at"], loads.max_moment_at)
+    if len(loads.max_moment_positions) > 1:
+        where = ", ".join(Quantity.from_si(x, "m", "m").text(trim=True) for x in loads.max_moment_positions)
+        sheet.notes.append(
+            f"The largest moment, {Quantity.from_si(loads.max_moment, 'N*m', 'kN*m').text()}, occurs at "
+            f"x = {where} from the first support (equal within round-off); max_moment_at gives the first."
+        )
     sheet.notes.append(DYNAMIC_NOTE)
 
 
