@@ -11,6 +11,8 @@ from pathlib import Path
 
 import typer
 
+from actions_cli import registry
+
 EXIT_OK, EXIT_FAILED, EXIT_INPUT = 0, 1, 2
 
 app = typer.Typer(
@@ -165,13 +167,8 @@ def _register(command: str, summary: str) -> None:
     app.command(name=command, help=summary)(run)
 
 
-_register("impact", "Projectile or falling-object impact on a target (paper Sections 4–5).")
-_register("seismic", "Earthquake actions to AS 1170.4-2007: spectra, A–V–D model, equivalent static analysis.")
-_register("pier-collision", "Vehicle collision with a bridge pier, from first principles, against code loads.")
-_register(
-    "spectrum",
-    "Response spectra of ground records and pulses in four formats, with the tri-linear A–V–D fit (paper Section 3).",
-)
+for _entry in registry.ENTRIES:  # the commands are imported only when run
+    _register(_entry.name, _entry.help)
 
 
 @app.command()
@@ -238,9 +235,7 @@ def package(
 
 
 def _command_names() -> list[str]:
-    from actions_cli import commands
-
-    return list(commands.MODULES)
+    return list(registry.NAMES)
 
 
 def _known_command(name: str | None) -> str | None:

@@ -196,7 +196,7 @@ def starter(command: str) -> str:
 
     definition = commands.load(command)
     model = definition.case_model
-    case = {"name": f"Example {command} case", **(model.STARTER or required_values(model))}
+    case = {"name": f"Example {command} case", **(definition.starter or required_values(model))}
     data = {"command": command, "project": {"title": f"Example — actions {command}"}, "cases": [case]}
     try:
         validated, _ = validate_file(data, {}, "(starter)", model, commands.result_units(definition))

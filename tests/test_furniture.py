@@ -12,7 +12,7 @@ from conftest import EXAMPLES, ROOT, SECTION4, assert_rejected
 
 from actions_cli.report.render import md_text
 from actions_cli.report.references import DOCUMENTS, References, mentioned, parts
-from actions_cli.report.scope import SCOPES
+from actions_cli import commands
 from actions_cli.units import format_number
 
 FULL = """\
@@ -144,7 +144,7 @@ def test_summary_cites_the_step_that_gives_each_value(tmp_path, cli):
 def test_assumptions_are_written_once_per_command(tmp_path, cli, case_file):
     path = case_file(FULL, "canopy.yaml")
     md, _ = _sheets(cli, path, tmp_path / "r")
-    scope = SCOPES["impact"]
+    scope = commands.load("impact").scope
     assert md.count("## Assumptions and limitations") == 1
     for text in scope.assumptions + scope.limitations:
         cited = References.of(["Unified model"]).cite(text)

@@ -636,7 +636,7 @@ def test_every_example_result_has_its_declared_unit(module):
     from actions_cli import commands, runner
 
     ureg = units.registry()
-    declared = commands.result_units(module.DEFINITION)
+    declared = commands.result_units(commands.load(module.COMMAND))
     seen = set()
     for path in sorted((EXAMPLES / module.COMMAND).glob("*.yaml")):
         loaded = runner.load_file(path, None)

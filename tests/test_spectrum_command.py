@@ -96,7 +96,7 @@ def test_json_keys_units_and_the_plateau(cli):
     doc = json.loads(result.stdout)
     assert doc["command"] == "spectrum"
     ground, half_sine, collision = doc["cases"]
-    declared = commands.result_units(cmd.DEFINITION)
+    declared = commands.result_units(commands.load("spectrum"))
     for case in doc["cases"]:
         for key, value in case["results"].items():
             assert value["unit"] == declared.unit(key), key
@@ -116,9 +116,9 @@ def test_json_keys_units_and_the_plateau(cli):
 def test_contract_keys_and_prefixes_are_declared():
     assert list(cmd.RESULT_KEYS) == CONTRACT_KEYS
     for name in PER_PERIOD:
-        assert commands.is_result_key(cmd.DEFINITION, f"{name}@0.2s")
-        assert not commands.is_result_key(cmd.DEFINITION, f"{name}@")
-        assert not commands.is_result_key(cmd.DEFINITION, f"{name}:0.2s")
+        assert commands.is_result_key(commands.load("spectrum"), f"{name}@0.2s")
+        assert not commands.is_result_key(commands.load("spectrum"), f"{name}@")
+        assert not commands.is_result_key(commands.load("spectrum"), f"{name}:0.2s")
 
 
 def test_prefix_forms_are_general():

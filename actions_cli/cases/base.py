@@ -16,10 +16,11 @@ from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 from pydantic_core import PydanticCustomError
 
-from actions_cli import expect, units, yamlio
+from actions_cli import expect, registry, units, yamlio
 from actions_cli.errors import MAX_ECHO, InputError, Problem, ProvisionLookupError, shown
 
-COMMANDS = ("impact", "seismic", "pier-collision", "spectrum")
+COMMANDS = registry.NAMES
+"""The commands a case file may name (``command:``), from :data:`actions_cli.registry.ENTRIES`."""
 
 MAX_CASES = yamlio.MAX_CASES
 

@@ -12,16 +12,16 @@ history and the design values, :mod:`.record` writes the steps, :mod:`.time_hist
 from __future__ import annotations
 
 from actions_cli.cases.impact import ImpactCase
-from actions_cli.commands import Command, member_target
+from actions_cli.commands import member_target
 from actions_cli.results import reporting_units
 from actions_cli.sheet import CaseSheet
 
 from . import member
 from .record import projectile_inputs, record
-from .results import RESULTS, SUMMARY_KEYS
+from .results import RESULTS
 from .solve import ImpactResult, solve
 
-__all__ = ["DEFINITION", "RESULTS", "ImpactResult", "build", "projectile_inputs", "record", "solve"]
+__all__ = ["RESULTS", "ImpactResult", "build", "projectile_inputs", "record", "solve"]
 
 COMMAND = "impact"
 
@@ -39,7 +39,3 @@ def build(case: ImpactCase, sheet: CaseSheet | None = None) -> CaseSheet:
         effects = member_target.solve_lever_arm(result.design.F, case.target.lever_arm)
         member_target.record_effects(sheet, effects)
     return sheet
-
-
-DEFINITION = Command(COMMAND, ImpactCase, RESULT_KEYS, SUMMARY_KEYS, build)
-"""The command as the runner sees it (actions_cli.commands.Command)."""

@@ -52,7 +52,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from actions_cli.commands import Command, member_target
+from actions_cli.commands import member_target
 from actions_cli.cases.pier_collision import PierCollisionCase
 from actions_cli.results import prefix_units, reporting_units
 from actions_cli.mechanics.member_target import MemberSolution
@@ -99,7 +99,6 @@ __all__ = [
     "CHART_SPREAD",
     "COMMAND",
     "COVERED_SPEED_RTOL",
-    "DEFINITION",
     "EFFECTIVE_MASS_RATIO_LIMIT",
     "GOVERNING",
     "RESULTS",
@@ -230,7 +229,3 @@ def _record_member_runs(sheet: CaseSheet, result: PierCollisionResult) -> None:
 def build(case: PierCollisionCase) -> CaseSheet:
     """The calculation sheet of one pier-collision case."""
     return record(CaseSheet(name=case.name, command=COMMAND), case, solve(case))
-
-
-DEFINITION = Command(COMMAND, PierCollisionCase, RESULT_KEYS, SUMMARY_KEYS, build, RESULT_KEY_PREFIXES)
-"""The command as the runner sees it (actions_cli.commands.Command)."""

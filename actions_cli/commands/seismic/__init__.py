@@ -44,12 +44,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands import Command
 from actions_cli.commands.seismic import hazard, spectrum
 from actions_cli.commands.seismic._common import CORNER_NOTE, EDITION_NOTE
 from actions_cli.commands.seismic.figures import add_figures
 from actions_cli.commands.seismic.inputs import record_inputs
-from actions_cli.commands.seismic.results import RESULTS, SUMMARY_KEYS
+from actions_cli.commands.seismic.results import RESULTS
 from actions_cli.commands.seismic.structure import Structure, il1_exempt, record_structure, solve_structure
 from actions_cli.commands.seismic.unified import UnifiedView, record_unified, solve_unified
 from actions_cli.provisions import as1170_4
@@ -155,7 +154,3 @@ def record(sheet: CaseSheet, case: SeismicCase, result: SeismicResult) -> CaseSh
 def build(case: SeismicCase) -> CaseSheet:
     """The calculation sheet of one seismic case."""
     return record(CaseSheet(name=case.name, command=COMMAND), case, solve(case))
-
-
-DEFINITION = Command(COMMAND, SeismicCase, RESULT_KEYS, SUMMARY_KEYS, build)
-"""The command as the runner sees it (actions_cli.commands.Command)."""

@@ -1,0 +1,65 @@
+"""The declaration of `actions impact` (:class:`actions_cli.commands.Command`)."""
+
+from __future__ import annotations
+
+from actions_cli.cases.impact import ImpactCase
+from actions_cli.commands import Command, Scope
+from actions_cli.commands.impact import build, member, record, solve
+from actions_cli.commands.impact.results import RESULTS, SUMMARY_KEYS
+from actions_cli.sheet import CaseSheet
+
+
+SCOPE = Scope(
+    "impact",
+    "Impact of a projectile or falling object",
+    "Impact actions of a projectile or falling object on a target (Unified model, Sections 4–5), "
+    "with a two-degree-of-freedom time history.",
+    (
+        "The target is a single-degree-of-freedom oscillator: an effective mass on a linear spring "
+        "(or a stated capacity backbone), with viscous damping in the time history.",
+        "Momentum is transferred at the instant of contact with the stated coefficient of "
+        "restitution (Unified model, Eq. (4a)); the projectile is rigid unless a contact stiffness "
+        "or period is given.",
+        "The design values are the envelope of the models the sheet runs, unless the case names "
+        "one model (design_model).",
+    ),
+    (
+        "No local effects (penetration, punching, perforation, spalling) and no member capacity "
+        "check: the sheet gives actions, not resistances.",
+        "No strain-rate effects on the target's stiffness or strength. Higher modes are not analysed: a "
+        "member target is idealised by its static shape (Rayleigh) or its first mode, and the sheet "
+        "warns where the two differ enough for higher modes to matter.",
+        "Load factors and load combinations are not applied.",
+    ),
+    ("reaction_force", "displacement"),
+    "governing_model",
+)
+
+REFS = ("paper", "biggs")
+"""The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
+
+
+def solve_case(case: ImpactCase):
+    """The typed result of an impact case: an :class:`~actions_cli.commands.impact.ImpactResult`,
+    or a member target's :class:`~actions_cli.commands.impact.member.MemberImpactResult`."""
+    return member.solve(case) if case.target.member is not None else solve(case)
+
+
+def record_case(sheet: CaseSheet, case: ImpactCase, result) -> CaseSheet:
+    """The solved case on ``sheet`` (a member target's steps, or the lumped target's)."""
+    if case.target.member is not None:
+        return member.record(sheet, case, result)
+    return record(sheet, case, result)
+
+
+COMMAND = Command(
+    name="impact",
+    case_model=ImpactCase,
+    solve=solve_case,
+    record=record_case,
+    results=RESULTS,
+    summary_keys=SUMMARY_KEYS,
+    scope=SCOPE,
+    references=REFS,
+    build=build,  # a member target, or a lumped target's base shear and moment: actions_cli.commands.impact.build
+)

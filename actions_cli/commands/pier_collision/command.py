@@ -1,0 +1,47 @@
+"""The declaration of `actions pier-collision` (:class:`actions_cli.commands.Command`)."""
+
+from __future__ import annotations
+
+from actions_cli.cases.pier_collision import PierCollisionCase
+from actions_cli.commands import Command, Scope
+from actions_cli.commands.pier_collision import record, solve
+from actions_cli.commands.pier_collision.results import PER_CODE_LOAD, RESULTS, SUMMARY_KEYS
+
+
+SCOPE = Scope(
+    "pier-collision",
+    "Vehicle collision with a bridge pier",
+    "Vehicle collision actions on a bridge pier from first principles (Unified model, Section 5) and "
+    "to EN 1991-1-7:2006 Annex C, compared with code equivalent static loads.",
+    (
+        "The vehicle is a mass on a linear crushing spring; the pier is a lumped mass on a spring "
+        "(given, or from an Euler–Bernoulli column with its Rayleigh effective mass at the impact "
+        "point).",
+        "Contact is compression-only: loading on the vehicle's crushing stiffness, unloading by "
+        "the coefficient of restitution ν (the preset's or as given); the pier's support has "
+        "viscous damping.",
+        "The speed at the pier follows the stated approach distance and deceleration (EN 1991-1-7:2006 Annex C, C.3).",
+    ),
+    (
+        "No member capacity check and no local effects at the contact: the sheet gives actions, not resistances.",
+        "The design force is a first-principles demand; the code loads it is compared with are quoted, not re-derived.",
+        "Load factors and load combinations are not applied.",
+    ),
+    ("design_force",),
+    "governing_model",
+)
+
+REFS = ("paper", "en1991-1-7", "aashto", "as5100.2", "as1170.1", "jcss", "biggs")
+"""The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
+
+COMMAND = Command(
+    name="pier-collision",
+    case_model=PierCollisionCase,
+    solve=solve,
+    record=record,  # adds the figures
+    results=RESULTS,
+    summary_keys=SUMMARY_KEYS,
+    scope=SCOPE,
+    references=REFS,
+    per_item=tuple(PER_CODE_LOAD),
+)
