@@ -25,7 +25,6 @@ import pint
 
 from actions_cli import units, yamlio
 from actions_cli.errors import Problem, shown
-from actions_cli.sheet import Quantity, Value
 
 DEFAULT_RELATIVE = 1e-3
 MAX_RELATIVE = 1.0  # a tolerance above 100 % accepts any value of either sign: it checks nothing
@@ -86,14 +85,14 @@ class Expected:
     abs_tol: float | None = None  # in ``unit``
     exact: str | None = None
 
-    def compare(self, got: Value | None) -> tuple[bool, str]:
+    def compare(self, got: Any) -> tuple[bool, str]:
         """Whether ``got`` satisfies this expectation, and what was got (as text)."""
         if got is None:
             return False, "not computed for this case"
         if self.exact is not None:
             shown_got = got if isinstance(got, str) else str(got)
             return shown_got.strip().lower() == self.exact.strip().lower(), shown_got
-        if not isinstance(got, Quantity):
+        if isinstance(got, (str, list)):  # a sheet's value (actions_cli.sheet.Value) that is not a Quantity
             return False, f"{got} (not a quantity)"
         try:
             value = units.convert(got.value, got.unit, self.unit) if self.unit != got.unit else got.value
@@ -224,7 +223,7 @@ def read_blocks(
     return out, problems
 
 
-def compare(expected: Expectation, got: Value | None) -> tuple[bool, str]:
+def compare(expected: Expectation, got: Any) -> tuple[bool, str]:
     """Compare an expectation (or a list of them) with a result value."""
     if isinstance(expected, list):
         if not isinstance(got, list):

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from actions_cli import check, runner, yamlio
+from actions_cli import check, discovery, runner, yamlio
 from actions_cli.errors import InputError, Problem
 
-PACKAGE_FILE = check.PACKAGE_FILE
+PACKAGE_FILE = discovery.PACKAGE_FILE
 FORMATS = {".pdf": "pdf", ".html": "html"}
 
 
@@ -46,7 +46,7 @@ def _format(out: Path) -> str:
 
 def _files(paths: list[Path]) -> tuple[list[Path], Path | None]:
     """The case files under ``paths`` and the package.yaml, if one is given or found."""
-    found, missing = check.discover(paths, with_package=True)
+    found, missing = discovery.discover(paths, with_package=True)
     if missing:
         raise InputError(missing)
     covers = [p for p in found if p.name == PACKAGE_FILE]

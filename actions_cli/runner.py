@@ -67,7 +67,7 @@ def _for_command(path: Path, command: str) -> bool:
 def case_files(paths: list[Path], command: str) -> list[Path]:
     """The files to run: each file named, and the case files for ``command`` found in each
     folder named (searched as `actions check` searches; files for other commands skipped)."""
-    from actions_cli.check import discover
+    from actions_cli.discovery import discover
 
     files: list[Path] = []
     problems: list[Problem] = []

@@ -14,7 +14,7 @@ import pytest
 from conftest import EXAMPLES, SECTION4
 from typer.testing import CliRunner
 
-from actions_cli import check
+from actions_cli import check, discovery
 from actions_cli.cli import app
 
 
@@ -44,7 +44,7 @@ def _outline(reader, items=None, depth=0):
 
 
 def _case_files():
-    files, _ = check.discover([EXAMPLES])
+    files, _ = discovery.discover([EXAMPLES])
     return files
 
 
@@ -194,7 +194,7 @@ def test_expectations_not_met_are_stated_and_fail(tmp_path, mixed):
 
 def test_check_and_the_commands_skip_package_yaml(tmp_path, mixed):
     (mixed / "package.yaml").write_text("project: {title: Job}\n", encoding="utf-8")
-    files, _ = check.discover([mixed])
+    files, _ = discovery.discover([mixed])
     assert "package.yaml" not in {f.name for f in files}
-    with_cover, _ = check.discover([mixed], with_package=True)
+    with_cover, _ = discovery.discover([mixed], with_package=True)
     assert "package.yaml" in {f.name for f in with_cover}

@@ -17,7 +17,7 @@ import pytest
 import typst
 from conftest import EXAMPLES, SECTION4, assert_rejected
 
-from actions_cli import check, runner
+from actions_cli import discovery, runner
 from actions_cli.formula import Formula, Piecewise
 from actions_cli.report import pdf
 from actions_cli.report.render import step_latex
@@ -130,7 +130,7 @@ def _all_formulas() -> list[str]:
                     found.append(obj.latex)
                 elif isinstance(obj, Piecewise):
                     found += [b.formula.latex for b in obj.branches] + [b.when for b in obj.branches]
-    files, _ = check.discover([EXAMPLES])
+    files, _ = discovery.discover([EXAMPLES])
     for lf in runner.load_files(files, None):
         for sheet in runner.compute(lf):
             found += [step_latex(s) for s in sheet.steps] + [i.symbol for i in sheet.inputs]
