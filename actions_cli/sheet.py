@@ -161,6 +161,19 @@ class CaseSheet:
     tables: list[Table] = field(default_factory=list)
     figures: list[FigureSpec] = field(default_factory=list)
     solution: Any = None  # the command's typed result in SI (e.g. impact's ImpactResult)
+    # a section of another sheet (see section()): the sheet its steps and warnings go to, and their prefix
+    host: CaseSheet | None = field(default=None, repr=False, compare=False)
+    prefix: str = ""
+
+    def section(self, command: str, prefix: str) -> CaseSheet:
+        """A sheet on which another command records its part of this case, as a section of this one.
+
+        The steps recorded on it are numbered on this sheet, titled "<prefix>: <title>" (the
+        title's first letter in lower case), and its warnings are this sheet's, "<prefix>:
+        <warning>"; its inputs, results, notes, tables and figures stay on the section (this
+        sheet reports what it uses of them from the solved values).
+        """
+        return CaseSheet(name=self.name, command=command, host=self, prefix=prefix)
 
     # -- recording -------------------------------------------------------------------
     def given(
@@ -268,6 +281,10 @@ class CaseSheet:
         self._append(title, reference, latex, substituted, result, note, symbol)
 
     def _append(self, title, reference, latex, substituted, result, note, symbol="") -> None:
+        if self.host is not None:
+            title = f"{self.prefix}: {title[0].lower()}{title[1:]}"
+            self.host._append(title, reference, latex, substituted, result, note, symbol)
+            return
         self.steps.append(Step(len(self.steps) + 1, title, reference, latex, substituted, result, note, symbol))
 
     def result(
@@ -304,6 +321,9 @@ class CaseSheet:
         self.results[spec.key] = Result(spec.key, label if label is not None else spec.label, shown)
 
     def warn(self, message: str) -> None:
+        if self.host is not None:
+            self.host.warn(f"{self.prefix}: {message}")
+            return
         if message not in self.warnings:
             self.warnings.append(message)
 

@@ -95,3 +95,47 @@ def test_report_converts_from_the_computed_unit():
     assert sheet.results["f"].value.value == pytest.approx(2.5) and sheet.results["f"].value.unit == "kN"
     assert [q.value for q in sheet.results["list"].value] == pytest.approx([1.0, 2.0])
     assert sheet.results["what"].value == "impact"
+
+
+def test_every_formula_step_in_the_commands_is_given_its_solved_value():
+    """``record`` computes no reported value: every ``sheet.step`` / ``step_vector`` in
+    commands/ passes the value ``solve`` computed (``value=`` / ``values=``)."""
+    import ast
+
+    root = Path(__file__).resolve().parents[1] / "actions_cli" / "commands"
+    missing = []
+    for path in sorted(root.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)):
+                continue
+            wanted = {"step": "value", "step_vector": "values"}.get(node.func.attr)
+            given = {k.arg for k in node.keywords}
+            if wanted is not None and wanted not in given and None not in given:  # None: **kwargs
+                missing.append(f"{path.relative_to(root.parent)}:{node.lineno}: {node.func.attr} without {wanted}=")
+    assert not missing, "\n".join(missing)
+
+
+def test_a_section_records_another_commands_steps_and_warnings_on_the_host():
+    host = CaseSheet(name="c", command="seismic")
+    host.record("First", "ref", "x", "one")
+    section = host.section("impact", "Impact")
+    section.record("Second step", "ref", "y", "two")
+    section.warn("careful")
+    section.report(ResultSpec("f", "Force", "kN", "N"), 1000.0)
+    assert [s.title for s in host.steps] == ["First", "Impact: second step"]
+    assert [s.number for s in host.steps] == [1, 2]
+    assert host.warnings == ["Impact: careful"]
+    assert section.steps == [] and "f" in section.results and "f" not in host.results
+
+
+def test_a_case_from_si_values_is_validated():
+    from pydantic import ValidationError
+
+    from actions_cli.cases.base import validate_si
+    from actions_cli.cases.impact import ImpactCase
+
+    data = {"name": "c", "projectile": {"mass": 10.0, "velocity": 5.0, "restitution": 0}}
+    case = validate_si(ImpactCase, {**data, "target": {"mass": 1234.5678901234567, "period": 0.3}})
+    assert case.target.mass == 1234.5678901234567 and case.target.period == 0.3 and case.target.damping == 0.05
+    with pytest.raises(ValidationError, match="greater than 0 kg"):
+        validate_si(ImpactCase, {**data, "target": {"mass": -1.0, "period": 0.3}})

@@ -11,7 +11,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args
+from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args, get_origin
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 from pydantic_core import PydanticCustomError
@@ -227,6 +227,64 @@ def quantity(
     if usual is not None:
         return Annotated[base, BeforeValidator(parse), schema, usual]
     return Annotated[base, BeforeValidator(parse), schema]
+
+
+def _quantity_kind(annotation: Any) -> str | None:
+    """The kind of the quantities an annotation holds (a quantity, or a list or pair of them), or None."""
+    if get_origin(annotation) is Annotated:
+        spec = next((m for m in annotation.__metadata__ if isinstance(m, QuantitySchema)), None)
+        if spec is not None:
+            return spec.kind
+    for arg in get_args(annotation):
+        kind = _quantity_kind(arg)
+        if kind is not None:
+            return kind
+    return None
+
+
+def _with_unit(value: Any, kind: str) -> Any:
+    """A quantity value as a case file writes it: an SI number of a dimensional kind as text with
+    its SI unit (the number's repr: exact), a pint Quantity as text in its unit; others as given."""
+    spec = units.KINDS[kind]
+    if isinstance(value, bool) or isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        return f"{float(value)!r} {spec.si}" if spec.dimension else value
+    if hasattr(value, "magnitude") and hasattr(value, "units"):  # a pint Quantity (of any registry)
+        if value.dimensionless:
+            return float(value.to("").magnitude)
+        return f"{float(value.magnitude)!r} {value.units:~C}"
+    if isinstance(value, (list, tuple)):
+        return [_with_unit(v, kind) for v in value]
+    return value
+
+
+def with_units(model: type[BaseModel], data: Any) -> Any:
+    """``data`` for ``model`` with its quantities as a case file writes them (see :func:`_with_unit`):
+    SI floats and pint Quantities become text with a unit, so that they are validated, with the
+    same messages, as a case file is. A model instance is kept as it is (already validated)."""
+    if not isinstance(data, dict):
+        return data
+    out = dict(data)
+    for name, field in model.model_fields.items():
+        key = field.alias or name
+        if key not in out or out[key] is None:
+            continue
+        value, sub = out[key], _annotation_model(field.annotation)
+        if sub is not None:
+            out[key] = [with_units(sub, v) for v in value] if isinstance(value, list) else with_units(sub, value)
+            continue
+        spec = next((m for m in field.metadata if isinstance(m, QuantitySchema)), None)
+        kind = spec.kind if spec is not None else _quantity_kind(field.annotation)
+        if kind is not None:
+            out[key] = _with_unit(value, kind)
+    return out
+
+
+def validate_si(model: type[BaseModel], data: dict[str, Any]) -> Any:
+    """A ``model`` validated from values in SI (or text, pint Quantities, validated models), as a
+    command builds another command's case from its own solved values."""
+    return model.model_validate(with_units(model, data))
 
 
 def lookup(call, *args):

@@ -803,3 +803,70 @@ def rectangular_pulse(amplitude: float, duration: float, steps: int = 1) -> Puls
     only refine where peaks are read during the pulse."""
     t, dt = _pulse_times(duration, steps)
     return Pulse(np.full(t.size, float(amplitude)), dt, float(duration))
+
+
+# --- the ratios the paper discusses (Sec. 3), and a spectrum against the code's ----------------------
+
+
+@formula(
+    ref="Unified model, Sec. 3 (ground pulse: Vmax about 1.3 PGV; 1.8 PGV in the code model)",
+    latex=r"\frac{V_{max}}{PGV}",
+    subst=r"\frac{<vmax>}{<pgv>}",
+    units={"vmax": "m/s", "pgv": "m/s"},
+    result_unit="",
+    show={"vmax": "mm/s", "pgv": "mm/s"},
+)
+def velocity_amplification(vmax, pgv):
+    """Vmax/PGV: the velocity plateau over the peak ground velocity."""
+    return vmax / pgv
+
+
+@formula(
+    ref="Unified model, Sec. 3 (ground pulse: Dmax consistent with the ground translation)",
+    latex=r"\frac{D_{max}}{PGD}",
+    subst=r"\frac{<dmax>}{<pgd>}",
+    units={"dmax": "m", "pgd": "m"},
+    result_unit="",
+    show={"dmax": "mm", "pgd": "mm"},
+)
+def displacement_amplification(dmax, pgd):
+    """Dmax/PGD: the displacement plateau over the peak ground displacement."""
+    return dmax / pgd
+
+
+@formula(
+    ref="Unified model, Sec. 3 (collision pulse: Vmax consistent with the terminal velocity)",
+    latex=r"\frac{V_{max}}{V_T}",
+    subst=r"\frac{<vmax>}{<vt>}",
+    units={"vmax": "m/s", "vt": "m/s"},
+    result_unit="",
+    show={"vmax": "mm/s", "vt": "mm/s"},
+)
+def terminal_velocity_ratio(vmax, vt):
+    """Vmax/V_T: the velocity plateau over the pulse's terminal velocity."""
+    return vmax / vt
+
+
+@formula(
+    ref="Unified model, Sec. 3 (collision pulse: contact force normalised by the target mass)",
+    latex=r"a_{max} = \frac{P_{max}}{M}",
+    subst=r"\frac{<pmax>}{<M>}",
+    units={"pmax": "N", "M": "kg"},
+    result_unit="m/s**2",
+)
+def collision_peak_acceleration(pmax, M):
+    """Peak acceleration (m/s²) of the collision pulse: peak contact force over target mass."""
+    return pmax / M
+
+
+@formula(
+    ref="Ratio of the computed spectrum to AS 1170.4–2007 Cl 6.4 (both 5 % damping when ζ = 5 %)",
+    latex=r"\frac{RSA}{RSA_{code}}",
+    subst=r"\frac{<rsa>}{<rsa_code>}",
+    units={"rsa": "m/s**2", "rsa_code": "m/s**2"},
+    result_unit="",
+    show={"rsa": "g0", "rsa_code": "g0"},
+)
+def code_ratio(rsa, rsa_code):
+    """Record (or pulse) spectral ordinate over the code's at the same period."""
+    return rsa / rsa_code

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import math
 
-from actions_cli.cases.impact import ImpactCase, Target
+from actions_cli.cases.base import validate_si
+from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands.impact.solve import ImpactResult
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.constants import STANDARD_GRAVITY
@@ -34,23 +35,6 @@ from actions_cli.commands.seismic.results import RESULTS
 def mass_from_weight(wt):
     """Effective mass (kg) of a structure of seismic weight Wt (N)."""
     return wt / STANDARD_GRAVITY
-
-
-class _OnTheSeismicSheet(CaseSheet):
-    """The impact command's sheet inside the seismic one: its steps and warnings are recorded on
-    the seismic sheet, prefixed "Impact:"; its inputs, results, notes and figures stay here (the
-    view reads its typed solution)."""
-
-    def __init__(self, parent: CaseSheet):
-        super().__init__(name=parent.name, command="impact")
-        self._parent = parent
-
-    def _append(self, title, reference, latex, substituted, result, note, symbol="") -> None:
-        title = "Impact: " + title[0].lower() + title[1:]
-        self._parent._append(title, reference, latex, substituted, result, note, symbol)
-
-    def warn(self, message: str) -> None:
-        self._parent.warn("Impact: " + message)
 
 
 @dataclass(frozen=True)
@@ -99,9 +83,9 @@ def solve_unified(case: SeismicCase, t: float, v_base: float | None) -> UnifiedV
     imp, wt = case.impact, case.structure.total_weight
     seismic_mass = float(mass_from_weight(wt=wt))
     mass = imp.target_mass if imp.target_mass is not None else seismic_mass
-    # the impact case from SI values already validated (the projectile) or computed (M, T): no text round trip
-    sub_case = ImpactCase.model_construct(
-        name=case.name, projectile=imp.projectile, target=Target.model_construct(mass=mass, period=t)
+    # the impact case, validated: the projectile as validated, the target's M and T in SI
+    sub_case = validate_si(
+        ImpactCase, {"name": case.name, "projectile": imp.projectile, "target": {"mass": mass, "period": t}}
     )
     result = impact_command.solve(sub_case)  # SI values; design values: the envelope of its models
     force = result.design.F
@@ -126,7 +110,7 @@ def record_unified(sheet: CaseSheet, case: SeismicCase, view: UnifiedView) -> No
         "T = T_1",
         Quantity(view.t, "s"),
     )
-    sub = impact_command.record(_OnTheSeismicSheet(sheet), view.sub_case, view.impact)
+    sub = impact_command.record(sheet.section("impact", "Impact"), view.sub_case, view.impact)
     source = view.impact.design.governing_model
     sheet.report(RESULTS["impact_reaction_force"], view.force)
     sheet.report(RESULTS["impact_displacement"], view.impact.design.D)

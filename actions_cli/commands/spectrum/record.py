@@ -11,7 +11,7 @@ import numpy as np
 from actions_cli.commands.seismic._common import with_corner_symbols
 from actions_cli.cases.spectrum import STEPS_PER_PERIOD, SpectrumCase, period_key
 from actions_cli.commands.spectrum.solve import SpectrumResult
-from actions_cli.formula import formula
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.mechanics import impact as impact_mech
 from actions_cli.mechanics import response_spectrum as rs
 from actions_cli.mechanics import spectrum as avd
@@ -29,70 +29,6 @@ PLATEAU_RULE = (
     "grows about as T^0.15 there, its collision pulse as T^1.0); Dmax and T_c2 are then not reported."
 )
 T_C2_WARNING = "T_c2 beyond the period range: no displacement plateau (no max_displacement, no corner_period_2)"
-
-
-@formula(
-    ref="Unified model, Sec. 3 (ground pulse: Vmax about 1.3 PGV; 1.8 PGV in the code model)",
-    latex=r"\frac{V_{max}}{PGV}",
-    subst=r"\frac{<vmax>}{<pgv>}",
-    units={"vmax": "m/s", "pgv": "m/s"},
-    result_unit="",
-    show={"vmax": "mm/s", "pgv": "mm/s"},
-)
-def velocity_amplification(vmax, pgv):
-    """Vmax/PGV: the velocity plateau over the peak ground velocity."""
-    return vmax / pgv
-
-
-@formula(
-    ref="Unified model, Sec. 3 (ground pulse: Dmax consistent with the ground translation)",
-    latex=r"\frac{D_{max}}{PGD}",
-    subst=r"\frac{<dmax>}{<pgd>}",
-    units={"dmax": "m", "pgd": "m"},
-    result_unit="",
-    show={"dmax": "mm", "pgd": "mm"},
-)
-def displacement_amplification(dmax, pgd):
-    """Dmax/PGD: the displacement plateau over the peak ground displacement."""
-    return dmax / pgd
-
-
-@formula(
-    ref="Unified model, Sec. 3 (collision pulse: Vmax consistent with the terminal velocity)",
-    latex=r"\frac{V_{max}}{V_T}",
-    subst=r"\frac{<vmax>}{<vt>}",
-    units={"vmax": "m/s", "vt": "m/s"},
-    result_unit="",
-    show={"vmax": "mm/s", "vt": "mm/s"},
-)
-def terminal_velocity_ratio(vmax, vt):
-    """Vmax/V_T: the velocity plateau over the pulse's terminal velocity."""
-    return vmax / vt
-
-
-@formula(
-    ref="Unified model, Sec. 3 (collision pulse: contact force normalised by the target mass)",
-    latex=r"a_{max} = \frac{P_{max}}{M}",
-    subst=r"\frac{<pmax>}{<M>}",
-    units={"pmax": "N", "M": "kg"},
-    result_unit="m/s**2",
-)
-def collision_peak_acceleration(pmax, M):
-    """Peak acceleration (m/s²) of the collision pulse: peak contact force over target mass."""
-    return pmax / M
-
-
-@formula(
-    ref="Ratio of the computed spectrum to AS 1170.4–2007 Cl 6.4 (both 5 % damping when ζ = 5 %)",
-    latex=r"\frac{RSA}{RSA_{code}}",
-    subst=r"\frac{<rsa>}{<rsa_code>}",
-    units={"rsa": "m/s**2", "rsa_code": "m/s**2"},
-    result_unit="",
-    show={"rsa": "g0", "rsa_code": "g0"},
-)
-def code_ratio(rsa, rsa_code):
-    """Record (or pulse) spectral ordinate over the code's at the same period."""
-    return rsa / rsa_code
 
 
 def _q(value: float, si: str, display: str | None = None) -> Quantity:
@@ -176,12 +112,14 @@ def _pulse_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> Non
         sheet.step(
             "Peak acceleration of the ground pulse",
             rs.ground_pulse_peak_acceleration,
+            value=ex.amplitude,
             displacement=p.displacement,
             duration=p.duration,
         )
         sheet.step(
             "Peak velocity of the ground pulse",
             rs.ground_pulse_peak_velocity,
+            value=ex.peak_velocity,
             displacement=p.displacement,
             duration=p.duration,
         )
@@ -190,6 +128,7 @@ def _pulse_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> Non
             sheet.step(
                 "Amplitude of the half-sine pulse",
                 rs.half_sine_amplitude,
+                value=ex.amplitude,
                 terminal_velocity=p.terminal_velocity,
                 duration=p.duration,
             )
@@ -197,6 +136,7 @@ def _pulse_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> Non
             sheet.step(
                 "Terminal velocity of the half-sine pulse",
                 rs.half_sine_terminal_velocity,
+                value=ex.terminal_velocity,
                 amplitude=p.amplitude,
                 duration=p.duration,
             )
@@ -217,8 +157,9 @@ def _collision_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) ->
         sheet.step(
             "Impact velocity of the falling object",
             impact_mech.drop_velocity,
+            value=ex.impact_velocity,
             h=pr.drop_height,
-            g=impact_mech.STANDARD_GRAVITY,
+            g=STANDARD_GRAVITY,
         )
     sheet.record(  # the exact 2DOF run: a time history, no closed form
         "Collision pulse: contact force of the 2DOF impact model over the target mass",
@@ -230,7 +171,8 @@ def _collision_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) ->
     )
     sheet.step(
         "Peak acceleration of the collision pulse",
-        collision_peak_acceleration,
+        rs.collision_peak_acceleration,
+        value=ex.peak_acceleration,
         pmax=c.peak_contact_force,
         M=p.target.mass,
     )
@@ -333,7 +275,11 @@ def _spectrum_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> 
     sheet.report(RESULTS["corner_period_1"], t1)
     _, sd_end, sd_half = rs.last_octave(s.periods, s.sd)
     p = sheet.step(
-        "Growth exponent of RSD over the last octave of the grid", rs.octave_exponent, sd_end=sd_end, sd_half=sd_half
+        "Growth exponent of RSD over the last octave of the grid",
+        rs.octave_exponent,
+        value=fit.octave_exponent,
+        sd_end=sd_end,
+        sd_half=sd_half,
     )
     p_limit = f"{rs.PLATEAU_EXPONENT:g}"
     sheet.record(  # the rule that decides whether a plateau exists in range
@@ -384,20 +330,28 @@ def sheet_peak(sheet: CaseSheet, title: str, latex: str, value: float, si: str, 
 
 
 def _ratio_steps(sheet: CaseSheet, r: SpectrumResult) -> None:
-    g, fit = r.ground, r.fit
-    if g.pgv > 0:
-        sheet.step("Velocity plateau over the peak ground velocity", velocity_amplification, vmax=fit.vmax, pgv=g.pgv)
-    if fit.dmax is not None and g.pgd > 0:
+    g, fit, ratios = r.ground, r.fit, r.ratios
+    if ratios.velocity_amplification is not None:
+        sheet.step(
+            "Velocity plateau over the peak ground velocity",
+            rs.velocity_amplification,
+            value=ratios.velocity_amplification,
+            vmax=fit.vmax,
+            pgv=g.pgv,
+        )
+    if ratios.displacement_amplification is not None:
         sheet.step(
             "Displacement plateau over the peak ground displacement",
-            displacement_amplification,
+            rs.displacement_amplification,
+            value=ratios.displacement_amplification,
             dmax=fit.dmax,
             pgd=g.pgd,
         )
-    if not r.is_ground and g.terminal_velocity != 0:
+    if ratios.terminal_velocity_ratio is not None:
         sheet.step(
             "Velocity plateau over the terminal velocity",
-            terminal_velocity_ratio,
+            rs.terminal_velocity_ratio,
+            value=ratios.terminal_velocity_ratio,
             vmax=fit.vmax,
             vt=abs(g.terminal_velocity),
         )
@@ -441,7 +395,7 @@ def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
             "Amendment 2 minimum hazard design factor", as1170_4.AMENDMENT_2, r"Z = \max(Z, 0.08)", Quantity(c.z, "")
         )
     sheet.given("k_p", f"probability factor, P = 1/{1 / c.annual_probability:.6g}", c.kp, "", "AS 1170.4 Table 3.1")
-    kpz = sheet.step("Hazard: kp times Z", as1170_4.kpz_product, kp=c.kp, z=c.z)
+    kpz = sheet.step("Hazard: kp times Z", as1170_4.kpz_product, value=c.kpz_product, kp=c.kp, z=c.z)
     if c.kpz != kpz:
         sheet.record(
             "Minimum kpZ",
@@ -459,6 +413,7 @@ def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
         ch = sheet.step(
             f"Spectral shape factor at T = {t:g} s (modal form, with the 0–0.1 s ramp)",
             as1170_4.SHAPE_FACTOR,
+            value=float(c.shape_at[i]),
             ref=f"{std} Table 6.4",
             note=as1170_4.spectral_shape_rule(t, c.site_class, ramp=True),
             **as1170_4.shape_factor_arguments(c.site_class, t, ramp=True),
@@ -470,12 +425,18 @@ def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
             kpz=c.kpz,
             ch=ch,
         )
-        ratio = sheet.step(f"Record over code at T = {t:g} s", code_ratio, rsa=float(r.at.psa[i]), rsa_code=code)
+        ratio = sheet.step(
+            f"Record over code at T = {t:g} s",
+            rs.code_ratio,
+            value=float(c.ratio_at[i]),
+            rsa=float(r.at.psa[i]),
+            rsa_code=code,
+        )
         rows.append(
             [
                 f"{t:g}",
-                format_number(float(r.at.psa[i]) / 9.80665),
-                format_number(code / 9.80665),
+                format_number(float(r.at.psa[i]) / STANDARD_GRAVITY),
+                format_number(code / STANDARD_GRAVITY),
                 format_number(ratio, 3),
             ]
         )

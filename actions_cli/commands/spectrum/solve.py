@@ -1,6 +1,7 @@
 """The calculation of a spectrum case, in SI: the excitation, its ground motion, its spectra,
 the tri-linear fit and the AS 1170.4 overlay. No sheet, no pint: :func:`solve` returns a
-:class:`SpectrumResult` that :mod:`.sheet` lays out and :mod:`.figures` draws."""
+:class:`SpectrumResult` that :mod:`.record` lays out (every value it shows is solved here)
+and :mod:`.figures` draws."""
 
 from __future__ import annotations
 
@@ -37,6 +38,8 @@ class Excitation:
     terminal_velocity: float | None = None  # half-sine closed form 2At_d/π (m/s)
     collision: object | None = None  # mechanics.collision_pulse.CollisionPulse
     impact_velocity: float | None = None  # V0 of a collision (m/s)
+    peak_velocity: float | None = None  # ground pulse closed form (m/s)
+    peak_acceleration: float | None = None  # collision: peak contact force over the target mass (m/s²)
     peak_before_baseline: float = 0.0  # max|a| before the baseline correction (m/s²)
 
     @property
@@ -60,10 +63,23 @@ class CodeSpectrum:
     z: float
     annual_probability: float
     kp: float
+    kpz_product: float  # kp·Z, before the minimum
     kpz: float
     kpz_floor: float | None
     rsa: np.ndarray  # on the grid, m/s²
     rsa_at: np.ndarray  # at at_periods, m/s²
+    shape_at: np.ndarray  # the spectral shape factor Ch(T) at at_periods (scalar rule, as the sheet shows it)
+    ratio_at: np.ndarray  # the record's RSA over the code's at at_periods (empty without at_periods)
+
+
+@dataclass(frozen=True)
+class Ratios:
+    """The ratios of the paper's Sec. 3 the sheet gives (None where one does not apply: no
+    PGV, no displacement plateau or no PGD, a ground motion or no terminal velocity)."""
+
+    velocity_amplification: float | None  # Vmax/PGV
+    displacement_amplification: float | None  # Dmax/PGD
+    terminal_velocity_ratio: float | None  # Vmax/|V_T| of a pulse
 
 
 @dataclass(frozen=True)
@@ -77,6 +93,7 @@ class SpectrumResult:
     fit: rs.TrilinearFit
     code: CodeSpectrum | None
     is_ground: bool
+    ratios: Ratios
 
 
 def _shortest_period(case: SpectrumCase) -> float:
@@ -107,12 +124,15 @@ def _pulse(case: SpectrumCase):
             c = collision_pulse(pr.mass, k, tg.mass, K, tg.damping, v0, pr.restitution, t_min)
         except contact.IncompleteRunError as exc:
             raise CalculationError(f"the impact's time history did not complete: {exc}") from None
-        return c.pulse.acceleration, c.pulse.time_step, p.shape, {"collision": c, "impact_velocity": v0}
+        a_max = float(rs.collision_peak_acceleration(c.peak_contact_force, tg.mass))
+        extra = {"collision": c, "impact_velocity": v0, "peak_acceleration": a_max}
+        return c.pulse.acceleration, c.pulse.time_step, p.shape, extra
     steps = rs.pulse_steps(p.duration, t_min)
     if p.shape == "ground-displacement":
         pulse = rs.ground_displacement_pulse(p.displacement, p.duration, steps)
         amplitude = float(rs.ground_pulse_peak_acceleration(p.displacement, p.duration))
-        return pulse.acceleration, pulse.time_step, p.shape, {"amplitude": amplitude}
+        v_peak = float(rs.ground_pulse_peak_velocity(p.displacement, p.duration))
+        return pulse.acceleration, pulse.time_step, p.shape, {"amplitude": amplitude, "peak_velocity": v_peak}
     if p.shape == "half-sine":
         pulse = rs.half_sine_pulse(p.duration, steps, amplitude=p.amplitude, terminal_velocity=p.terminal_velocity)
         amplitude = (
@@ -124,7 +144,7 @@ def _pulse(case: SpectrumCase):
     return pulse.acceleration, pulse.time_step, p.shape, {"amplitude": p.amplitude}
 
 
-def code_spectrum(case: SpectrumCase, periods, at_periods) -> CodeSpectrum | None:
+def code_spectrum(case: SpectrumCase, periods, at_periods, psa_at=()) -> CodeSpectrum | None:
     """The AS 1170.4 Table 6.4 spectrum of the case's site (None without ``site``)."""
     site = case.site
     if site is None:
@@ -137,7 +157,8 @@ def code_spectrum(case: SpectrumCase, periods, at_periods) -> CodeSpectrum | Non
     z = as1170_4.hazard_factor_with_minimum(z_table)[0] if site.minimum_hazard_factor else z_table
     p = case.annual_probability if case.annual_probability is not None else DEFAULT_ANNUAL_PROBABILITY
     kp = as1170_4.probability_factor(p)
-    kpz, floor, _ = as1170_4.kpz_with_minimum(float(as1170_4.kpz_product(kp, z)), p)
+    product = float(as1170_4.kpz_product(kp, z))
+    kpz, floor, _ = as1170_4.kpz_with_minimum(product, p)
 
     def rsa(t):
         t = np.asarray(t, dtype=float)
@@ -146,7 +167,24 @@ def code_spectrum(case: SpectrumCase, periods, at_periods) -> CodeSpectrum | Non
         ch = as1170_4.spectral_shape_factor(t, site.subsoil_class, ramp=True)
         return np.atleast_1d(np.asarray(as1170_4.elastic_spectral_acceleration(kpz, ch), dtype=float))
 
-    return CodeSpectrum(site.subsoil_class, location, z_table, z, p, kp, kpz, floor, rsa(periods), rsa(at_periods))
+    cls = site.subsoil_class
+    shape_at = np.array(
+        [float(as1170_4.SHAPE_FACTOR(**as1170_4.shape_factor_arguments(cls, t, ramp=True))) for t in at_periods]
+    )
+    code_at = rsa(at_periods)
+    ratio_at = np.array([float(rs.code_ratio(float(a), float(c))) for a, c in zip(psa_at, code_at, strict=True)])
+    grid = rsa(periods)
+    return CodeSpectrum(cls, location, z_table, z, p, kp, product, kpz, floor, grid, code_at, shape_at, ratio_at)
+
+
+def ratios(ground: rs.GroundMotion, fit: rs.TrilinearFit, is_ground: bool) -> Ratios:
+    """The ratios of Sec. 3 that apply to this motion (see :class:`Ratios`)."""
+    vt = abs(ground.terminal_velocity)
+    return Ratios(
+        float(rs.velocity_amplification(fit.vmax, ground.pgv)) if ground.pgv > 0 else None,
+        float(rs.displacement_amplification(fit.dmax, ground.pgd)) if fit.dmax is not None and ground.pgd > 0 else None,
+        float(rs.terminal_velocity_ratio(fit.vmax, vt)) if not is_ground and vt != 0 else None,
+    )
 
 
 def solve(case: SpectrumCase) -> SpectrumResult:
@@ -167,5 +205,5 @@ def solve(case: SpectrumCase) -> SpectrumResult:
         fit = rs.trilinear_fit(periods, spec.sd, spec.psv, spec.psa)
     except ValueError as exc:
         raise CalculationError(f"tri-linear fit: {exc}") from None
-    code = code_spectrum(case, periods, case.at_periods)
-    return SpectrumResult(ex, ground, spec, at, fit, code, case.is_ground)
+    code = code_spectrum(case, periods, case.at_periods, at.psa if at is not None else ())
+    return SpectrumResult(ex, ground, spec, at, fit, code, case.is_ground, ratios(ground, fit, case.is_ground))
