@@ -20,7 +20,7 @@ from typing import Any
 from pydantic import BaseModel
 
 from actions_cli import commands, units
-from actions_cli.cases.base import CaseFile, QuantitySchema, _annotation_model
+from actions_cli.cases.base import CaseFile, QuantitySchema, _annotation_model, describe
 
 DIALECT = "https://json-schema.org/draft/2020-12/schema"
 
@@ -104,6 +104,7 @@ def case_file_schema(command: str) -> dict[str, Any]:
     """The JSON Schema of the case files of ``command`` (one of commands.MODULES)."""
     definition = commands.load(command)
     model = CaseFile[definition.case_model]  # type: ignore[name-defined]
+    describe(model)
     schema = model.model_json_schema(mode="validation")
     _describe_fields(schema, model)
     schema["properties"]["command"] = {

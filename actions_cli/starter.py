@@ -18,7 +18,7 @@ import yaml
 from pydantic import BaseModel
 
 from actions_cli import __version__, commands, units
-from actions_cli.cases.base import CaseFile, QuantitySchema, _annotation_model, validate_file
+from actions_cli.cases.base import CaseFile, QuantitySchema, _annotation_model, describe, validate_file
 from actions_cli.errors import CalculationError, InputError, Problem
 from actions_cli.schema import default_text, quantity_spec
 from actions_cli.sheet import Quantity
@@ -196,6 +196,7 @@ def starter(command: str) -> str:
 
     definition = commands.load(command)
     model = definition.case_model
+    describe(CaseFile[model])  # type: ignore[valid-type]
     case = {"name": f"Example {command} case", **(definition.starter or required_values(model))}
     data = {"command": command, "project": {"title": f"Example — actions {command}"}, "cases": [case]}
     try:

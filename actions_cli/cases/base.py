@@ -9,6 +9,7 @@ together as ``FILE:LINE: key.path: message``.
 from __future__ import annotations
 
 import difflib
+import itertools
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args, get_origin
@@ -53,7 +54,8 @@ class OneOf:
 class Strict(BaseModel):
     """Base of every case model: unknown keys are errors, values are not coerced silently."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, use_attribute_docstrings=True)
+    # the fields' docstrings are their descriptions: read on demand by describe() (schema, starter), not at start
+    model_config = ConfigDict(extra="forbid", frozen=True)
     RULES: ClassVar[tuple[OneOf, ...]] = ()
 
     def given(self, name: str) -> bool:
@@ -67,6 +69,64 @@ class Strict(BaseModel):
             if message:
                 raise ValueError(message)
         return self
+
+
+def _attribute_docstrings(cls: type) -> dict[str, str]:
+    """The docstring under each annotated attribute of a class's source, as pydantic's
+    ``use_attribute_docstrings`` reads them (cleaned by ``inspect.cleandoc``)."""
+    import ast
+    import inspect
+    import textwrap
+
+    try:
+        source = textwrap.dedent(inspect.getsource(cls))
+    except (OSError, TypeError):  # a class made at run time (a parametrised generic): its origin has the source
+        return {}
+    body = ast.parse(source).body[0].body  # type: ignore[attr-defined]
+    docs = {}
+    for node, after in itertools.pairwise(body):
+        if (
+            isinstance(node, ast.AnnAssign)
+            and isinstance(node.target, ast.Name)
+            and isinstance(after, ast.Expr)
+            and isinstance(after.value, ast.Constant)
+            and isinstance(after.value.value, str)
+        ):
+            docs[node.target.id] = inspect.cleandoc(after.value.value)
+    return docs
+
+
+def _models_in(annotation: Any) -> Iterator[type[BaseModel]]:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        yield annotation
+    for arg in get_args(annotation):
+        yield from _models_in(arg)
+
+
+_DESCRIBED: set[type] = set()
+
+
+def describe(model: type[BaseModel]) -> None:
+    """Give the fields of ``model`` and of every model inside it their attribute docstrings as
+    descriptions (for `actions schema` and `actions new`). Reading the sources costs time, so it
+    is done on demand, not when the case models are imported."""
+    if model in _DESCRIBED:
+        return
+    _DESCRIBED.add(model)
+    for field in model.model_fields.values():
+        for sub in _models_in(field.annotation):
+            describe(sub)
+    docs: dict[str, str] = {}
+    for cls in reversed(model.__mro__):
+        if isinstance(cls, type) and issubclass(cls, BaseModel) and cls is not BaseModel:
+            docs.update(_attribute_docstrings(cls))
+    changed = False
+    for name, field in model.model_fields.items():
+        if field.description is None and name in docs:
+            field.description = docs[name]
+            changed = True
+    if changed:
+        model.model_rebuild(force=True)
 
 
 def _limit_text(kind: str, x: float) -> str:
