@@ -725,7 +725,7 @@ def _pulse_times(duration: float, steps: int):
     latex=r"PGA = \frac{2\pi D}{t_d^2}",
     subst=r"\frac{2\pi \times <displacement>}{<duration>^2}",
     units={"displacement": "m", "duration": "s"},
-    result_unit="m/s**2",
+    result_unit="m/s^2",
 )
 def ground_pulse_peak_acceleration(displacement, duration):
     """Peak acceleration (m/s²) of the paper's ground pulse of translation D (m) in t_d (s)."""
@@ -760,7 +760,7 @@ def ground_displacement_pulse(displacement: float, duration: float, steps: int) 
     ref="Unified model, Sec. 3, Figure 4 (collision pulse: half-sine acceleration)",
     latex=r"V_T = \frac{2 A t_d}{\pi}",
     subst=r"\frac{2 \times <amplitude> \times <duration>}{\pi}",
-    units={"amplitude": "m/s**2", "duration": "s"},
+    units={"amplitude": "m/s^2", "duration": "s"},
     result_unit="m/s",
     display="mm/s",
 )
@@ -774,7 +774,7 @@ def half_sine_terminal_velocity(amplitude, duration):
     latex=r"A = \frac{\pi V_T}{2 t_d}",
     subst=r"\frac{\pi \times <terminal_velocity>}{2 \times <duration>}",
     units={"terminal_velocity": "m/s", "duration": "s"},
-    result_unit="m/s**2",
+    result_unit="m/s^2",
 )
 def half_sine_amplitude(terminal_velocity, duration):
     """Amplitude (m/s²) of the half-sine pulse that ends at terminal velocity V_T (m/s)."""
@@ -852,7 +852,7 @@ def terminal_velocity_ratio(vmax, vt):
     latex=r"a_{max} = \frac{P_{max}}{M}",
     subst=r"\frac{<pmax>}{<M>}",
     units={"pmax": "N", "M": "kg"},
-    result_unit="m/s**2",
+    result_unit="m/s^2",
 )
 def collision_peak_acceleration(pmax, M):
     """Peak acceleration (m/s²) of the collision pulse: peak contact force over target mass."""
@@ -863,7 +863,7 @@ def collision_peak_acceleration(pmax, M):
     ref="Ratio of the computed spectrum to AS 1170.4–2007 Cl 6.4 (both 5 % damping when ζ = 5 %)",
     latex=r"\frac{RSA}{RSA_{code}}",
     subst=r"\frac{<rsa>}{<rsa_code>}",
-    units={"rsa": "m/s**2", "rsa_code": "m/s**2"},
+    units={"rsa": "m/s^2", "rsa_code": "m/s^2"},
     result_unit="",
     show={"rsa": "g0", "rsa_code": "g0"},
 )

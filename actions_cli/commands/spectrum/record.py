@@ -70,7 +70,7 @@ def _pulse_inputs(sheet: CaseSheet, case: SpectrumCase) -> None:
     if p.duration is not None:
         sheet.given("t_d", "pulse duration", p.duration, "s")
     if p.amplitude is not None:
-        sheet.given("A", "pulse amplitude", p.amplitude, "m/s**2")
+        sheet.given("A", "pulse amplitude", p.amplitude, "m/s^2")
     if p.terminal_velocity is not None:
         sheet.given("V_T", "terminal velocity", p.terminal_velocity, "m/s", display="mm/s")
     if p.shape == "collision":
@@ -197,7 +197,7 @@ def _ground_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> No
             "Peak ground acceleration",
             r"PGA = \max_t |a_g(t)|",
             g.pga,
-            "m/s**2",
+            "m/s^2",
             "g0",
             "peak_ground_acceleration",
             "PGA",
@@ -250,7 +250,7 @@ def _spectrum_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> 
         "Maximum spectral acceleration (peak of the RSA)",
         r"A_{max} = \max_T RSA",
         fit.amax,
-        "m/s**2",
+        "m/s^2",
         "g0",
         fit.period_amax,
     )

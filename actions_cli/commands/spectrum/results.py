@@ -5,11 +5,11 @@ from __future__ import annotations
 from actions_cli.results import PerItemSpec, ResultSpec, declare
 
 RESULTS = declare(
-    ResultSpec("peak_ground_acceleration", "Peak ground acceleration PGA", "g0", "m/s**2"),
+    ResultSpec("peak_ground_acceleration", "Peak ground acceleration PGA", "g0", "m/s^2"),
     ResultSpec("peak_ground_velocity", "Peak ground velocity PGV", "mm/s", "m/s"),
     ResultSpec("peak_ground_displacement", "Peak ground displacement PGD", "mm", "m"),
     ResultSpec("terminal_velocity", "Terminal velocity V_T", "mm/s", "m/s"),
-    ResultSpec("max_acceleration", "Maximum spectral acceleration Amax", "g0", "m/s**2"),
+    ResultSpec("max_acceleration", "Maximum spectral acceleration Amax", "g0", "m/s^2"),
     ResultSpec("max_velocity", "Maximum spectral velocity Vmax", "mm/s", "m/s"),
     ResultSpec("max_displacement", "Maximum spectral displacement Dmax", "mm", "m"),
     ResultSpec("corner_period_1", "First corner period T_c1", "s"),
@@ -17,7 +17,7 @@ RESULTS = declare(
 )
 """Every result a spectrum sheet can give, in the issue's order (per requested period: :data:`AT_PERIOD`)."""
 
-SPECTRAL_ACCELERATION = PerItemSpec("spectral_acceleration", "RSA at T = {t:g} s", "g0", "m/s**2", "@")
+SPECTRAL_ACCELERATION = PerItemSpec("spectral_acceleration", "RSA at T = {t:g} s", "g0", "m/s^2", "@")
 SPECTRAL_VELOCITY = PerItemSpec("spectral_velocity", "RSV at T = {t:g} s", "mm/s", "m/s", "@")
 SPECTRAL_DISPLACEMENT = PerItemSpec("spectral_displacement", "RSD at T = {t:g} s", "mm", "m", "@")
 AT_PERIOD = (SPECTRAL_ACCELERATION, SPECTRAL_VELOCITY, SPECTRAL_DISPLACEMENT)
