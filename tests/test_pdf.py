@@ -32,6 +32,19 @@ def _pdf(cli, path: Path, out: Path, command: str = "impact") -> bytes:
     return (out / f"{path.stem}.pdf").read_bytes()
 
 
+@pytest.fixture(scope="module")
+def s4_pdf(tmp_path_factory) -> bytes:
+    """The Section 4 example's PDF sheet, typeset once for the module's tests that read it."""
+    from typer.testing import CliRunner
+
+    from actions_cli.cli import app
+
+    out = tmp_path_factory.mktemp("s4")
+    result = CliRunner().invoke(app, ["impact", str(S4), "-o", str(out), "--format", "pdf"], catch_exceptions=False)
+    assert result.exit_code == 0, result.output
+    return (out / f"{S4.stem}.pdf").read_bytes()
+
+
 def _pages(data: bytes) -> list[str]:
     return [page.extract_text() for page in pypdf.PdfReader(io.BytesIO(data)).pages]
 
@@ -39,8 +52,8 @@ def _pages(data: bytes) -> list[str]:
 # --------------------------------------------------------------------------- the done-when of the issue
 
 
-def test_every_page_has_the_header_and_sheet_number(tmp_path, cli):
-    pages = _pages(_pdf(cli, S4, tmp_path / "r"))
+def test_every_page_has_the_header_and_sheet_number(s4_pdf):
+    pages = _pages(s4_pdf)
     assert len(pages) >= 2
     for n, text in enumerate(pages, start=1):
         assert "EX-IMPACT-1" in text, n  # the job number
@@ -50,12 +63,12 @@ def test_every_page_has_the_header_and_sheet_number(tmp_path, cli):
         assert "actions-cli 0.1.0" in text and digest in text  # footer: tool, input SHA-256
 
 
-def test_two_runs_give_identical_bytes(tmp_path, cli):
-    assert _pdf(cli, S4, tmp_path / "a") == _pdf(cli, S4, tmp_path / "b")
+def test_two_runs_give_identical_bytes(tmp_path, cli, s4_pdf):
+    assert _pdf(cli, S4, tmp_path / "a") == s4_pdf
 
 
-def test_summary_values_and_references_are_in_the_text(tmp_path, cli):
-    text = "\n".join(_pages(_pdf(cli, S4, tmp_path / "r")))
+def test_summary_values_and_references_are_in_the_text(cli, s4_pdf):
+    text = "\n".join(_pages(s4_pdf))
     data = json.loads(cli("impact", S4, "--format", "none", "--json").stdout)
     results = data["cases"][0]["results"]
     for key in ("reaction_force", "displacement"):

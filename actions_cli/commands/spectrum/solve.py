@@ -14,7 +14,7 @@ from actions_cli.errors import CalculationError
 from actions_cli.mechanics import contact
 from actions_cli.mechanics import impact as impact_mech
 from actions_cli.mechanics import response_spectrum as rs
-from actions_cli.mechanics.collision_pulse import collision_pulse
+from actions_cli.mechanics.collision_pulse import CollisionPulse, collision_pulse
 from actions_cli.provisions import as1170_4
 
 #: A record whose peak is at most this fraction of its peak before the baseline correction
@@ -36,7 +36,7 @@ class Excitation:
     baseline_coefficients: tuple[float, ...] = ()
     amplitude: float | None = None  # half-sine or rectangular A, ground pulse 2πD/td² (m/s²)
     terminal_velocity: float | None = None  # half-sine closed form 2At_d/π (m/s)
-    collision: object | None = None  # mechanics.collision_pulse.CollisionPulse
+    collision: CollisionPulse | None = None
     impact_velocity: float | None = None  # V0 of a collision (m/s)
     peak_velocity: float | None = None  # ground pulse closed form (m/s)
     peak_acceleration: float | None = None  # collision: peak contact force over the target mass (m/s²)
