@@ -92,8 +92,8 @@ def test_lorry_on_a_light_pier_design_is_the_time_history(cli, case_file):
     r = _results(cli, case_file(text))["results"]
     # generalised (Eq. 4a with ν = 0): M·2π/Tm·V = 20e3 × 2π/(2π√(30e3/3e5)) × 15 = 948.7 kN
     assert r["simplified_force"]["value"] == pytest.approx(948.7, rel=1e-3)
-    # the elastic 2DOF gives 2.389 MN (solve_ivp, tests/test_twodof.py); the rigid unloading of
-    # ν = 0 changes the response after the contact's largest compression only slightly
+    # the elastic 2DOF gives 2.389 MN (solve_ivp, tests/validation/test_independent_solvers_twodof.py);
+    # the rigid unloading of ν = 0 changes the response after the contact's largest compression only slightly
     assert r["th_reaction_force"]["value"] == pytest.approx(2389, rel=0.01)
     assert r["reaction_force"] == r["th_reaction_force"]
 

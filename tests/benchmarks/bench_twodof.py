@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "validation"))
 
-from test_twodof import case_from_ratios, reference_peaks
+from test_independent_solvers_twodof import case_from_ratios, reference_peaks
 
 from actions_cli.mechanics import contact, twodof
 

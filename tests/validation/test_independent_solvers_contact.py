@@ -16,7 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
-from test_twodof import REFERENCE_CASES
+from test_independent_solvers_twodof import REFERENCE_CASES
 
 from actions_cli.mechanics import contact, twodof
 

@@ -22,7 +22,7 @@ from actions_cli.mechanics import response_spectrum as rs
 from actions_cli.mechanics import spectrum as sp
 
 G = 9.80665
-DATA = Path(__file__).parent / "data"
+DATA = Path(__file__).parents[1] / "data"
 DT_RECORD = 0.01
 
 
