@@ -28,9 +28,6 @@ if TYPE_CHECKING:
     from actions_cli.results import PerItemSpec, ResultSpec
     from actions_cli.sheet import CaseSheet
 
-TEXT = None
-"""The declared unit of a text result (an earthquake design category, a governing model)."""
-
 RESULT_KEYS_DOC = """RESULT_KEYS maps each result key to the unit the sheet reports it in: a pint
 unit ("kN", "mm", "g0"; "" for a dimensionless result), TEXT for a text result, or a
 one-element tuple ("kN",) for a list of quantities. It is the one declaration of a result's
