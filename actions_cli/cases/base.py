@@ -9,17 +9,19 @@ together as ``FILE:LINE: key.path: message``.
 from __future__ import annotations
 
 import difflib
+import itertools
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args
+from typing import Annotated, Any, ClassVar, Generic, Literal, TypeVar, get_args, get_origin
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PrivateAttr, ValidationError, model_validator
 from pydantic_core import PydanticCustomError
 
-from actions_cli import expect, units, yamlio
+from actions_cli import expect, registry, units, yamlio
 from actions_cli.errors import MAX_ECHO, InputError, Problem, ProvisionLookupError, shown
 
-COMMANDS = ("impact", "seismic", "pier-collision", "spectrum")
+COMMANDS = registry.NAMES
+"""The commands a case file may name (``command:``), from :data:`actions_cli.registry.ENTRIES`."""
 
 MAX_CASES = yamlio.MAX_CASES
 
@@ -52,7 +54,8 @@ class OneOf:
 class Strict(BaseModel):
     """Base of every case model: unknown keys are errors, values are not coerced silently."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, use_attribute_docstrings=True)
+    # the fields' docstrings are their descriptions: read on demand by describe() (schema, starter), not at start
+    model_config = ConfigDict(extra="forbid", frozen=True)
     RULES: ClassVar[tuple[OneOf, ...]] = ()
 
     def given(self, name: str) -> bool:
@@ -66,6 +69,64 @@ class Strict(BaseModel):
             if message:
                 raise ValueError(message)
         return self
+
+
+def _attribute_docstrings(cls: type) -> dict[str, str]:
+    """The docstring under each annotated attribute of a class's source, as pydantic's
+    ``use_attribute_docstrings`` reads them (cleaned by ``inspect.cleandoc``)."""
+    import ast
+    import inspect
+    import textwrap
+
+    try:
+        source = textwrap.dedent(inspect.getsource(cls))
+    except (OSError, TypeError):  # a class made at run time (a parametrised generic): its origin has the source
+        return {}
+    body = ast.parse(source).body[0].body  # type: ignore[attr-defined]
+    docs = {}
+    for node, after in itertools.pairwise(body):
+        if (
+            isinstance(node, ast.AnnAssign)
+            and isinstance(node.target, ast.Name)
+            and isinstance(after, ast.Expr)
+            and isinstance(after.value, ast.Constant)
+            and isinstance(after.value.value, str)
+        ):
+            docs[node.target.id] = inspect.cleandoc(after.value.value)
+    return docs
+
+
+def _models_in(annotation: Any) -> Iterator[type[BaseModel]]:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        yield annotation
+    for arg in get_args(annotation):
+        yield from _models_in(arg)
+
+
+_DESCRIBED: set[type] = set()
+
+
+def describe(model: type[BaseModel]) -> None:
+    """Give the fields of ``model`` and of every model inside it their attribute docstrings as
+    descriptions (for `actions schema` and `actions new`). Reading the sources costs time, so it
+    is done on demand, not when the case models are imported."""
+    if model in _DESCRIBED:
+        return
+    _DESCRIBED.add(model)
+    for field in model.model_fields.values():
+        for sub in _models_in(field.annotation):
+            describe(sub)
+    docs: dict[str, str] = {}
+    for cls in reversed(model.__mro__):
+        if isinstance(cls, type) and issubclass(cls, BaseModel) and cls is not BaseModel:
+            docs.update(_attribute_docstrings(cls))
+    changed = False
+    for name, field in model.model_fields.items():
+        if field.description is None and name in docs:
+            field.description = docs[name]
+            changed = True
+    if changed:
+        model.model_rebuild(force=True)
 
 
 def _limit_text(kind: str, x: float) -> str:
@@ -226,6 +287,64 @@ def quantity(
     if usual is not None:
         return Annotated[base, BeforeValidator(parse), schema, usual]
     return Annotated[base, BeforeValidator(parse), schema]
+
+
+def _quantity_kind(annotation: Any) -> str | None:
+    """The kind of the quantities an annotation holds (a quantity, or a list or pair of them), or None."""
+    if get_origin(annotation) is Annotated:
+        spec = next((m for m in annotation.__metadata__ if isinstance(m, QuantitySchema)), None)
+        if spec is not None:
+            return spec.kind
+    for arg in get_args(annotation):
+        kind = _quantity_kind(arg)
+        if kind is not None:
+            return kind
+    return None
+
+
+def _with_unit(value: Any, kind: str) -> Any:
+    """A quantity value as a case file writes it: an SI number of a dimensional kind as text with
+    its SI unit (the number's repr: exact), a pint Quantity as text in its unit; others as given."""
+    spec = units.KINDS[kind]
+    if isinstance(value, bool) or isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        return f"{float(value)!r} {spec.si}" if spec.dimension else value
+    if hasattr(value, "magnitude") and hasattr(value, "units"):  # a pint Quantity (of any registry)
+        if value.dimensionless:
+            return float(value.to("").magnitude)
+        return f"{float(value.magnitude)!r} {value.units:~C}"
+    if isinstance(value, (list, tuple)):
+        return [_with_unit(v, kind) for v in value]
+    return value
+
+
+def with_units(model: type[BaseModel], data: Any) -> Any:
+    """``data`` for ``model`` with its quantities as a case file writes them (see :func:`_with_unit`):
+    SI floats and pint Quantities become text with a unit, so that they are validated, with the
+    same messages, as a case file is. A model instance is kept as it is (already validated)."""
+    if not isinstance(data, dict):
+        return data
+    out = dict(data)
+    for name, field in model.model_fields.items():
+        key = field.alias or name
+        if key not in out or out[key] is None:
+            continue
+        value, sub = out[key], _annotation_model(field.annotation)
+        if sub is not None:
+            out[key] = [with_units(sub, v) for v in value] if isinstance(value, list) else with_units(sub, value)
+            continue
+        spec = next((m for m in field.metadata if isinstance(m, QuantitySchema)), None)
+        kind = spec.kind if spec is not None else _quantity_kind(field.annotation)
+        if kind is not None:
+            out[key] = _with_unit(value, kind)
+    return out
+
+
+def validate_si(model: type[BaseModel], data: dict[str, Any]) -> Any:
+    """A ``model`` validated from values in SI (or text, pint Quantities, validated models), as a
+    command builds another command's case from its own solved values."""
+    return model.model_validate(with_units(model, data))
 
 
 def lookup(call, *args):
