@@ -1,4 +1,4 @@
-"""EN 1991-1-7:2006 Annex C and Table 4.1 (actions_cli.provisions.en1991_1_7).
+"""EN 1991-1-7:2006+A1:2014 Annex C and Table 4.1 (actions_cli.provisions.en1991_1_7).
 
 Expected numbers are restated from the standard's tables or hand-computed in the comments.
 """
@@ -35,7 +35,7 @@ def test_annex_c_vectorised():
 
 
 def test_formula_metadata():
-    assert en.annex_c_force.ref.startswith("EN 1991-1-7:2006 Annex C")
+    assert en.annex_c_force.ref.startswith("EN 1991-1-7:2006+A1:2014 Annex C")
     assert en.annex_c_force.result_unit == "N" and en.annex_c_force.display == "kN"
     assert en.annex_c_force.placeholders == ["vr", "k", "m"]
     assert en.annex_c_duration.result_unit == "s"

@@ -168,8 +168,8 @@ def test_references_numbered_with_full_citations(tmp_path, cli, case_file):
 def test_standards_are_listed_with_number_and_edition(tmp_path, cli):
     md = _pier_sheet(cli, tmp_path)
     refs = md[md.index("## References") :]
-    assert "EN 1991-1-7:2006, Eurocode 1: Actions on structures — Part 1-7" in refs
-    assert "corrigendum February 2010" in refs
+    assert "EN 1991-1-7:2006+A1:2014, Eurocode 1: Actions on structures — Part 1-7" in refs
+    assert "consolidated with Amendment A1 (2014)" in refs
     assert "AS 5100.2-2004, Bridge design — Part 2: Design loads" in refs
     # each number cited on the sheet is in the list
     cited = {int(n) for n in re.findall(r"\\\[(\d+)\\\]", md[: md.index("## References")])}
@@ -198,6 +198,7 @@ def test_seismic_edition_and_amendment(tmp_path, cli):
         ("momentum (Unified model, Eq. (4a)) only", "momentum ([1] Eq. (4a)) only"),
         ("Newton's second law on the effective mass", "Newton's second law on the effective mass"),
         ("EN 1991-1-7:2006 Annex C, C.3 (a; b); x", "[3] Annex C, C.3 (a; b); x"),
+        ("EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1)", "[3] Annex C, Eq. (C.1)"),
     ],
 )
 def test_cite(text, cited):

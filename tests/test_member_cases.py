@@ -304,13 +304,13 @@ def test_a_member_pier_takes_no_lumped_description(extra, fragment):
     [("motorway", 500e3), ("country", 375e3), ("urban", 250e3), ("courtyard-cars", 25e3), ("courtyard-lorries", 75e3)],
 )
 def test_table_4_1_fdy_is_a_code_load_of_its_own(key, fdy):
-    # EN 1991-1-7:2006 Table 4.1: Fdy is half of Fdx in every category
+    # EN 1991-1-7:2006+A1:2014 Table 4.1: Fdy is half of Fdx in every category
     from actions_cli.provisions.code_loads import code_load
 
     load = code_load(f"en1991-1-7-table-4.1:{key}:fdy")
     assert load.force == fdy
     assert "Fdy" in load.name and "perpendicular" in load.name
-    assert load.reference == "EN 1991-1-7:2006 Cl 4.3.1, Table 4.1"
+    assert load.reference == "EN 1991-1-7:2006+A1:2014 Cl 4.3.1, Table 4.1"
     assert load.height_range == code_load(f"en1991-1-7-table-4.1:{key}").height_range
 
 

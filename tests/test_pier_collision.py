@@ -1,6 +1,6 @@
 """`actions pier-collision` (issue 5): case validation, the demand models, code loads, the CLI.
 
-Expected numbers are worked values of EN 1991-1-7:2006 Annex C, Eq. (C.1) and of the unified
+Expected numbers are worked values of EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1) and of the unified
 model's Section 5 (computed by hand), hand calculations shown next to each assertion, or an
 independent scipy.integrate.solve_ivp 2DOF run noted where used — never numbers read back
 from the code under test.
@@ -591,7 +591,7 @@ def test_lumped_pier_impact_height_is_compared_with_code_load_heights(tmp_path):
     assert result.exit_code == 0, result.output
     md = (tmp_path / "r" / "lumped.md").read_text()
     # AASHTO LRFD 3.6.5 acts at 5 ft = 1.524 m; the impact is at 1.0 m: the sheet says so
-    assert "AASHTO LRFD 3.6.5 vehicle collision (600 kip) at 1.524 m" in md
+    assert "AASHTO LRFD 3.6.5 vehicle collision, 6th edition (2012) and later (600 kip) at 1.524 m" in md
 
 
 def test_impact_height_belongs_to_the_column(tmp_path):

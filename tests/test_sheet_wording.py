@@ -1,7 +1,7 @@
 """What the seismic and pier-collision sheets say (issue 8, sections 4 and 5).
 
 The references are those of the published documents (AS 1170.4–2007 with Amendment 2,
-AS/NZS 1170.0 Appendix F, EN 1991-1-7:2006 Annex C), checked against secondary public
+AS/NZS 1170.0 Appendix F, EN 1991-1-7:2006+A1:2014 Annex C), checked against secondary public
 sources; each test names the wording it guards. Numbers are hand calculations shown in the
 comments.
 """
@@ -105,14 +105,14 @@ def test_annual_probability_cites_appendix_f_table_f2(tmp_path):
 
 
 def test_en_1991_1_7_references():
-    assert en.annex_c_force.ref == "EN 1991-1-7:2006 Annex C, Eq. (C.1)"
-    assert en.annex_c_duration.ref == "EN 1991-1-7:2006 Annex C"  # no verified equation number
+    assert en.annex_c_force.ref == "EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1)"
+    assert en.annex_c_duration.ref == "EN 1991-1-7:2006+A1:2014 Annex C"  # no verified equation number
 
 
 def test_pier_sheet_cites_annex_c_as_verified(tmp_path):
     (s,) = _sheets(tmp_path, PIER, "pier-collision")
-    assert _step(s, "EN 1991-1-7 Annex C hard-impact force").reference == "EN 1991-1-7:2006 Annex C, Eq. (C.1)"
-    assert _step(s, "EN 1991-1-7 Annex C force duration").reference == "EN 1991-1-7:2006 Annex C"
+    assert _step(s, "EN 1991-1-7 Annex C hard-impact force").reference == "EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1)"
+    assert _step(s, "EN 1991-1-7 Annex C force duration").reference == "EN 1991-1-7:2006+A1:2014 Annex C"
     assert all("C.2" not in step.reference for step in s.steps)
     (models,) = [t for t in s.tables if t.title == "Demand models side by side"]
     assert ["EN 1991-1-7 Annex C", "EN 1991-1-7 Annex C, Eq. (C.1)"] == models.rows[2][:2]

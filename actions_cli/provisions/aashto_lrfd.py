@@ -3,7 +3,7 @@ bridge piers and abutments.
 
 - 2012 (6th) edition and later: equivalent static force 600 kip (2669 kN), High; applied at
   5 ft (1.52 m) above ground, at 0–15° to the edge of pavement, Medium.
-- Earlier editions (2007): 400 kip, High; at 4 ft above ground, Medium.
+- Editions before the 6th (2012), e.g. 2007: 400 kip, High; at 4 ft above ground, Medium.
 - Background crash-test vehicle: 80 000 lb tractor-trailer at 50 mph. Its equivalent
   crushing stiffness is not published with the article, so none is built in: the user
   states it.
@@ -29,13 +29,13 @@ COLLISION_HEIGHT = 5.0 * FOOT
 """Height of the 600 kip force above ground, 5 ft, in m. Medium."""
 COLLISION_ANGLE_RANGE_DEG = (0.0, 15.0)
 """Direction of the force: 0–15° to the edge of pavement, in degrees. Medium."""
-REFERENCE = "AASHTO LRFD Bridge Design Specifications (2012 and later), Art. 3.6.5"
+REFERENCE = "AASHTO LRFD Bridge Design Specifications (6th edition, 2012, and later), Art. 3.6.5"
 
 COLLISION_FORCE_2007 = 400.0 * KIP
-"""AASHTO LRFD 3.6.5 (2007 and earlier editions): 400 kip, in N. High."""
+"""AASHTO LRFD 3.6.5 (editions before the 6th, 2012): 400 kip, in N. High."""
 COLLISION_HEIGHT_2007 = 4.0 * FOOT
 """Height of the 400 kip force above ground, 4 ft, in m. Medium."""
-REFERENCE_2007 = "AASHTO LRFD Bridge Design Specifications (2007), Art. 3.6.5"
+REFERENCE_2007 = "AASHTO LRFD Bridge Design Specifications (editions before the 6th, 2012), Art. 3.6.5"
 
 TEST_VEHICLE_MASS = 80_000.0 * POUND
 """Background test vehicle: 80 000 lb tractor-trailer (36 287 kg), in kg."""

@@ -1,7 +1,8 @@
 """Built-in code collision loads on bridge supports, by id, for comparison with a pier's
 computed design force.
 
-Ids: ``aashto-lrfd-3.6.5`` (600 kip), ``aashto-lrfd-3.6.5-2007`` (400 kip),
+Ids: ``aashto-lrfd-3.6.5`` (600 kip, 6th edition of 2012 and later), ``aashto-lrfd-3.6.5-2007``
+(400 kip, editions before the 6th: the id keeps the year of the last such edition),
 ``en1991-1-7-table-4.1:<category>`` for motorway, country, urban, courtyard-cars,
 courtyard-lorries (Fdx, the force in the direction of normal travel; Fdy in
 ``perpendicular_force``), ``en1991-1-7-table-4.1:<category>:fdy`` (Fdy, perpendicular to the
@@ -79,7 +80,7 @@ def _en_table_4_1(row: en1991_1_7.Table41Row, component: str = "fdx") -> CodeLoa
 _LOADS: tuple[CodeLoad, ...] = (
     CodeLoad(
         id="aashto-lrfd-3.6.5",
-        name="AASHTO LRFD 3.6.5 vehicle collision (600 kip)",
+        name="AASHTO LRFD 3.6.5 vehicle collision, 6th edition (2012) and later (600 kip)",
         force=aashto_lrfd.COLLISION_FORCE,
         height=aashto_lrfd.COLLISION_HEIGHT,
         reference=aashto_lrfd.REFERENCE,
@@ -92,19 +93,19 @@ _LOADS: tuple[CodeLoad, ...] = (
     ),
     CodeLoad(
         id="aashto-lrfd-3.6.5-2007",
-        name="AASHTO LRFD 3.6.5 vehicle collision, 2007 edition (400 kip)",
+        name="AASHTO LRFD 3.6.5 vehicle collision, editions before the 6th of 2012 (400 kip)",
         force=aashto_lrfd.COLLISION_FORCE_2007,
         height=aashto_lrfd.COLLISION_HEIGHT_2007,
         reference=aashto_lrfd.REFERENCE_2007,
         confidence="High",
-        note="400 kip equivalent static force at 4 ft above ground (editions before 2012).",
+        note="400 kip equivalent static force at 4 ft above ground (editions before the 6th, 2012).",
         height_confidence="Medium",
     ),
     *(_en_table_4_1(row) for row in en1991_1_7.TABLE_4_1.values()),
     *(_en_table_4_1(row, "fdy") for row in en1991_1_7.TABLE_4_1.values()),
     CodeLoad(
         id="as5100.2-2004",
-        name="AS 5100.2-2004 collision load on supports (2000 kN)",
+        name="AS 5100.2-2004 collision load on supports",
         force=as5100_2.COLLISION_LOAD,
         height=as5100_2.COLLISION_HEIGHT,
         reference=as5100_2.REFERENCE,

@@ -1,5 +1,9 @@
-"""EN 1991-1-7:2006 (incorporating corrigendum February 2010), Eurocode 1 Part 1-7:
-accidental actions — impact by road vehicles on supporting structures.
+"""EN 1991-1-7:2006+A1:2014 (the consolidated edition, with Amendment A1 of 2014), Eurocode 1
+Part 1-7: accidental actions — impact by road vehicles on supporting structures.
+
+Table 4.1, Table C.1 and the vehicle stiffness k are recommended values that a National Annex
+may replace, and Annex C is informative (:func:`national_annex_note`, on every sheet that uses
+them).
 
 - Annex C hard impact: F = vr·√(k·m), Eq. (C.1); duration Δt = √(m/k) (Annex C: its
   equation number could not be verified, so it is cited as "Annex C" only).
@@ -26,11 +30,25 @@ from actions_cli.formula import formula
 KMH = 1.0 / 3.6
 """One km/h in m/s."""
 
+EDITION = "EN 1991-1-7:2006+A1:2014"
+"""The edition cited: the consolidated text with Amendment A1 (2014)."""
+
+
+def national_annex_note(used: list[str]) -> str:
+    """What a sheet that uses Annex C says about the standard's status (``used``: the
+    recommended values it uses, e.g. ["Table 4.1", "Table C.1"])."""
+    values = ""
+    if used:
+        listed = used[0] if len(used) == 1 else ", ".join(used[:-1]) + " and " + used[-1]
+        values = f"; the values of {listed} used here are recommended values, which a National Annex may replace"
+    return f"{EDITION}: Annex C is informative{values}. Check the National Annex that applies to the project."
+
+
 # --------------------------------------------------------------------------- Annex C
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C, Eq. (C.1)",
+    ref="EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1)",
     latex=r"F = v_r\sqrt{k\,m}",
     subst=r"<vr> \sqrt{<k> \cdot <m>}",
     units={"vr": "m/s", "k": "N/m", "m": "kg"},
@@ -43,7 +61,7 @@ def annex_c_force(vr, k, m):
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C",
+    ref="EN 1991-1-7:2006+A1:2014 Annex C",
     latex=r"\Delta t = \sqrt{m/k}",
     subst=r"\sqrt{<m> / <k>}",
     units={"m": "kg", "k": "N/m"},
@@ -55,7 +73,7 @@ def annex_c_duration(m, k):
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C, C.3 (vr = 0 in the approach-speed expression)",
+    ref="EN 1991-1-7:2006+A1:2014 Annex C, C.3 (vr = 0 in the approach-speed expression)",
     latex=r"s_b = \frac{v_0^2}{2a}",
     subst=r"\frac{<v0>^2}{2 \cdot <a>}",
     units={"v0": "m/s", "a": "m/s**2"},
@@ -69,7 +87,7 @@ def stopping_distance(v0, a):
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C, C.3",
+    ref="EN 1991-1-7:2006+A1:2014 Annex C, C.3",
     latex=r"v_r = \sqrt{v_0^2 - 2\,a\,s}",
     subst=r"\sqrt{<v0>^2 - 2 \cdot <a> \cdot <s>}",
     units={"v0": "m/s", "a": "m/s**2", "s": "m"},
@@ -95,10 +113,10 @@ def stops_before(v0, a, s):
 LORRY_STIFFNESS = 300e3
 """Equivalent vehicle stiffness k = 300 kN/m for lorries, in N/m.
 
-EN 1991-1-7:2006 Annex C, C.3 (recommended value). Confidence Medium (JCSS Probabilistic
+EN 1991-1-7:2006+A1:2014 Annex C, C.3 (recommended value). Confidence Medium (JCSS Probabilistic
 Model Code: 300 ± 60 kN/m, High).
 """
-LORRY_STIFFNESS_REF = "EN 1991-1-7:2006 Annex C, C.3 (k = 300 kN/m; JCSS 300 ± 60 kN/m)"
+LORRY_STIFFNESS_REF = "EN 1991-1-7:2006+A1:2014 Annex C, C.3 (k = 300 kN/m; JCSS 300 ± 60 kN/m)"
 
 TABLE_C1_DECELERATION = 3.0
 """Deceleration a = 3 m/s² of the Table C.1 design vehicles (m/s²). Medium."""
@@ -113,7 +131,7 @@ class DesignVehicle:
     mass: float
     speed: float
     deceleration: float
-    reference: str = "EN 1991-1-7:2006 Annex C, Table C.1"
+    reference: str = "EN 1991-1-7:2006+A1:2014 Annex C, Table C.1"
     confidence: str = "Medium"
 
 
@@ -181,7 +199,7 @@ class Table41Row:
     fdx: float
     fdy: float
     vehicle: str
-    reference: str = "EN 1991-1-7:2006 Cl 4.3.1, Table 4.1"
+    reference: str = "EN 1991-1-7:2006+A1:2014 Cl 4.3.1, Table 4.1"
     confidence: str = "Medium"
 
 

@@ -2,8 +2,11 @@
 
 - ``en1991-1-7:motorway-lorry``, ``en1991-1-7:urban-lorry``, ``en1991-1-7:courtyard-car``,
   ``en1991-1-7:parking-car``: EN 1991-1-7 Table C.1 (mass, design speed, deceleration 3 m/s²;
-  Medium) with the Annex C stiffness k = 300 kN/m (Medium) for all four, as in the Annex C
-  worked numbers (1500 kg at 20 km/h → 117.9 kN).
+  Medium) with the Annex C vehicle stiffness k = 300 kN/m (recommended for lorries; Medium)
+  for all four, cars included (state a car's own k where it is known). For example, Eq. (C.1)
+  with these values gives 1500 kg at 20 km/h → F = 5.556·√(300e3·1500) = 117.9 kN (plain
+  arithmetic, not a worked example of the standard). The EN values are recommended values a
+  National Annex may replace.
 - ``aashto:test-vehicle``: the AASHTO LRFD 3.6.5 background 80 000 lb tractor-trailer at
   50 mph; no stiffness is built in (``stiffness = None``): the user states it.
 """

@@ -55,15 +55,16 @@ DOCUMENTS: tuple[Document, ...] = (
     ),
     Document(
         "en1991-1-7",
-        "EN 1991-1-7:2006, Eurocode 1: Actions on structures — Part 1-7: General actions — Accidental "
-        "actions. CEN, 2006, incorporating corrigendum February 2010.",
-        ("EN 1991-1-7:2006", "EN 1991-1-7"),
+        "EN 1991-1-7:2006+A1:2014, Eurocode 1: Actions on structures — Part 1-7: General actions — "
+        "Accidental actions. CEN, 2006, consolidated with Amendment A1 (2014). Annex C is informative; "
+        "Table 4.1, Table C.1 and the vehicle stiffness are recommended values (National Annex).",
+        ("EN 1991-1-7:2006+A1:2014", "EN 1991-1-7:2006", "EN 1991-1-7"),
     ),
     Document(
         "aashto",
         "AASHTO LRFD Bridge Design Specifications, Article 3.6.5 (Vehicular collision force). American "
-        "Association of State Highway and Transportation Officials; 6th edition (2012) and later, and the "
-        "2007 edition where a sheet says so.",
+        "Association of State Highway and Transportation Officials; 6th edition (2012) and later, and "
+        "editions before the 6th where a sheet says so.",
         ("AASHTO LRFD Bridge Design Specifications", "AASHTO LRFD"),
     ),
     Document(

@@ -79,7 +79,7 @@ SCOPES: dict[str, Scope] = {
             "pier-collision",
             "Vehicle collision with a bridge pier",
             "Vehicle collision actions on a bridge pier from first principles (Unified model, Section 5) and "
-            "to EN 1991-1-7:2006 Annex C, compared with code equivalent static loads.",
+            "to EN 1991-1-7:2006+A1:2014 Annex C, compared with code equivalent static loads.",
             (
                 "The vehicle is a mass on a linear crushing spring; the pier is a lumped mass on a spring "
                 "(given, or from an Euler–Bernoulli column with its Rayleigh effective mass at the impact "
@@ -88,7 +88,7 @@ SCOPES: dict[str, Scope] = {
                 "the coefficient of restitution ν (the preset's or as given); the pier's support has "
                 "viscous damping.",
                 "The speed at the pier follows the stated approach distance and deceleration "
-                "(EN 1991-1-7:2006 Annex C, C.3).",
+                "(EN 1991-1-7:2006+A1:2014 Annex C, C.3).",
             ),
             (
                 "No member capacity check and no local effects at the contact: the sheet gives actions, "

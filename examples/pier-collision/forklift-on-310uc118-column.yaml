@@ -9,9 +9,9 @@
 # Truck: FL3 of EN 1991-1-1:2002 Table 6.5 — net weight 44 kN plus hoisting load 25 kN,
 # W = 69 kN, m = 69 000 / 9.80665 = 7036 kg — at 10 km/h. Its equivalent crushing stiffness,
 # 1 MN/m, is an ASSUMED value for this example (no code gives one): state your truck's.
-# EN 1991-1-7:2006 Cl 4.6.2 gives an equivalent static force F = 5W at 0.75 m above floor
-# level for forklift trucks; it is compared here as a user-stated load (check the clause in
-# your copy of the standard; it is not built in).
+# EN 1991-1-7:2006+A1:2014 Cl 4.4 (impact from forklift trucks) gives an equivalent static
+# force F = 5W at 0.75 m above floor level; it is compared here as a user-stated load (check
+# the clause and its National Annex in your copy of the standard; it is not built in).
 #
 # Hand calculation (E = 200 GPa, ρ = 7850 kg/m³, AS 4100-1998 Cl 2.2.4):
 #   A  = 2·307·18.7 + 277.6·11.9 + 4·(1 − π/4)·16.5²                  = 15 019 mm²
@@ -51,10 +51,10 @@ cases:
         effective_mass: both
       damping: 2 %
     code_loads:
-      - name: EN 1991-1-7 Cl 4.6.2 forklift, F = 5W (W = 69 kN)
+      - name: EN 1991-1-7 Cl 4.4 forklift, F = 5W (W = 69 kN)
         force: 345 kN
         height: 0.75 m
-        reference: EN 1991-1-7:2006 Cl 4.6.2 (user-stated)
+        reference: EN 1991-1-7:2006+A1:2014 Cl 4.4 (user-stated)
     chart: {masses: [2.5 t, 5 t, 7.036 t, 10 t]}
     expect:
       section_area: 15019 mm^2 ± 0.01%
@@ -65,6 +65,6 @@ cases:
       en_annex_c_force: 233.0 kN ± 0.01%
       # the column is stiff, so the 2DOF reaction is close to Annex C's rigid-structure force:
       # 233.0/345 = 0.675 (the sheet's 2DOF reaction, 235.6 kN, gives 0.683)
-      "utilisation:en-1991-1-7-cl-4.6.2-forklift-f-5w-w-69-kn": 0.679 ± 1%
+      "utilisation:en-1991-1-7-cl-4.4-forklift-f-5w-w-69-kn": 0.679 ± 1%
       max_moment: 129.4 kN*m ± 1%            # M1 = 0.5522 F: 128.7 (F = 233.0) to 130.1 (F = 235.6)
 

@@ -56,6 +56,7 @@ from actions_cli.commands import Command, member_target
 from actions_cli.cases.pier_collision import PierCollisionCase
 from actions_cli.results import prefix_units, reporting_units
 from actions_cli.mechanics.member_target import MemberSolution
+from actions_cli.provisions import en1991_1_7
 from actions_cli.sheet import CaseSheet
 
 from .code_loads import (
@@ -203,8 +204,26 @@ def record(sheet: CaseSheet, case: PierCollisionCase, result: PierCollisionResul
         add_figures(
             sheet, d, m=m, k=k, nu=nu, vr=ap.vr, pier=pier, loads=loads, speeds=speeds, rule=rule, masses=masses
         )
+    sheet.notes.append(en1991_1_7.national_annex_note(_en_values_used(case, loads)))
     sheet.solution = result
     return sheet
+
+
+def _en_values_used(case: PierCollisionCase, loads: list[CodeLoadRow]) -> list[str]:
+    """The EN 1991-1-7 recommended values this case uses (besides Annex C, which every case uses)."""
+    used = []
+    if any(r.key.startswith("en1991-1-7-table-4.1:") for r in loads):
+        used.append("Table 4.1")
+    v = case.vehicle
+    en_preset = v.preset is not None and v.preset.startswith("en1991-1-7:")
+    from_preset = [not v.given(n) for n in ("mass", "speed")]
+    if case.approach is not None and case.approach.deceleration is None:
+        from_preset.append(True)
+    if en_preset and any(from_preset):
+        used.append("Table C.1")
+    if en_preset and not v.given("stiffness"):
+        used.append("the vehicle stiffness k")
+    return used
 
 
 def _record_member_runs(sheet: CaseSheet, result: PierCollisionResult) -> None:

@@ -2,7 +2,7 @@
 values, overridden or custom, with their sources and heights of application), the demand /
 code-load ratio F_d / F_code (JSON key ``utilisation:<id>``), the impact speed each load
 covers (every model linear in the speed, checked by re-running them all, 2DOF included), the
-speed on leaving the carriageway that it allows (EN 1991-1-7:2006 Annex C, C.3), and the
+speed on leaving the carriageway that it allows (EN 1991-1-7:2006+A1:2014 Annex C, C.3), and the
 comparison table and its notes."""
 
 from __future__ import annotations
@@ -233,7 +233,7 @@ def _utilisations(sheet: CaseSheet, loads: list[CodeLoadRow], c: CodeLoadCompari
         sheet.report(UTILISATION.item(r.key), u)
         if u > 1.0:
             sheet.warn(
-                f"The design force {q(F_d, 'N')} exceeds the code load {r.name} ({q(r.force, 'N')}): "
+                f"The design force {q(F_d, 'N')} exceeds the code load {r.name}, F_code = {q(r.force, 'N')}: "
                 f"demand / code-load ratio {u:.3g}, so the code load does not cover this first-principles "
                 f"demand; it covers this vehicle only up to an impact speed of {q(vc, 'm/s', 'km/h')}."
             )

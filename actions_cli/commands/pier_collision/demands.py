@@ -1,6 +1,6 @@
 """The demand models side by side and the design force: momentum transfer (Unified model,
 Eq. 4a), the hard model (Section 4, for reference only), the generalised model (Section 5,
-Figure 13), EN 1991-1-7:2006 Annex C (force, Eq. (C.1), and duration), the 2DOF time history
+Figure 13), EN 1991-1-7:2006+A1:2014 Annex C (force, Eq. (C.1), and duration), the 2DOF time history
 (Section 5, Figure 9); the design force, the largest of the generalised model, Annex C and the
 2DOF support reaction, and the model that governs it; no impact when the vehicle stops
 before the pier (Annex C, C.3)."""
@@ -254,7 +254,7 @@ def no_impact(sheet: CaseSheet, *, v0, a, s, s_b) -> None:
     sheet.model = "Vehicle collision on a pier: no impact (the vehicle stops before the pier)"
     sheet.record(  # a rule: no impact, no force (Annex C, C.3)
         "Design force: no impact",
-        "EN 1991-1-7:2006 Annex C, C.3 (v_r = 0)",
+        "EN 1991-1-7:2006+A1:2014 Annex C, C.3 (v_r = 0)",
         r"F_d = 0",
         Quantity.from_si(0.0, "N"),
         note="no demand model or 2DOF run is made",

@@ -1,6 +1,6 @@
-"""The vehicle and its speed at the pier: the vehicle inputs (preset or given), EN 1991-1-7:2006
-Annex C, C.3 (stopping distance, speed after the approach, and C.3 solved for the speed on
-leaving the carriageway)."""
+"""The vehicle and its speed at the pier: the vehicle inputs (preset or given),
+EN 1991-1-7:2006+A1:2014 Annex C, C.3 (stopping distance, speed after the approach, and C.3
+solved for the speed on leaving the carriageway)."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ from .common import q, shown
 
 
 @formula(
-    ref="EN 1991-1-7:2006 Annex C, C.3, solved for v0",
+    ref="EN 1991-1-7:2006+A1:2014 Annex C, C.3, solved for v0",
     latex=r"v_{0,c} = \sqrt{v_c^2 + 2\,a\,s}",
     subst=r"\sqrt{(<vc>)^2 + 2 \cdot <a> \cdot <s>}",
     units={"vc": "m/s", "a": "m/s^2", "s": "m"},
@@ -41,7 +41,7 @@ class Vehicle:
 
 @dataclass(frozen=True)
 class Approach:
-    """The speed at the pier (EN 1991-1-7:2006 Annex C, C.3)."""
+    """The speed at the pier (EN 1991-1-7:2006+A1:2014 Annex C, C.3)."""
 
     vr: float  # impact speed [m/s] (0: the vehicle stops before the pier)
     a: float | None  # deceleration over the approach [m/s²] (None: no approach given)
@@ -96,7 +96,7 @@ def record_approach(sheet: CaseSheet, case: PierCollisionCase, v0: float, ap: Ap
     if case.approach is None:
         sheet.record(  # a rule: no approach, no speed lost
             "Speed of the vehicle at the pier: no approach given",
-            "EN 1991-1-7:2006 Annex C, C.3 with s = 0",
+            "EN 1991-1-7:2006+A1:2014 Annex C, C.3 with s = 0",
             r"v_r = v_0",
             Quantity.from_si(v0, "m/s", "km/h"),
         )
@@ -113,7 +113,7 @@ def record_approach(sheet: CaseSheet, case: PierCollisionCase, v0: float, ap: Ap
         if ap.stops:
             sheet.record(  # a rule (Annex C, C.3)
                 "The vehicle stops before it reaches the pier",
-                "EN 1991-1-7:2006 Annex C, C.3",
+                "EN 1991-1-7:2006+A1:2014 Annex C, C.3",
                 r"s \geq s_b \;\Rightarrow\; v_r = 0",
                 Quantity.from_si(0.0, "m/s", "km/h"),
                 note=f"s = {q(s, 'm')} ≥ s_b = {q(ap.s_b, 'm')}: no impact",
