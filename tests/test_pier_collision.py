@@ -530,7 +530,7 @@ def test_json_contract(tmp_path):
     assert isinstance(results["governing_model"], str)
     from actions_cli.commands import member_target
 
-    member_only = {*member_target.RESULTS, *member_target.EFFECT_RESULTS, "target_period"}
+    member_only = {*member_target.RESULTS, *member_target.EFFECT_RESULTS}
     for key in set(pc.RESULT_KEYS) - member_only:  # a column pier: the member's keys are not given
         assert key in results, key
 

@@ -46,3 +46,11 @@ cases:
       "utilisation:en1991-1-7-table-4.1:courtyard-cars": 1.179 ± 0.5%   # 58.94/50
       "covered_speed:en1991-1-7-table-4.1:courtyard-cars": 8.484 km/h ± 0.5%   # 10·50/58.94
       "utilisation:as-nzs-1170.1-car-park-barrier": 1.965 ± 0.5%        # 58.94/30
+      # base of the propped column (a = 0.5 m from the fixed base, L = 3.2 m, b = 2.7 m): the top
+      # reaction by compatibility R2 = F a²(3L − a)/(2L³) = 0.03471 F, so V_base = F − R2 and
+      # M_base = F a − R2 L = F·0.5·2.7·5.9/(2·3.2²) = 0.38892 F
+      base_shear: 56.89 kN ± 0.5%                                       # 0.96529 · 58.94
+      base_moment: 22.92 kN*m ± 0.5%                                    # 0.38892 · 58.94
+      # the Table 4.1 car load at its own 0.5 m on the same column: 0.38892 · 50 kN
+      "code_load_base_moment:en1991-1-7-table-4.1:courtyard-cars": 19.446 kN*m ± 0.01%
+      "moment_ratio:en1991-1-7-table-4.1:courtyard-cars": 1.179 ± 0.5%  # same height: the force ratio

@@ -67,4 +67,7 @@ cases:
       # 233.0/345 = 0.675 (the sheet's 2DOF reaction, 235.6 kN, gives 0.683)
       "utilisation:en-1991-1-7-cl-4.4-forklift-f-5w-w-69-kn": 0.679 ± 1%
       max_moment: 129.4 kN*m ± 1%            # M1 = 0.5522 F: 128.7 (F = 233.0) to 130.1 (F = 235.6)
+      base_moment: 129.4 kN*m ± 1%           # the largest moment is at the fixed base
+      # the forklift load at its own 0.75 m on the same propped column: 0.5522 · 345 = 190.5 kN·m
+      "code_load_base_moment:en-1991-1-7-cl-4.4-forklift-f-5w-w-69-kn": 190.5 kN*m ± 0.05%
 

@@ -45,7 +45,7 @@ cases:
       target_stiffness: 14151 MN/m ± 0.01%
       target_mass_rayleigh: 635.0 t ± 0.1%
       target_mass_modal: 3277 t ± 0.1%
-      target_period: 0.06317 s ± 0.05%
+      pier_period: 0.06317 s ± 0.05%
       en_annex_c_force: 2371.7 kN ± 0.01%
       design_force: 2380 kN ± 0.5%
       max_moment: 2856 kN*m ± 0.5%

@@ -48,4 +48,7 @@ cases:
       "covered_speed:aashto-lrfd-3.6.5": 101.18 km/h ± 0.5%      # 90·2668.9/2374.0
       "utilisation:en1991-1-7-table-4.1:motorway": 2.374 ± 0.5%  # 2374.0 / 1000
       "covered_speed:as5100.2-2004": 75.82 km/h ± 0.5%           # 90·2000/2374.0
+      base_moment: 2848.8 kN*m ± 0.5%                            # cantilever: 2374.0 · 1.2 m
+      "code_load_base_moment:aashto-lrfd-3.6.5": 4067.5 kN*m ± 0.01%   # 2668.93 kN · 1.524 m
+      "moment_ratio:aashto-lrfd-3.6.5": 0.7004 ± 0.5%            # 2848.8 / 4067.5
 

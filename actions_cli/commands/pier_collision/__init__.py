@@ -36,6 +36,10 @@ Additions to DESIGN.md's contract (issue 5):
   left out when the vehicle preset gives one; ``column.support`` also takes
   ``pinned-pinned``.
 
+Base actions (:mod:`.base`): ``base_shear`` and ``base_moment`` about the pier's base for every
+pier form (a lumped pier with ``impact_height`` as a cantilever from its base), and per code
+load with a height ``code_load_base_moment:<id>`` and ``moment_ratio:<id>``.
+
 When the vehicle stops before the pier: ``impact_speed`` and ``design_force`` are 0,
 ``governing_model`` says so, a warning is given, no demand model or 2DOF run is made, and
 each code load has a demand / code-load ratio of 0.
@@ -59,6 +63,7 @@ from actions_cli.mechanics.member_target import MemberSolution
 from actions_cli.provisions import en1991_1_7
 from actions_cli.sheet import CaseSheet
 
+from .base import BaseActions, record_base, record_member_effects, solve_base
 from .code_loads import (
     COVERED_SPEED_RTOL,
     CodeLoadComparison,
@@ -145,6 +150,7 @@ class PierCollisionResult:
     member_runs: tuple[Demands, ...] = ()  # the demand models with each idealisation of a member pier
     effects: member_target.Effects | None = None  # a member pier's reactions and moment under F_d
     governing: int = 0  # which of member_runs the design uses (the largest design force)
+    base: BaseActions | None = None  # base shear and moment (None: no impact, or a lumped pier without a height)
 
 
 def solve(case: PierCollisionCase) -> PierCollisionResult:
@@ -159,13 +165,26 @@ def solve(case: PierCollisionCase) -> PierCollisionResult:
     runs = tuple(solve_demands(m=m, k=k, nu=nu, vr=vr, pier=p, rule=case.design_model) for p in piers)
     governing = max(range(len(runs)), key=lambda i: runs[i].F_d)  # the envelope of the idealisations
     pier, d = piers[governing], runs[governing]
-    compared = solve_code_loads(
-        loads, F_d=d.F_d, vr=vr, a=approach.a, s=approach.s, m=m, k=k, nu=nu, pier=pier, rule=case.design_model
-    )
     effects = None
     if member is not None:
         effects = member_target.solve_effects(member.model.support, d.F_d, member.model.L, member.model.a)
-    return PierCollisionResult(vehicle, approach, pier, loads, default, d, compared, member, runs, effects, governing)
+    base = solve_base(case, d.F_d, effects)
+    compared = solve_code_loads(
+        loads,
+        F_d=d.F_d,
+        vr=vr,
+        a=approach.a,
+        s=approach.s,
+        m=m,
+        k=k,
+        nu=nu,
+        pier=pier,
+        rule=case.design_model,
+        base=base,
+    )
+    return PierCollisionResult(
+        vehicle, approach, pier, loads, default, d, compared, member, runs, effects, governing, base
+    )
 
 
 def record(sheet: CaseSheet, case: PierCollisionCase, result: PierCollisionResult) -> CaseSheet:
@@ -186,7 +205,8 @@ def record(sheet: CaseSheet, case: PierCollisionCase, result: PierCollisionResul
         record_demands(sheet, d, m=m, k=k, nu=nu, vr=ap.vr, pier=pier, rule=rule)
         if result.member is not None:
             _record_member_runs(sheet, result)
-            member_target.record_effects(sheet, result.effects)  # type: ignore[arg-type]
+            record_member_effects(sheet, result.effects)  # type: ignore[arg-type]
+        record_base(sheet, result.base)
         models_table(sheet, d, pier)
         model_warnings(sheet, d, pier, m=m, nu=nu, damping_given=case.pier.given("damping"))
         record_code_loads(
@@ -199,6 +219,7 @@ def record(sheet: CaseSheet, case: PierCollisionCase, result: PierCollisionResul
             s=ap.s,
             pier=pier,
             default=result.default_loads,
+            base=result.base,
         )
         speeds = result.code_loads.speeds if result.code_loads is not None else []
         add_figures(

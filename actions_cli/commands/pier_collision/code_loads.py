@@ -7,6 +7,7 @@ comparison table and its notes."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,6 +18,7 @@ from actions_cli.formula import formula
 from actions_cli.mechanics import collision
 from actions_cli.sheet import CaseSheet, Quantity, Table
 
+from .base import BaseActions, CodeLoadMoment, record_code_load_moments, solve_code_load_moments
 from .common import q
 from .demands import demand_curves
 from .pier import PierModel
@@ -166,9 +168,12 @@ class CodeLoadComparison:
     miss: float  # the largest relative miss of F_d(v_c) = F_code after the solve
     drift: float  # the largest relative difference between speeds and speeds_ratio
     before: list[float]  # speed on leaving the carriageway that each load covers [m/s] (with an approach)
+    moments: tuple[CodeLoadMoment, ...] = ()  # by base moment, per load (empty: no base actions)
 
 
-def solve_code_loads(loads: list[CodeLoadRow], *, F_d, vr, a, s, m, k, nu, pier: PierModel, rule: str):
+def solve_code_loads(
+    loads: list[CodeLoadRow], *, F_d, vr, a, s, m, k, nu, pier: PierModel, rule: str, base: BaseActions | None = None
+):
     """Each code load against the design force (pure); None when no code loads are compared."""
     if not loads:
         return None
@@ -181,7 +186,8 @@ def solve_code_loads(loads: list[CodeLoadRow], *, F_d, vr, a, s, m, k, nu, pier:
     before = []
     if a is not None and s is not None:
         before = [float(speed_leaving_carriageway(vc=vc, a=a, s=s)) for vc in speeds]
-    return CodeLoadComparison(ratios, speeds_ratio, [float(v) for v in speeds], miss, drift, before)
+    moments = tuple(solve_code_load_moments(base, loads, vr))
+    return CodeLoadComparison(ratios, speeds_ratio, [float(v) for v in speeds], miss, drift, before, moments)
 
 
 def record_code_loads(
@@ -195,13 +201,15 @@ def record_code_loads(
     s,
     pier: PierModel,
     default: bool,
+    base: BaseActions | None = None,
 ) -> None:
-    """Each code load against the design force on the sheet."""
+    """Each code load against the design force (and the design base moment) on the sheet."""
     if c is None:
         sheet.notes.append("No code loads compared (`code_loads: []`).")
         return
     _utilisations(sheet, loads, c, F_d=F_d, vr=vr)
     _covered_speeds(sheet, loads, c)
+    record_code_load_moments(sheet, base, loads, c.moments, vr=vr)
     for r, vc, v0c in zip(loads, c.speeds, c.before, strict=False):
         sheet.step(
             f"Speed on leaving the carriageway that {r.name} covers",
@@ -211,8 +219,9 @@ def record_code_loads(
             a=a,
             s=s,
         )
-    _table(sheet, loads, c.speeds, c.before, F_d=F_d, pier=pier, default=default)
-    _height_notes(sheet, loads, pier)
+    _table(sheet, loads, c, F_d=F_d, pier=pier, default=default, base=base)
+    _governing_speeds(sheet, loads, c)
+    _height_notes(sheet, loads, pier, base)
 
 
 def _utilisations(sheet: CaseSheet, loads: list[CodeLoadRow], c: CodeLoadComparison, *, F_d, vr) -> None:
@@ -253,11 +262,22 @@ def _covered_speeds(sheet: CaseSheet, loads: list[CodeLoadRow], c: CodeLoadCompa
 
 
 def _table(
-    sheet: CaseSheet, loads: list[CodeLoadRow], speeds, before: list[float], *, F_d, pier: PierModel, default: bool
+    sheet: CaseSheet,
+    loads: list[CodeLoadRow],
+    c: CodeLoadComparison,
+    *,
+    F_d,
+    pier: PierModel,
+    default: bool,
+    base: BaseActions | None,
 ) -> None:
-    """The table of the code loads compared with the design force."""
-    header = ["Code load", "Force", "Applied at", "Impact at", "Demand / code-load ratio", "Impact speed covered"]
-    if before:
+    """The table of the code loads compared with the design force (and base moment)."""
+    by_moment = any(m.M is not None for m in c.moments)
+    header = ["Code load", "Force", "Applied at", "Impact at", "Demand / code-load ratio"]
+    if by_moment:
+        header += ["Base moment", "Base moment ratio"]
+    header.append("Impact speed covered")
+    if c.before:
         header.append("Speed on leaving the carriageway")
     rows = []
     impact = q(pier.impact_height, "m") if pier.impact_height is not None else "not given (give pier.impact_height)"
@@ -268,22 +288,62 @@ def _table(
             r.height_text("not stated (give its height)"),
             impact,
             f"{F_d / r.force:.3g}",
-            q(speeds[i], "m/s", "km/h"),
         ]
-        if before:
-            row.append(q(before[i], "m/s", "km/h"))
+        speed = q(c.speeds[i], "m/s", "km/h")
+        if by_moment:
+            mo = c.moments[i]
+            if mo.M is None:
+                row += ["—", "—"]
+            else:
+                row += [f"{q(mo.M, 'N*m', 'kN*m')} at {q(mo.h, 'm')}", f"{mo.ratio:.3g}"]
+                speed = _speed_text(c.speeds[i], mo.speed)
+        row.append(speed)
+        if c.before:
+            row.append(q(c.before[i], "m/s", "km/h"))
         rows.append(row)
     sheet.tables.append(
         Table(
-            "Code loads compared with the design force" + (" (default set)" if default else ""),
-            "sources in the inputs table; speeds from the steps above",
+            "Code loads compared with the design force"
+            + (" and base moment" if by_moment else "")
+            + (" (default set)" if default else ""),
+            "sources in the inputs table; moments and speeds from the steps above",
             header,
             rows,
         )
     )
 
 
-def _height_notes(sheet: CaseSheet, loads: list[CodeLoadRow], pier: PierModel) -> None:
+def _governs(by_force: float, by_moment: float) -> str:
+    """Which comparison limits the covered speed: the lesser speed's (alike within round-off)."""
+    if math.isclose(by_force, by_moment, rel_tol=1e-9):
+        return "force and base moment alike"
+    return "base moment governs" if by_moment < by_force else "force governs"
+
+
+def _speed_text(by_force: float, by_moment: float) -> str:
+    """The covered speed, the lesser of by force and by base moment, saying which governs."""
+    return f"{q(min(by_force, by_moment), 'm/s', 'km/h')} ({_governs(by_force, by_moment)})"
+
+
+def _governing_speeds(sheet: CaseSheet, loads: list[CodeLoadRow], c: CodeLoadComparison) -> None:
+    """Which comparison, force or base moment, limits the speed each code load covers."""
+    parts = []
+    for r, vf, mo in zip(loads, c.speeds, c.moments, strict=False):
+        if mo.speed is None:
+            continue
+        parts.append(
+            f"{r.name} up to {q(min(vf, mo.speed), 'm/s', 'km/h')} ({_governs(vf, mo.speed)}: "
+            f"{q(vf, 'm/s', 'km/h')} by force, "
+            f"{q(mo.speed, 'm/s', 'km/h')} by base moment)"
+        )
+    if parts:
+        sheet.notes.append(
+            "Impact speed each code load covers, the lesser of the speeds at which the design force and the design "
+            "base moment equal the code load's (`covered_speed:<id>` is the one by force): " + "; ".join(parts) + "."
+        )
+
+
+def _height_notes(sheet: CaseSheet, loads: list[CodeLoadRow], pier: PierModel, base: BaseActions | None) -> None:
     """Notes on code loads applied away from the impact height, or with no height built in."""
     if pier.impact_height is not None:
         h = pier.impact_height
@@ -297,7 +357,8 @@ def _height_notes(sheet: CaseSheet, loads: list[CodeLoadRow], pier: PierModel) -
             sheet.notes.append(
                 f"Code loads applied at heights other than the impact height ({q(pier.impact_height, 'm')}): "
                 + ", ".join(f"{r.name} at {r.height_text()}" for r in differ)
-                + ". Compare action effects (base shear, moment) as well as forces."
+                + ". Compare action effects (base shear, moment) as well as forces"
+                + (": base moments are compared in the steps and table above." if base is not None else ".")
             )
     missing = [r.key for r in loads if r.height is None and r.height_range is None]
     if missing:

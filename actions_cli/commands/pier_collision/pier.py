@@ -16,7 +16,7 @@ from actions_cli.mechanics import impact as mech
 from actions_cli.mechanics import members
 from actions_cli.sheet import CaseSheet, Quantity
 
-from .results import RESULTS
+from .results import MEMBER_RESULTS, RESULTS
 from .common import q, shown
 
 EFFECTIVE_MASS_RATIO_LIMIT = 2.0
@@ -98,6 +98,9 @@ def record_pier(
     zeta = p.damping
     if p.member is not None:
         member_target.record_member(sheet, p.member, member, body="pier")  # type: ignore[arg-type]
+        values = (member.K_static, member.M_rayleigh, member.mode.mass, member.mode.stiffness)  # type: ignore[union-attr]
+        for spec, si in zip(MEMBER_RESULTS.values(), values, strict=True):  # in the pier's units (t, MN/m)
+            sheet.report(spec, si)
     elif p.column is not None:
         _column(sheet, p.column, model)
     else:
@@ -113,9 +116,6 @@ def record_pier(
     sheet.report(RESULTS["pier_mass"], model.M)
     sheet.report(RESULTS["pier_stiffness"], model.K)
     sheet.report(RESULTS["pier_period"], model.T)
-    if p.member is not None:
-        sheet.report(member_target.RESULTS["target_mass"], model.M)
-        sheet.report(RESULTS["target_period"], model.T)
 
 
 def _lumped(sheet: CaseSheet, case: PierCollisionCase, model: PierModel) -> None:

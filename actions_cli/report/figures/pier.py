@@ -2,8 +2,10 @@
 
 - :func:`pier_action_diagram`: a sibling of :func:`.impact.impact_action_diagram` — it shares
   the demand curve and style helpers, but marks several models' forces on the capacity line,
-  each with its own marker and legend entry, and leaves an off-scale hard-model point out
-  of the axes limits (naming it in the legend) instead of squashing the figure.
+  each with its own marker and legend entry, and leaves a hard-model point (reference only, not
+  part of the design) out of the axes when it is beyond :data:`HARD_IN_VIEW` times the design
+  models' forces, on linear and logarithmic axes alike, naming it in the legend as off scale
+  and not plotted, instead of squashing the figure.
 - the 2DOF time history is drawn by the shared :func:`.impact.time_history_figure`.
 - :func:`design_chart`: design force against impact speed for several vehicle masses, code
   loads as horizontal lines, this case marked.
@@ -105,7 +107,6 @@ def pier_action_diagram(data: PierDiagramData) -> str:
         knee = hard_displacement(V, Tm) * 1e3  # mm: where the cap 2πV/Tm meets the hyperbola
         logarithmic = knee > LOG_AXES_BEYOND * dmax
         if logarithmic:  # the hyperbola is off a linear plot of the points: log–log axes show it all
-            show_hard, f_top = True, max(f_max, hard)
             f_min = min(p[1] for p in points.values())
             dmin, dmax = 0.3 * f_min / K * 1e3, 3.0 * max(knee, f_top / K * 1e3)
             amin, amax = 0.3 * f_min / M, 3.0 * max(hard_acceleration(V, Tm), f_top / M)
@@ -134,7 +135,14 @@ def pier_action_diagram(data: PierDiagramData) -> str:
                 label=f"hard model (reference only): {kn(hard)}",
             )
         else:
-            ax.plot([], [], "v", color=GREY, ms=6, label=f"hard model (reference only, off scale): {kn(hard)}")
+            ax.plot(
+                [],
+                [],
+                "v",
+                color=GREY,
+                ms=6,
+                label=f"hard model (reference only): {kn(hard)}, off scale, not plotted",
+            )
         set_limits(ax, x=(dmin, dmax), y=(amin, amax))
         ax.set_xlabel("pier displacement Δ (mm)" + (", logarithmic" if logarithmic else ""))
         ax.set_ylabel("acceleration A = F/M (m/s²)")
