@@ -86,8 +86,9 @@ _LOADS: tuple[CodeLoad, ...] = (
         reference=aashto_lrfd.REFERENCE,
         confidence="High",
         note=(
-            "600 kip equivalent static force at 5 ft above ground, 0–15° to the edge of pavement;"
-            " piers within 30 ft of the roadway edge."
+            "600 kip equivalent static force at 5 ft above ground, 0–15° to the edge of pavement,"
+            " on piers within 30 ft of the roadway edge (6th edition, 2012, and later; editions before"
+            " give 400 kip at 4 ft)."
         ),
         height_confidence="Medium",
     ),

@@ -96,6 +96,7 @@ class CodeLoadRow:
     force_source: str
     height_source: str
     height_range: tuple[float, float] | None = None
+    note: str = ""  # what the code says of a built-in load (direction, heights, where it applies)
 
     def height_text(self, missing: str = "not stated") -> str:
         """Where the code load acts: its height, its range, or that it is not stated."""
@@ -118,6 +119,9 @@ def record_code_load_inputs(sheet: CaseSheet, rows: list[CodeLoadRow], default: 
         sheet.given(r"F_{code}", f"code load: {r.name}", r.force, "N", r.force_source)
         if r.height is not None:
             sheet.given(r"h_{code}", f"height of application: {r.name}", r.height, "m", r.height_source)
+    stated = [f"{r.name}: {r.note}" for r in rows if r.note]
+    if stated:
+        sheet.notes.append("Code loads as their codes state them — " + " ".join(stated))
     if default:
         sheet.notes.append(
             "Code loads: no `code_loads` given, so the default set is compared: " + ", ".join(r.key for r in rows) + "."
@@ -155,6 +159,7 @@ def _code_load_row(e: CodeLoadEntry) -> CodeLoadRow:
         force_src,
         height_src,
         None if e.height is not None else b.height_range,
+        b.note,
     )
 
 
