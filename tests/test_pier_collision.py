@@ -613,3 +613,58 @@ def test_impact_height_belongs_to_the_column(tmp_path):
     path = write(tmp_path, text, "both.yaml")
     out = tmp_path / "r"
     assert_rejected(invoke("pier-collision", path, "-o", out), path, out, ["cases[0].pier", "column.impact_height"])
+
+
+# --------------------------------------------------------------------------- one impact engine
+
+
+def test_pier_demands_are_the_impact_commands_solution():
+    from actions_cli.commands import impact
+    from actions_cli.commands.pier_collision.demands import impact_problem, solve_demands
+    from actions_cli.mechanics.impact import natural_period
+
+    pier = pc.PierModel(20e3, 100e6, float(natural_period(M=20e3, K=100e6)), 0.05, None)
+    d = solve_demands(m=30e3, k=300e3, nu=0.0, vr=25.0, pier=pier, rule="envelope")
+    alone = impact.solve(impact_problem(m=30e3, k=300e3, nu=0.0, vr=25.0, pier=pier, rule="envelope"))
+    # the same engine, the same numbers
+    assert (d.impact.momentum, d.impact.target, d.impact.simplified) == (alone.momentum, alone.target, alone.simplified)
+    assert (d.th.reaction_force, d.th.contact_force, d.th.end_time) == (
+        alone.run.reaction_force,
+        alone.run.contact_force,
+        alone.run.end_time,
+    )
+    assert (d.V, d.F_gen, d.F_th) == (alone.V, alone.simplified.F, alone.run.reaction_force)
+    # independent: V = 30·25/50 = 15 m/s; solve_ivp 2DOF peak 2388.68 kN (the applicability example)
+    assert d.V == pytest.approx(15.0, rel=1e-12)
+    assert d.F_th == pytest.approx(2388.68e3, rel=0.005)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    m=st.floats(1.0, 1e6),
+    k=st.floats(1e3, 1e9),
+    vr=st.floats(0.01, 100.0),
+    M=st.floats(1.0, 1e8),
+    K=st.floats(1e3, 1e12),
+    T=st.floats(1e-4, 10.0),
+    zeta=st.one_of(st.just(0.0), st.floats(1e-9, 0.5)),
+    primary=st.sampled_from(["stiffness", "period"]),
+)
+def test_impact_problem_keeps_every_bit_of_the_si_values(m, k, vr, M, K, T, zeta, primary):
+    from actions_cli.commands.pier_collision.demands import impact_problem
+
+    case = impact_problem(
+        m=m, k=k, nu=0.0, vr=vr, pier=pc.PierModel(M, K, T, zeta, None, primary=primary), rule="envelope"
+    )
+    p, t = case.projectile, case.target
+    assert (p.mass, p.stiffness, p.velocity, t.mass, t.damping) == (m, k, vr, M, zeta)
+    assert (t.period if primary == "period" else t.stiffness) == (T if primary == "period" else K)
+
+
+def test_a_derived_value_beyond_the_range_is_a_calculation_error():
+    from actions_cli.commands.pier_collision.demands import impact_problem
+    from actions_cli.errors import CalculationError
+
+    pier = pc.PierModel(1e3, 1e18, 1e-7, 0.05, None)  # a stiffness no case could give (above 1e15 N/m)
+    with pytest.raises(CalculationError, match=r"target\.stiffness"):
+        impact_problem(m=1e3, k=1e5, nu=0.0, vr=1.0, pier=pier, rule="envelope")

@@ -1,9 +1,17 @@
 """The demand models side by side and the design force: momentum transfer (Unified model,
 Eq. 4a), the hard model (Section 4, for reference only), the generalised model (Section 5,
-Figure 13), EN 1991-1-7:2006+A1:2014 Annex C (force, Eq. (C.1), and duration), the 2DOF time history
-(Section 5, Figure 9); the design force, the largest of the generalised model, Annex C and the
-2DOF support reaction, and the model that governs it; no impact when the vehicle stops
-before the pier (Annex C, C.3)."""
+Figure 13), EN 1991-1-7:2006+A1:2014 Annex C (force, Eq. (C.1), and duration), the 2DOF time
+history (Section 5, Figure 9); the design force, the largest of the generalised model, Annex C
+and the 2DOF support reaction, and the model that governs it; no impact when the vehicle stops
+before the pier (Annex C, C.3).
+
+One engine: :func:`solve_demands` builds the collision as an ``actions impact`` problem
+(:func:`impact_problem`: the vehicle the projectile, the pier the target) and solves it with the
+impact command's :func:`~actions_cli.commands.impact.solve`; only EN Annex C and the design
+choice among the three models are computed here. The steps are laid out in the pier's own words
+(``record_demands``), from that solution. :func:`demand_curves` is the vectorised form of the
+same models (:mod:`actions_cli.mechanics.collision`) for the design chart and covered speeds.
+"""
 
 from __future__ import annotations
 
@@ -11,10 +19,14 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from pydantic import ValidationError
 
+from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands import design_value
+from actions_cli.commands.impact import ImpactResult
+from actions_cli.commands.impact import solve as solve_impact
 from actions_cli.errors import CalculationError
-from actions_cli.mechanics import collision, contact, twodof
+from actions_cli.mechanics import collision, twodof
 from actions_cli.mechanics import impact as mech
 from actions_cli.provisions import en1991_1_7 as en
 from actions_cli.sheet import CaseSheet, Quantity, Table
@@ -61,20 +73,58 @@ def demand_curves(m, k, nu, M, K, zeta, v, rule=design_value.ENVELOPE):
 
 @dataclass(frozen=True)
 class Demands:
-    """The demand models' results for one case (SI), and the design force they give."""
+    """The demand models' results for one case (SI), and the design force they give.
 
-    Tm: float  # the vehicle's period on its crushing spring [s]
-    V: float  # the pier's velocity after impact, Eq. (4a) [m/s]
-    A_h: float  # the hard model's acceleration [m/s²] (reference only)
-    F_h: float  # the hard model's force [N] (reference only)
-    F_cap: float  # the soft vehicle's force cap [N]
-    F_gen: float  # the generalised model's force [N]
+    ``impact`` is the impact command's solution of the collision (the vehicle the projectile,
+    the pier the target): momentum transfer, the hard and generalised models and the 2DOF time
+    history. EN 1991-1-7 Annex C and the design choice among the three models are the pier's own.
+    """
+
+    impact: ImpactResult
     F_en: float  # EN 1991-1-7 Annex C force [N]
     dt_en: float  # EN 1991-1-7 Annex C duration [s]
-    c: float  # the pier's dashpot [N·s/m]
-    th: Any  # the 2DOF run (mechanics.contact.ContactRun)
     models: tuple[design_value.ModelValue, ...]  # generalised, EN, 2DOF
     chosen: design_value.ModelValue
+
+    @property
+    def Tm(self) -> float:
+        """The vehicle's period on its crushing spring [s]."""
+        return self.impact.Tm  # type: ignore[return-value]
+
+    @property
+    def V(self) -> float:
+        """The pier's velocity after impact, Eq. (4a) [m/s]."""
+        return self.impact.V
+
+    @property
+    def A_h(self) -> float:
+        """The hard model's acceleration [m/s²] (reference only)."""
+        return self.impact.hard[0]
+
+    @property
+    def F_h(self) -> float:
+        """The hard model's force [N] (reference only)."""
+        return self.impact.hard[2]
+
+    @property
+    def F_cap(self) -> float:
+        """The soft vehicle's force cap [N]."""
+        return self.impact.simplified.F_cap  # type: ignore[return-value]
+
+    @property
+    def F_gen(self) -> float:
+        """The generalised model's force [N]."""
+        return self.impact.simplified.F
+
+    @property
+    def c(self) -> float:
+        """The pier's dashpot [N·s/m]."""
+        return self.impact.target.c
+
+    @property
+    def th(self) -> Any:
+        """The 2DOF run (mechanics.contact.ContactRun)."""
+        return self.impact.run
 
     @property
     def F_th(self) -> float:
@@ -98,25 +148,41 @@ _SYMBOLS = {"generalised": "F_{gen}", "en": "F_{EN}", "th": "F_R"}
 _RULE_KEYS = {"generalised": "simplified", "en": "en", "th": "time-history"}
 
 
-def solve_demands(*, m, k, nu, vr, pier: PierModel, rule: str) -> Demands:
-    """Every demand model at the impact speed, and the design force by the case's rule (pure)."""
-    M, T = pier.M, pier.T
-    Tm = float(mech.projectile_period(m=m, k=k))
-    V = float(mech.target_velocity(m=m, nu=nu, v0=vr, M=M))
-    A_h = float(mech.hard_acceleration(V=V, T=T))
-    F_h = float(mech.inertia_force(M=M, A=A_h))
-    F_cap = float(mech.peak_force_cap(M=M, V=V, Tm=Tm))
-    F_gen = float(mech.generalised_force(M=M, V=V, T=T, Tm=Tm))
-    F_en, dt_en = float(en.annex_c_force(vr=vr, k=k, m=m)), float(en.annex_c_duration(m=m, k=k))
-    c = float(twodof.dashpot_coefficient(zeta=pier.zeta, K=pier.K, M=M))
+def _si(value: float, unit: str) -> str:
+    """An SI value as the quantity text a case takes (``repr`` keeps every bit of the float)."""
+    return f"{value!r} {unit}"
+
+
+def impact_problem(*, m, k, nu, vr, pier: PierModel, rule: str) -> ImpactCase:
+    """The collision as an impact problem: the vehicle (m, k, ν) at the impact speed vr the
+    projectile, the pier's lumped model the target (validated as an ``actions impact`` case).
+
+    The target is given by the pier's primary value (its period where that is what was given
+    or derived first, else its stiffness), so that the impact solution's T and K are the pier's."""
+    target: dict[str, Any] = {"mass": _si(pier.M, "kg"), "damping": pier.zeta}
+    if pier.primary == "period":
+        target["period"] = _si(pier.T, "s")
+    else:
+        target["stiffness"] = _si(pier.K, "N/m")
+    projectile = {"mass": _si(m, "kg"), "velocity": _si(vr, "m/s"), "stiffness": _si(k, "N/m"), "restitution": nu}
+    data = {"name": "pier collision", "projectile": projectile, "target": target, "design_model": rule}
     try:
-        th = contact.hysteretic_contact(m, k, M, pier.K, pier.zeta, vr, nu)
-    except contact.IncompleteRunError as exc:
-        raise CalculationError(f"{exc}; no peak is reported") from None
-    forces = {"generalised": F_gen, "en": F_en, "th": float(th.reaction_force)}
+        return ImpactCase.model_validate(data)
+    except ValidationError as exc:  # a derived value (a column's K, say) beyond the range computed with
+        first = exc.errors()[0]
+        where = ".".join(str(x) for x in first["loc"])
+        raise CalculationError(f"the collision as an impact problem: {where}: {first['msg']}") from None
+
+
+def solve_demands(*, m, k, nu, vr, pier: PierModel, rule: str) -> Demands:
+    """Every demand model at the impact speed, and the design force by the case's rule (pure):
+    the impact command's solve of the collision, with EN 1991-1-7 Annex C beside it."""
+    impact = solve_impact(impact_problem(m=m, k=k, nu=nu, vr=vr, pier=pier, rule=rule))
+    F_en, dt_en = float(en.annex_c_force(vr=vr, k=k, m=m)), float(en.annex_c_duration(m=m, k=k))
+    forces = {"generalised": impact.simplified.F, "en": F_en, "th": float(impact.run.reaction_force)}
     models = tuple(design_value.ModelValue(_RULE_KEYS[n], GOVERNING[n], _SYMBOLS[n], f) for n, f in forces.items())
     chosen, _ = design_value.choose(list(models), rule)
-    return Demands(Tm, V, A_h, F_h, F_cap, F_gen, F_en, dt_en, c, th, models, chosen)
+    return Demands(impact, F_en, dt_en, models, chosen)
 
 
 def record_demands(sheet: CaseSheet, d: Demands, *, m, k, nu, vr, pier: PierModel, rule: str) -> None:

@@ -19,6 +19,10 @@ from actions_cli.sheet import CaseSheet, Quantity
 from .results import MEMBER_RESULTS, RESULTS
 from .common import q, shown
 
+PRIMARY = {"rayleigh": "stiffness", "modal": "period"}
+"""The value of each member idealisation that the other follows from: the static stiffness
+(T = 2π√(M/K)), or the first-mode period (T = 2π/ω₁, K = ω₁²M)."""
+
 EFFECTIVE_MASS_RATIO_LIMIT = 2.0
 """Warn when the Rayleigh effective mass exceeds this multiple of the column's own mass."""
 
@@ -46,6 +50,7 @@ class PierModel:
     zeta: float
     impact_height: float | None
     column: ColumnModel | None = None  # derived from a column (None: given as M with K or T)
+    primary: str = "stiffness"  # which of K and T the other follows from ("period": given, or 2π/ω₁ of a mode)
 
 
 def solve_pier(case: PierCollisionCase) -> PierModel:
@@ -57,6 +62,7 @@ def solve_pier(case: PierCollisionCase) -> PierModel:
             K, T = p.stiffness, float(mech.natural_period(M=M, K=p.stiffness))
         else:
             K, T = float(mech.stiffness_from_period(M=M, T=p.period)), p.period
+            return PierModel(M, K, T, p.damping, p.impact_height, primary="period")  # type: ignore[arg-type]
         return PierModel(M, K, T, p.damping, p.impact_height)  # type: ignore[arg-type]
     col = p.column
     sec = col.section
@@ -85,7 +91,10 @@ def solve_member_piers(case: PierCollisionCase) -> tuple[MemberSolution, tuple[P
     member = case.pier.member
     assert member is not None
     solution = member_target.solve(member)
-    piers = tuple(PierModel(i.M, i.K, i.T, case.pier.damping, member.impact_at) for i in solution.idealisations)
+    piers = tuple(
+        PierModel(i.M, i.K, i.T, case.pier.damping, member.impact_at, primary=PRIMARY[i.name])
+        for i in solution.idealisations
+    )
     return solution, piers
 
 
