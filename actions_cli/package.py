@@ -74,11 +74,11 @@ def _project(cover: Path | None, first: runner.LoadedFile, out: Path) -> dict[st
     return project
 
 
-def computed(item: tuple[str, str, bytes]) -> tuple[list, dict, list[check.Outcome]]:
+def computed(item: tuple[str, str, bytes, dict]) -> tuple[list, dict, list[check.Outcome]]:
     """One file's sheets, drawn figures and expectation outcomes (the work of one batch job;
-    ``item`` is (path, command, source bytes) of a file validated already)."""
-    path, command, source = item
-    lf = runner.load_file(Path(path), command, source)
+    ``item`` is (path, command, source bytes, records read) of a file validated already)."""
+    path, command, source, records = item
+    lf = runner.load_file(Path(path), command, source, records)
     sheets = runner.compute(lf)
     drawn = runner.figures(lf, sheets)
     checked = check.outcomes(lf, sheets)
@@ -96,7 +96,7 @@ def build(paths: list[Path], out: Path, jobs: int = 1) -> Package:
     loaded = runner.load_files(cases, None)
     project = _project(cover, loaded[0], out)
     parts, outcomes = [], []
-    items = [(str(lf.path), lf.command, lf.source) for lf in loaded]
+    items = [(str(lf.path), lf.command, lf.source, lf.records) for lf in loaded]
     with batch.ordered(computed, items, jobs) as results:
         for lf, (sheets, drawn, checked) in zip(loaded, results, strict=True):
             outcomes += checked

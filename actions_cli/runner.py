@@ -12,13 +12,14 @@ raw and no ``inf`` or ``nan`` is reported as a value.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import re
 import warnings
 from collections.abc import Callable, Iterator
 from contextlib import AbstractContextManager, contextmanager, nullcontext
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -38,20 +39,43 @@ class LoadedFile:
     data: CaseFile
     lines: dict[tuple, int]
     expectations: dict[int, dict[str, Any]]
-    source: bytes = b""  # the file as read (its SHA-256 is on the sheet; a worker process validates the same bytes)
+    source: bytes = b""  # the file as read (a worker process validates the same bytes)
+    records: dict = field(default_factory=dict)  # the record files read, parsed (handed on to a worker)
+
+    def inputs(self) -> list[tuple[str, str, int]]:
+        """Every file the cases read, as (name, SHA-256, bytes): the case file, then each
+        record file (named relative to the case file's folder) in the order first read."""
+        files = {str(self.path): (hashlib.sha256(self.source).hexdigest(), len(self.source))}
+        folder = self.path.parent.resolve()
+        for (path, *_), rec in self.records.items():
+            files.setdefault(str(Path(path).relative_to(folder)), (rec.sha256, rec.size))
+        return [(name, sha, size) for name, (sha, size) in files.items()]
+
+    @property
+    def input_sha256(self) -> str:
+        """The input SHA-256 of the sheets: the case file's when it reads no other file, else
+        that of its files' SHA-256 in hex, one a line, in the order of :meth:`inputs`
+        (``sha256sum case.yaml record.txt | cut -c1-64 | sha256sum``)."""
+        hashes = [sha for _, sha, _ in self.inputs()]
+        if len(hashes) == 1:
+            return hashes[0]
+        return hashlib.sha256("".join(f"{h}\n" for h in hashes).encode()).hexdigest()
 
 
-def load_file(path: Path, command: str | None, source: bytes | None = None) -> LoadedFile:
+def load_file(path: Path, command: str | None, source: bytes | None = None, records: dict | None = None) -> LoadedFile:
     """Read and validate one case file; ``command`` None means take it from the file;
-    ``source``, the file's bytes if already read."""
+    ``source``, the file's bytes if already read; ``records``, the record files it reads,
+    parsed already (a worker process: not read again)."""
     if source is None:
         source = yamlio.read_bytes(path)
     raw, lines = yamlio.load(path, source)
     file = str(path)
     name = file_command(raw, lines, file, command)
     definition = commands.load(name)
-    data, expectations = validate_file(raw, lines, file, definition.case_model, commands.result_units(definition))
-    return LoadedFile(path, name, definition, data, lines, expectations, source)
+    records = {} if records is None else records
+    units = commands.result_units(definition)
+    data, expectations = validate_file(raw, lines, file, definition.case_model, units, records=records)
+    return LoadedFile(path, name, definition, data, lines, expectations, source, records)
 
 
 def _for_command(path: Path, command: str) -> bool:
@@ -270,15 +294,16 @@ class FileResult:
     stage: str = ""
 
 
-def process(item: tuple[str, str, bytes, tuple[str, ...]]) -> FileResult:
+def process(item: tuple[str, str, bytes, dict, tuple[str, ...]]) -> FileResult:
     """Compute one file and render its reports into memory (the work of one batch job).
 
-    ``item`` is (path, command, source bytes, formats); the file was validated already, so
-    loading it again gives the same cases. Nothing is written here: the main process writes
-    every file of the run at once, all or nothing.
+    ``item`` is (path, command, source bytes, records read, formats); the file was validated
+    already, so loading it again (with the records as parsed then, not read again) gives the
+    same cases. Nothing is written here: the main process writes every file of the run at
+    once, all or nothing.
     """
-    path, command, source, formats = item
-    loaded = load_file(Path(path), command, source)
+    path, command, source, records, formats = item
+    loaded = load_file(Path(path), command, source, records)
     try:
         sheets = compute(loaded)
     except CalculationError as exc:
@@ -311,7 +336,7 @@ def run(
     from actions_cli import batch
     from actions_cli.report import writer
 
-    items = [(str(lf.path), lf.command, lf.source, formats) for lf in loaded]
+    items = [(str(lf.path), lf.command, lf.source, lf.records, formats) for lf in loaded]
     cases = sum(len(lf.data.cases) for lf in loaded)
     if formats and jobs > 1 and len(loaded) > 1:  # forked workers inherit them: imported once, not per worker
         import actions_cli.report.figures

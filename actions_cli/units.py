@@ -117,6 +117,14 @@ _UNIT_NAME = re.compile(r"[^\W\d]\w*|%|‰")
 _UNIT_POWER = re.compile(r"(?:\*\*|\^)\s*\(?\s*[-+]?\d+(?:\.\d+)?\s*\)?|[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+")
 _UNIT_OPERATORS = re.compile(r"^[\s*/·.()]*$")
 _KNM = re.compile(r"(?<![A-Za-z])[kKM]?Nm(?![A-Za-z])")
+#: Largest power of a unit read (the tool's kinds need at most m^4): pint evaluates a tower of
+#: powers such as kg**9**9**9 as the integer 9**387420489 and never returns, so powers are
+#: bounded, and a power of a power refused, before pint sees the expression.
+MAX_UNIT_POWER = 6
+_POWER_VALUE = re.compile(r"(?:\*\*|\^)\s*\(?\s*([-+]?\d+(?:\.\d+)?)|([⁻]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)")
+_POWER_OF_POWER = re.compile(
+    r"(?:\*\*|\^)\s*\(?\s*[-+]?\d+(?:\.\d+)?\s*\)?\s*(?:\*\*|\^|[⁻⁰¹²³⁴⁵⁶⁷⁸⁹])|[⁰¹²³⁴⁵⁶⁷⁸⁹]\s*(?:\*\*|\^)"
+)
 
 
 def _malformed(text: str, why: str) -> QuantityError:
@@ -176,6 +184,7 @@ def _unit(expression: str, text: str) -> pint.Unit:
         raise _malformed(
             text, f"{bad!r} is not read in a unit (join units with '*' or a space, divide with '/', powers with '^')"
         )
+    _check_powers(expression, text)
     for name in _UNIT_NAME.findall(expression):
         message = trap(name)
         if message:
@@ -188,6 +197,19 @@ def _unit(expression: str, text: str) -> pint.Unit:
         raise QuantityError(f"{shown(text)}: unknown unit {shown(name)}{_unknown_hint(name)}") from None
     except Exception:  # noqa: BLE001 - pint's unit parser raises assorted errors on malformed text
         raise _malformed(text, f"{shown(expression)} is not a unit expression") from None
+
+
+def _check_powers(expression: str, text: str) -> None:
+    """Refuse a power of a power (``kg**9**9``) and powers beyond ±MAX_UNIT_POWER."""
+    if _POWER_OF_POWER.search(expression):
+        raise _malformed(text, "a power of a power is not read in a unit (write one power, such as 'm^4')")
+    for written, superscript in _POWER_VALUE.findall(expression):
+        power = float(written or superscript.translate(_FROM_SUPERSCRIPTS))
+        if abs(power) > MAX_UNIT_POWER:
+            raise _malformed(text, f"powers of units beyond {MAX_UNIT_POWER} are not read")
+
+
+_FROM_SUPERSCRIPTS = {ord(c): d for c, d in zip("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789", strict=True)}
 
 
 @dataclass(frozen=True)

@@ -93,6 +93,21 @@ def test_concrete_grade_and_reinforcement():
     assert m.material.mass_density() == pytest.approx(2400 + 150 * (1 - 2400 / 7850))
 
 
+@pytest.mark.parametrize("steel", ["1e9 kg/m^3", "7850 kg/m^3", "786 kg/m^3"])
+def test_reinforcement_beyond_a_tenth_of_the_volume_is_refused(steel):
+    member = f"""\
+        support: cantilever
+        length: 7 m
+        impact_at: 1.2 m
+        section: {{shape: circular, diameter: 1.5 m}}
+        material: {{name: concrete, grade: 40 MPa, reinforcement: {steel}}}
+        """
+    (problem,) = _problems(member)
+    assert "member.material.reinforcement" in problem and "more than 10% of the member's volume" in problem
+    at_bound = _validate(member.replace(steel, "785 kg/m^3"))  # 10 % of 7850 kg/m³: read
+    assert at_bound.material.reinforcement == 785.0
+
+
 def test_timber_with_its_properties():
     m = _validate(
         """\

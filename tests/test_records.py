@@ -157,7 +157,7 @@ def test_nan_refused_with_the_line(bad):
     assert err.line == 4 and "is not a finite number" in err.message
 
 
-@pytest.mark.parametrize("bad", ["abc", "1,5;2", "0.1#", "1_000", "0x10", "0.1 STATION"])
+@pytest.mark.parametrize("bad", ["abc", "1,5;2", "0.1#", "1_000", "0x10"])
 def test_text_refused_with_the_line(bad):
     err = error(records.parse_columns, f"0.1\n{bad}\n0.3\n")
     assert err.line == 2 and "is not a number" in err.message
@@ -165,12 +165,50 @@ def test_text_refused_with_the_line(bad):
 
 def test_decimal_comma_refused():
     err = error(records.parse_columns, "0.1 0.2\n0,005 0,13\n", column=2, time_column=1)
+    assert err.line == 2 and "column 1: '0,005' is not a number" in err.message and "decimal comma" in err.message
+    err = error(records.parse_columns, "0.0,0.2\n0,005\n", column=2, time_column=1)
     assert err.line == 2 and "column 2: '005' looks like the decimals of a decimal comma" in err.message
 
 
+def test_a_decimal_comma_export_is_never_read_as_two_columns():
+    # a European export of one column, 12.5, -30.25, 41.0, -7.75, written with decimal commas
+    text = "# acc (g)\n12,5\n-30,25\n41,0\n-7,75\n"
+    err = error(records.parse_columns, text)  # two columns: 'column' must be given
+    assert err.line == 2 and "has 2 columns (separated by commas): give 'column'" in err.message
+    for column in (1, 2):
+        err = error(records.parse_columns, text, column=column)
+        assert err.line == 2 and "two whole numbers separated by a comma" in err.message
+    # two genuine columns of whole numbers written with a point are read
+    rec = records.parse_columns("0.0,5\n1.0,-3\n", column=2, time_column=1)
+    np.testing.assert_array_equal(rec.values, [5.0, -3.0])
+    assert rec.separator == "commas" and rec.column == 2
+
+
+@pytest.mark.parametrize(
+    ("text", "field"),
+    [("0.00 12.5\n0.01 -30,25\n", "2: '-30,25'"), ("0.00,12.5\n0.01 -30,25\n", "1: '0.01 -30'")],
+)
+def test_mixed_separators_are_refused(text, field):
+    # the separator is the first data line's, for every line of the file
+    err = error(records.parse_columns, text, column=2, time_column=1)
+    assert err.line == 2 and f"column {field} is not a number" in err.message
+
+
+def test_column_is_needed_only_when_the_file_has_several():
+    assert records.parse_columns("0.1\n0.2\n").column == 1
+    err = error(records.parse_columns, "# h\n0 0.1\n0.01 0.2\n")
+    assert err.line == 2 and "has 2 columns (separated by whitespace): give 'column'" in err.message
+
+
 def test_missing_column_refused_with_the_line():
-    err = error(records.parse_columns, "1 2\n3 4\n5\n", column=2)
-    assert err.line == 3 and "column 2 was asked for" in err.message
+    err = error(records.parse_columns, "1 2\n3 4\n", column=3)
+    assert err.line == 1 and "has 2 column(s) (separated by whitespace); column 3 was asked for" in err.message
+
+
+@pytest.mark.parametrize("bad", ["5", "5 6 7", "0.1 2 STATION"])
+def test_a_line_with_other_fields_than_the_first_is_refused(bad):
+    err = error(records.parse_columns, f"# t a\n1 2\n3 4\n{bad}\n", column=2)
+    assert err.line == 4 and "the first data line (line 2) has 2: every line must have the same columns" in err.message
 
 
 def test_too_few_samples_and_bad_options():
@@ -215,3 +253,44 @@ def test_paths_outside_the_case_folder_are_refused(tmp_path):
     if hasattr(os, "symlink"):
         (case_dir / "link.txt").symlink_to(tmp_path / "secret.txt")
         assert "inside" in error(records.resolve_path, case_dir, "link.txt").message
+
+
+# ---------------------------------------------------------------------------------------
+# overflow and the one-pass parse
+# ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("big", ["1e400", "-1E999", "1D999", "1d400"])
+def test_a_number_that_overflows_is_refused_with_its_line(big, recwarn):
+    # float("1e400") is inf: the parsed values are checked, not the words nan/inf
+    err = error(records.parse_columns, f"# acc\n0.1\n{big}\n0.3\n")
+    assert err.line == 3 and f"column 1: {big!r} overflows" in err.message
+    err = error(records.parse_columns, f"0 0.1\n0.01 0.2\n{big} 0.3\n", column=2, time_column=1)
+    assert err.line == 3 and f"column 1: {big!r} overflows" in err.message
+    at2 = "t\ne\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS=    3, DT=   .0100 SEC\n 0.1 0.2\n {big}\n"
+    err = error(records.parse_peer_at2, at2.replace("{big}", big))
+    assert err.line == 6 and "overflows" in err.message
+    err = error(records.parse_peer_at2, at2.replace(".0100", big).replace("{big}", "0.3"))
+    assert err.line == 4 and "overflows" in err.message
+    assert not recwarn.list  # no numpy warning reaches the terminal
+
+
+def test_times_whose_differences_overflow_are_refused(recwarn):
+    err = error(records.parse_columns, "-1.7e308 1\n0 2\n1.7e308 3\n", column=2, time_column=1)
+    assert err.line == 1 and "too large to compute with" in err.message
+    assert not recwarn.list
+
+
+def test_the_one_pass_parse_equals_the_line_by_line_reading():
+    # numpy's one-pass parse (_fast_table) and the line-by-line reading (_rows) give the same numbers
+    rng = np.random.default_rng(7)
+    table = rng.normal(size=(500, 3)) * 10.0 ** rng.integers(-30, 30, size=(500, 3))
+    for delimiter, join in ((None, "  "), (",", ", ")):
+        body = [join.join(f"{x:.17g}".replace("e", "D") for x in row) for row in table]
+        fast = records._fast_table("\n".join(body), delimiter, 3)
+        slow, numbers = records._rows(body, 1, delimiter, 3)
+        np.testing.assert_array_equal(fast, table)
+        np.testing.assert_array_equal(slow, table)
+        assert numbers == list(range(1, 501))
+    one = [f"{x:.17g}" for x in table[:, 0]]
+    np.testing.assert_array_equal(records._fast_table("\n".join(one), None, 1)[:, 0], table[:, 0])

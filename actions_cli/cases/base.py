@@ -576,20 +576,24 @@ def validate_file(
     file: str,
     case_model: type[CaseT],
     results: expect.ResultUnits | None = None,
+    records: dict | None = None,
 ) -> tuple[CaseFile[CaseT], dict[int, dict[str, expect.Expectation]]]:
     """Validate loaded YAML as a case file of ``case_model``, with its ``expect:`` blocks.
 
     Every problem of the file is reported together (raises InputError): field errors, the
     either/or rules of every mapping, duplicate case names, and ``expect:`` values that do
     not match their result (``results``: the command's result units). Returns the file and,
-    per case index, its parsed expectations.
+    per case index, its parsed expectations. ``records``: the record files read (filled in
+    here, see :class:`~actions_cli.cases.spectrum.RecordSource`; given filled, they are not
+    read again).
     """
     model = CaseFile[case_model]  # type: ignore[valid-type]
     problems: list[Problem] = []
     validated = None
     try:
         # the context tells validators where the case file is (record files are read relative to it)
-        validated = model.model_validate(data, context={"file": file})
+        context = {"file": file, "records": {} if records is None else records}
+        validated = model.model_validate(data, context=context)
     except ValidationError as exc:
         problems += problems_from(exc, model, file, lines)
         problems += _rule_problems(model, data, file, lines)

@@ -53,6 +53,8 @@ RootRadius = quantity("section dimension", ge=0, optional=True)
 OptModulus = quantity("modulus", gt=0, optional=True)
 OptDensity = quantity("density", gt=0, optional=True)
 OptReinforcement = quantity("density", ge=0, optional=True)
+#: Most reinforcement read, as a fraction of the member's volume in steel.
+MAX_REINFORCEMENT_FRACTION = 0.10
 OptArea = quantity("area", gt=0, optional=True)
 OptSecondMoment = quantity("second moment of area", gt=0, optional=True)
 AddedMass = quantity("mass per length", ge=0)
@@ -177,6 +179,19 @@ class Material(Strict):
     def __get_pydantic_json_schema__(cls, core_schema, handler) -> dict[str, Any]:
         """A material is a name (steel, concrete, timber) or a mapping."""
         return {"anyOf": [{"type": "string", "enum": list(MATERIALS)}, handler(core_schema)]}
+
+    @field_validator("reinforcement")
+    @classmethod
+    def _plausible(cls, value: float | None) -> float | None:
+        most = MAX_REINFORCEMENT_FRACTION * as3600.STEEL_DENSITY
+        if value is not None and value > most:
+            raise ValueError(
+                f"{value:g} kg/m^3 of steel is more than {MAX_REINFORCEMENT_FRACTION:.0%} of the member's volume "
+                f"({most:g} kg/m^3 at {as3600.STEEL_DENSITY:g} kg/m^3; reinforced concrete members hold about 1 to "
+                "6 %, and above 100 % the steel would not fit): give the reinforcement per m^3 of member, or the "
+                "composite's 'density' instead"
+            )
+        return value
 
     @field_validator("grade")
     @classmethod

@@ -81,7 +81,7 @@ class RecordSource(Strict):
 
     file: Text
     format: Literal[records.FORMATS] | None = None  # type: ignore[valid-type]
-    column: StrictInt = Field(default=1, ge=1)
+    column: StrictInt | None = Field(default=None, ge=1)
     time_column: StrictInt | None = Field(default=None, ge=1)
     time_step: Duration = None
     skip_rows: StrictInt = Field(default=0, ge=0)
@@ -99,14 +99,21 @@ class RecordSource(Strict):
 
     @model_validator(mode="after")
     def _read(self, info: ValidationInfo):
-        base = Path((info.context or {}).get("file", "case.yaml")).parent
+        """Read the record file once: the validation context's ``records`` keeps each record
+        read (keyed by the file and how it is read), and a record found there is not read
+        again (a worker process computes the samples that were validated)."""
+        context = info.context or {}
+        base = Path(context.get("file", "case.yaml")).parent
         fmt = self.format or records.format_for(self.file)
         try:
             path = records.resolve_path(base, self.file)
-            _check_file(path)
-            rec = records.read_record(
-                path, fmt, column=self.column, time_column=self.time_column, skip_rows=self.skip_rows
-            )
+            key = (str(path), fmt, self.column, self.time_column, self.skip_rows)
+            rec = context.get("records", {}).get(key)
+            if rec is None:
+                _check_file(path)
+                rec = records.read_record(
+                    path, fmt, column=self.column, time_column=self.time_column, skip_rows=self.skip_rows
+                )
         except records.RecordError as exc:
             where = f"{self.file}:{exc.line}" if exc.line else self.file
             raise PydanticCustomError(
@@ -118,10 +125,17 @@ class RecordSource(Strict):
                 "give 'units' of the record's numbers (an acceleration unit such as 'cm/s^2', 'm/s^2' or 'g0')"
                 + ("" if fmt == "columns" else ": the AT2 header names no unit this tool reads")
             )
+        if "records" in context:
+            context["records"][key] = rec
         self._record, self._path = rec, path
         return self
 
     def _check_time_step(self, fmt: str, rec: records.Record) -> None:
+        if rec.time_step is not None:  # the file's Δt: in the range of every other quantity
+            try:
+                units.check_range(rec.time_step, "s", f"{rec.time_step:g} s")
+            except units.QuantityError as exc:
+                raise ValueError(f"the record's time step (from the file) {exc}") from None
         if rec.time_step is None and self.time_step is None:
             raise ValueError("give 'time_step' (the record's Δt), or 'time_column' for a column of times")
         if rec.time_step is not None and self.time_step is not None:
@@ -167,6 +181,21 @@ def _check_file(path: Path) -> None:
         raise records.RecordError(
             f"is {info.st_size / 1e6:.1f} MB; records of at most {MAX_RECORD_BYTES / 1e6:g} MB are read"
         )
+
+
+def work_problem(what: str, n: int, dt: float, grid: np.ndarray) -> str | None:
+    """Why ``n`` samples at ``dt`` (s) over the periods ``grid`` are more than MAX_WORK
+    oscillator steps (subdivided steps counted, as the engine takes them), or None."""
+    from actions_cli.mechanics import response_spectrum as rs
+
+    work = float(n) * float(rs.subdivision_factors(dt, grid, STEPS_PER_PERIOD).sum())
+    if work <= MAX_WORK:
+        return None
+    return (
+        f"{what} ({n} samples at {dt:g} s) over {grid.size} periods from {grid.min():g} s is {work:.3g} "
+        f"oscillator steps, more than the {MAX_WORK:.0e} computed: use fewer periods, a longer shortest period or "
+        f"a shorter {what.split()[-1]}"
+    )
 
 
 _PULSE_FIELDS = {
@@ -303,21 +332,29 @@ class SpectrumCase(CaseBase):
 
     @model_validator(mode="after")
     def _computable(self):
-        if self.record is None:
-            return self
+        """The work limit, before anything is computed: a record, or a pulse sampled with
+        :func:`~actions_cli.mechanics.response_spectrum.pulse_steps` steps (a collision pulse's
+        duration is known only from its impact: it is checked when it is computed)."""
         from actions_cli.mechanics import response_spectrum as rs
 
-        dt, n = self.record.dt, self.record.record.npts
-        p = self.periods
-        grid = np.concatenate([rs.period_grid(p.start, p.stop, p.count, p.spacing), np.asarray(self.at_periods)])
-        work = float(n * rs.subdivision_factors(dt, grid, STEPS_PER_PERIOD).sum())  # the engine's steps
-        if work > MAX_WORK:
-            raise ValueError(
-                f"the record ({n} samples at {dt:g} s) over {grid.size} periods from {grid.min():g} s is "
-                f"{work:.3g} oscillator steps, more than the {MAX_WORK:.0e} computed: use fewer periods, a longer "
-                "shortest period or a shorter record"
-            )
+        if self.record is not None:
+            what, n, dt = "the record", self.record.record.npts, self.record.dt
+        elif self.pulse.shape != "collision":
+            steps = rs.pulse_steps(self.pulse.duration, min([self.periods.start, *self.at_periods]))
+            what, n, dt = "the pulse", steps + 1, self.pulse.duration / steps
+        else:
+            return self
+        problem = work_problem(what, n, dt, self.period_grid())
+        if problem:
+            raise ValueError(problem)
         return self
+
+    def period_grid(self) -> np.ndarray:
+        """Every period computed: the grid, then at_periods (s)."""
+        from actions_cli.mechanics import response_spectrum as rs
+
+        p = self.periods
+        return np.concatenate([rs.period_grid(p.start, p.stop, p.count, p.spacing), np.asarray(self.at_periods)])
 
     @property
     def is_ground(self) -> bool:

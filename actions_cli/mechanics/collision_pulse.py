@@ -62,15 +62,18 @@ def last_separation(run: contact.ContactRun) -> float:
     return hi
 
 
-def collision_pulse(m, k, M, K, zeta, v0, nu, shortest_period: float) -> CollisionPulse:
+def collision_pulse(m, k, M, K, zeta, v0, nu, shortest_period: float, check_steps=None) -> CollisionPulse:
     """The collision pulse P(t)/M of a soft projectile (m, k, V0, ν) on a target (M, K, ζ).
 
     Sampled with :func:`~actions_cli.mechanics.response_spectrum.pulse_steps` steps over the
-    contact duration (at least 400, and 20 per ``shortest_period``).
+    contact duration (at least 400, and 20 per ``shortest_period``). ``check_steps(steps,
+    time_step)``, if given, is called before the samples are made (it may raise: a work limit).
     """
     run = contact.hysteretic_contact(m, k, M, K, zeta, v0, nu)
     duration = last_separation(run)
     steps = pulse_steps(duration, shortest_period)
+    if check_steps is not None:
+        check_steps(steps, duration / steps)
     t = np.arange(steps + 1) * (duration / steps)
     acc = _force(run, t) / M
     acc[0] = acc[-1] = 0.0  # first touch and last separation: no force

@@ -91,11 +91,12 @@ def _ramp_integrals(omega, zeta: float, dt: float, phi00, phi01):
     c = [0.0, 1.0]
     for k in range(_TAYLOR_TERMS - 1):
         c.append(-(2.0 * zeta * (k + 1) * c[k + 1] + c[k]) / ((k + 1) * (k + 2)))
+    zs = np.minimum(z, _TAYLOR_LIMIT)  # the series is used only there (a large z^25 overflows)
     s1 = np.zeros_like(z)
     s2 = np.zeros_like(z)
     for k in range(len(c) - 1, 0, -1):
-        s1 = s1 * z + c[k] / (k + 1)
-        s2 = s2 * z + c[k] / ((k + 1) * (k + 2))
+        s1 = s1 * zs + c[k] / (k + 1)
+        s2 = s2 * zs + c[k] / ((k + 1) * (k + 2))
     w2 = omega * omega
     i1_closed = (1.0 - phi00) / w2
     i2_closed = (dt - phi01 - 2.0 * zeta * omega * i1_closed) / w2
@@ -320,8 +321,11 @@ def subdivision_factors(time_step: float, periods, steps_per_period: float) -> n
     power of two m ≤ :data:`MAX_SUBDIVISION` with Δt/m ≤ T/k (1 where T ≥ k·Δt)."""
     if not steps_per_period > 0:
         raise ValueError(f"steps_per_period must be > 0, got {steps_per_period!r}")
-    need = np.maximum(1.0, steps_per_period * time_step / np.asarray(periods, dtype=float))
-    return np.minimum(MAX_SUBDIVISION, 2 ** np.ceil(np.log2(need)).astype(int))
+    with np.errstate(over="ignore"):  # an overflow to inf is bounded below like any large need
+        need = np.maximum(1.0, steps_per_period * time_step / np.asarray(periods, dtype=float))
+    # bounded before the power of two is taken in floats: 2**ceil(log2(need)) in int64 wraps
+    # to 0 for need beyond 2**63 (a time step of 1e15 s with periods from 1e-6 s)
+    return np.exp2(np.ceil(np.log2(np.minimum(need, MAX_SUBDIVISION)))).astype(int)
 
 
 @dataclass(frozen=True)
@@ -511,8 +515,26 @@ def ground_motion(acceleration, time_step) -> GroundMotion:
     (a_{n+1} − a_n)s²/(2Δt) (trapezoid rule at s = Δt) and d(s) = d_n + v_n s + a_n s²/2 +
     (a_{n+1} − a_n)s³/(6Δt) (at s = Δt: d_n + v_nΔt + Δt²(2a_n + a_{n+1})/6). Peaks of |v|
     inside a step are where a changes sign, those of |d| at the roots of v(s) in (0, Δt).
+
+    The record is integrated divided by the power of two nearest above its peak (exact: the
+    results are those of the record as given, to the last bit), so that the products and
+    squares below neither underflow for a tiny record nor overflow for a huge one.
     """
     acc, dt = _record(acceleration, time_step)
+    scale = math.ldexp(1.0, math.frexp(float(np.max(np.abs(acc))))[1])
+    motion = _ground_motion(acc / scale, dt)
+    return GroundMotion(
+        velocity=motion.velocity * scale,
+        displacement=motion.displacement * scale,
+        pga=motion.pga * scale,
+        pgv=motion.pgv * scale,
+        pgd=motion.pgd * scale,
+        terminal_velocity=motion.terminal_velocity * scale,
+        final_displacement=motion.final_displacement * scale,
+    )
+
+
+def _ground_motion(acc: np.ndarray, dt: float) -> GroundMotion:
     a0, a1 = acc[:-1], acc[1:]
     v = _velocity(acc, dt)
     d = np.empty(acc.size)
@@ -522,7 +544,7 @@ def ground_motion(acceleration, time_step) -> GroundMotion:
     slope = (a1 - a0) / dt
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         # velocity extremum inside a step: a(s*) = 0 with a_n, a_{n+1} of opposite signs
-        crossing = a0 * a1 < 0.0
+        crossing = np.sign(a0) * np.sign(a1) < 0.0  # signs, not a0·a1 (which underflows to 0)
         s_v = np.where(crossing, -a0 / np.where(crossing, slope, 1.0), 0.0)
         v_inner = np.where(crossing, v0 + 0.5 * a0 * s_v, 0.0)
         # displacement extrema inside a step: roots of v0 + a0 s + slope s²/2 = 0 in (0, Δt)

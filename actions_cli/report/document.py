@@ -77,11 +77,13 @@ class Part:
     stem: str
     command: str
     calc_number: str
-    sha256: str
+    sha256: str  # the input SHA-256: of every file the cases read (runner.LoadedFile.input_sha256)
     source: str  # the input file's text (the package's appendix A)
     cases: list[CaseSheet]
     figures: dict[int, list[Any]]
     expectations: tuple[int, int] = (0, 0)  # (met, checked), for the package's appendix B
+    source_sha256: str = ""  # the case file's own SHA-256 (= sha256 when it reads no other file)
+    reads: list[tuple[str, str, int]] = field(default_factory=list)  # other files read: (name, SHA-256, bytes)
 
     @property
     def sha12(self) -> str:
@@ -250,10 +252,12 @@ def part(loaded: Any, sheets: list[CaseSheet], figures: dict[int, list[Any]]) ->
         stem=loaded.path.stem,
         command=loaded.command,
         calc_number=calc_number(project, loaded.path.stem),
-        sha256=sha256(loaded.source),
+        sha256=loaded.input_sha256,
         source=loaded.source.decode("utf-8", errors="replace"),
         cases=sheets,
         figures=figures,
+        source_sha256=sha256(loaded.source),
+        reads=loaded.inputs()[1:],
     )
 
 

@@ -112,7 +112,7 @@ def _record_inputs(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> N
     rec = src.record
     header = next((line.strip() for line in rec.header if line.strip()), "(none)")
     given_units = "given" if src.units is not None else "the AT2 header"
-    sheet.given_text("a_g", "record file", f"{src.file} ({rec.format}, column {src.column})")
+    sheet.given_text("a_g", "record file", f"{src.file} ({rec.format}, column {rec.column})")
     sheet.given_text(r"\text{header}", "record header (first line)", header, "the file")
     sheet.given_text("N", "number of samples", str(r.excitation.npts), "the file")
     sheet.given(r"\Delta t", "time step", r.excitation.time_step, "s", "given" if src.time_step else "the file")

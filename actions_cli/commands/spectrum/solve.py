@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from actions_cli.cases.spectrum import STEPS_PER_PERIOD, SpectrumCase
+from actions_cli.cases.spectrum import STEPS_PER_PERIOD, SpectrumCase, work_problem
 from actions_cli.errors import CalculationError
 from actions_cli.mechanics import contact
 from actions_cli.mechanics import impact as impact_mech
@@ -103,8 +103,14 @@ def _pulse(case: SpectrumCase):
         v0 = pr.velocity if pr.velocity is not None else float(impact_mech.drop_velocity(pr.drop_height))
         k = pr.stiffness if pr.stiffness is not None else float(impact_mech.stiffness_from_period(pr.mass, pr.period))
         K = tg.stiffness if tg.stiffness is not None else float(impact_mech.stiffness_from_period(tg.mass, tg.period))
+
+        def limit(steps: int, time_step: float) -> None:
+            problem = work_problem("the pulse", steps + 1, time_step, case.period_grid())
+            if problem:
+                raise CalculationError(problem)
+
         try:
-            c = collision_pulse(pr.mass, k, tg.mass, K, tg.damping, v0, pr.restitution, t_min)
+            c = collision_pulse(pr.mass, k, tg.mass, K, tg.damping, v0, pr.restitution, t_min, limit)
         except contact.IncompleteRunError as exc:
             raise CalculationError(f"the impact's time history did not complete: {exc}") from None
         return c.pulse.acceleration, c.pulse.time_step, p.shape, {"collision": c, "impact_velocity": v0}
