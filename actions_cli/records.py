@@ -184,42 +184,34 @@ def parse_columns(
             raise RecordError(f"time_column and column are both {column}")
     if isinstance(skip_rows, bool) or not isinstance(skip_rows, int) or skip_rows < 0:
         raise RecordError(f"skip_rows must be a whole number >= 0, got {skip_rows!r}")
-    lines = text.splitlines()
-    header = list(lines[:skip_rows])
-    first = skip_rows
-    while first < len(lines) and not _is_data(lines[first]):
-        if lines[first].strip():
-            header.append(lines[first])
-        first += 1
-    if first == len(lines):
-        raise RecordError("the record needs at least 2 samples, found 0")
-    delimiter = "," if "," in lines[first] else None
-    width = len(_fields(lines[first], delimiter))
-    column = _resolve_column(column, time_column, width, delimiter, first + 1)
-    body = lines[first:]
-    data = "\n".join(body)
-    comments = any(mark in data for mark in COMMENT_MARKS)
-    if comments:
+    text = _one_line_break(text)
+    header, pos, first = _header(text, skip_rows)  # first: the line number of the first data line
+    end = text.find("\n", pos)
+    first_text = text[pos:] if end < 0 else text[pos:end]
+    delimiter = "," if "," in first_text else None
+    width = len(_fields(first_text, delimiter))
+    column = _resolve_column(column, time_column, width, delimiter, first)
+    data, body = text[pos:], None
+    if any(mark in data for mark in COMMENT_MARKS):
+        body = data.split("\n")
         header += [x for x in body if x.strip().startswith(COMMENT_MARKS)]
         data = "\n".join(x for x in body if _is_data(x))
     table, numbers = _fast_table(data, delimiter, width), None
     if table is None:
-        table, numbers = _rows(body, first + 1, delimiter, width)
+        body = body or text[pos:].split("\n")
+        table, numbers = _rows(body, first, delimiter, width)
     if table.shape[0] < 2:
         raise RecordError(f"the record needs at least 2 samples, found {table.shape[0]}")
     if delimiter == "," and width == 2 and not _NOT_DECIMAL_COMMAS.search(data):
         raise RecordError(
-            f"every line is two whole numbers separated by a comma ({lines[first].strip()!r}): decimal commas? "
+            f"every line is two whole numbers separated by a comma ({first_text.strip()!r}): decimal commas? "
             "Write numbers with a decimal point (12.5, or 12.0,5 for two columns)",
-            first + 1,
+            first,
         )
-    last = len(lines) - 1
-    while not _is_data(lines[last]):
-        last -= 1
     time_step, start = None, 0.0
     if time_column is not None:
         times = table[:, time_column - 1]
-        time_step, start = _uniform_step(times, numbers or _data_lines(body, first + 1))
+        time_step, start = _uniform_step(times, numbers or _data_lines(body or text[pos:].split("\n"), first))
     return Record(
         values=np.ascontiguousarray(table[:, column - 1]),
         time_step=time_step,
@@ -227,11 +219,48 @@ def parse_columns(
         header=tuple(header),
         format="columns",
         start_time=start,
-        first_line=first + 1,
-        last_line=last + 1,
+        first_line=first,
+        last_line=_last_data_line(text),
         column=column,
         separator=_SEPARATORS[delimiter],
     )
+
+
+_OTHER_BREAKS = re.compile(r"[\r\v\f\x1c-\x1e\x85\u2028\u2029]")
+
+
+def _one_line_break(text: str) -> str:
+    """The text with every line break (as str.splitlines counts them) written \\n."""
+    if not _OTHER_BREAKS.search(text):
+        return text
+    return "\n".join(text.replace("\r\n", "\n").splitlines())
+
+
+def _header(text: str, skip_rows: int) -> tuple[list[str], int, int]:
+    """The header lines (``skip_rows`` lines, then comments) of a text whose line breaks are
+    all \\n; the offset and line number of its first data line."""
+    header: list[str] = []
+    pos, number = 0, 1
+    while True:
+        end = text.find("\n", pos)
+        line = text[pos:] if end < 0 else text[pos:end]
+        if number > skip_rows and _is_data(line):
+            return header, pos, number
+        if number <= skip_rows or line.strip():
+            header.append(line)
+        if end < 0:
+            raise RecordError("the record needs at least 2 samples, found 0")
+        pos, number = end + 1, number + 1
+
+
+def _last_data_line(text: str) -> int:
+    """The line number of the last data line (there is one)."""
+    end = len(text)
+    while True:
+        start = text.rfind("\n", 0, end) + 1
+        if _is_data(text[start:end]):
+            return text.count("\n", 0, start) + 1
+        end = start - 1
 
 
 def _resolve_column(column: int | None, time_column: int | None, width: int, delimiter: str | None, line: int) -> int:

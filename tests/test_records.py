@@ -294,3 +294,13 @@ def test_the_one_pass_parse_equals_the_line_by_line_reading():
         assert numbers == list(range(1, 501))
     one = [f"{x:.17g}" for x in table[:, 0]]
     np.testing.assert_array_equal(records._fast_table("\n".join(one), None, 1)[:, 0], table[:, 0])
+
+
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r", "\u2028"])
+def test_line_numbers_whatever_the_line_breaks(newline):
+    text = newline.join(["# h", "", "0.1", "0.2", "abc", "0.3", ""])
+    err = error(records.parse_columns, text)
+    assert err.line == 5 and "'abc' is not a number" in err.message
+    rec = records.parse_columns(newline.join(["# h", "", "0.1", "0.2", "# c", "0.3", "", ""]))
+    assert (rec.first_line, rec.last_line, rec.header) == (3, 6, ("# h", "# c"))
+    np.testing.assert_array_equal(rec.values, [0.1, 0.2, 0.3])

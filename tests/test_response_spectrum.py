@@ -593,3 +593,31 @@ def test_pulse_errors():
         rs.ground_displacement_pulse(0.025, 0.0, 400)
     with pytest.raises(ValueError):
         rs.rectangular_pulse(1.0, 1.0, steps=0)
+
+
+@pytest.mark.parametrize("size", [1e-200, 1e-310, 1e200])
+def test_ground_motion_of_a_tiny_or_huge_record_scales_exactly(size):
+    # PGV, PGD and every history are linear in the record: a record of 1e-200 m/s² (whose
+    # products a_n·a_{n+1} underflow to 0) or 1e200 m/s² (whose squares overflow) scales
+    t = np.arange(401) * 0.01
+    base = np.sin(2 * np.pi * t / 0.7) + 0.3 * np.sin(2 * np.pi * t / 0.13)
+    unit = rs.ground_motion(base, 0.01)
+    scaled = rs.ground_motion(base * size, 0.01)
+    for name in ("pga", "pgv", "pgd", "terminal_velocity", "final_displacement"):
+        assert getattr(scaled, name) == pytest.approx(getattr(unit, name) * size, rel=1e-9 if size > 1e-300 else 1e-4)
+    assert scaled.pgv > 0.0
+
+
+def test_ground_motion_is_unchanged_by_its_power_of_two_scaling():
+    # dividing by a power of two is exact: the result is that of the unscaled arithmetic
+    t = np.arange(301) * 0.02
+    acc = 3.7 * np.sin(2 * np.pi * t / 1.1)
+    v = np.concatenate([[0.0], np.cumsum(0.5 * 0.02 * (acc[:-1] + acc[1:]))])
+    np.testing.assert_array_equal(rs.ground_motion(acc, 0.02).velocity, v)
+
+
+def test_subdivision_factors_never_wrap():
+    # 2**ceil(log2(20·Δt/T)) in int64 wrapped to 0 for Δt = 1e15 s and T = 1e-6 s
+    assert list(rs.subdivision_factors(1e15, [1e-6, 1.0], 20)) == [64, 64]
+    assert list(rs.subdivision_factors(1e300, [1e-300], 20)) == [64]
+    assert list(rs.subdivision_factors(0.01, [0.2, 0.1, 0.05, 0.0021, 1e-9], 20)) == [1, 2, 4, 64, 64]

@@ -602,3 +602,126 @@ def test_a_calculation_beyond_the_work_limit_is_bad_input(cli, tmp_path):
     out = tmp_path / "out"
     result = cli("spectrum", path, "-o", out)
     assert_rejected(result, path, out, ["long.yaml:3: cases[0]:", "oscillator steps, more than the 2e+09 computed"])
+
+
+# --- hostile records, pulses and hashes ---------------------------------------------------
+
+
+def test_a_decimal_comma_export_is_bad_input_with_its_line(cli, tmp_path):
+    (tmp_path / "r.txt").write_text("# acc (g), decimal commas\n12,5\n-30,25\n41,0\n-7,75\n", encoding="utf-8")
+    out = tmp_path / "out"
+    path = record_case(tmp_path, "a.yaml", "file: r.txt\ntime_step: 0.01 s\nunits: g0\n")
+    result = cli("spectrum", path, "-o", out)
+    assert_rejected(result, path, out, ["a.yaml:4: cases[0].record: record file r.txt:2: has 2 columns", "'column'"])
+    path = record_case(tmp_path, "b.yaml", "file: r.txt\ncolumn: 1\ntime_step: 0.01 s\nunits: g0\n")
+    result = cli("spectrum", path, "-o", out)
+    assert_rejected(result, path, out, ["record file r.txt:2: every line is two whole numbers separated by a comma"])
+
+
+@pytest.mark.parametrize("big", ["1e400", "1D999"])
+def test_an_overflowing_record_value_is_bad_input_without_numpy_warnings(cli, tmp_path, big):
+    (tmp_path / "r.txt").write_text(f"0 0.1\n0.01 0.2\n{big} 0.3\n0.03 0.1\n", encoding="utf-8")
+    out = tmp_path / "out"
+    path = record_case(tmp_path, "a.yaml", "file: r.txt\ncolumn: 2\ntime_column: 1\nunits: g0\n")
+    result = cli("spectrum", path, "-o", out)
+    assert_rejected(result, path, out, [f"record file r.txt:3: column 1: '{big}' overflows"])
+    assert "RuntimeWarning" not in result.stderr and "internal error" not in result.stderr
+
+
+def test_extreme_time_steps_are_refused_or_computed_never_an_internal_error(cli, tmp_path):
+    header = "t\ne\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS=    4, DT=   1E20 SEC\n 0.1 0.2 0.0 -0.1\n"
+    (tmp_path / "r.at2").write_text(header, encoding="utf-8")
+    out = tmp_path / "out"
+    path = record_case(tmp_path, "a.yaml", "file: r.at2\n")
+    result = cli("spectrum", path, "-o", out)
+    assert_rejected(result, path, out, ["the record's time step (from the file) '1e+20 s' is outside the range"])
+    # Δt = 1e15 s (the largest duration read) with periods from 1e-6 s: 64 subdivisions, computed
+    (tmp_path / "r.txt").write_text("0\n1\n-1\n0.5\n0\n", encoding="utf-8")
+    path = tmp_path / "b.yaml"
+    path.write_text(
+        "command: spectrum\ncases:\n  - name: r\n    record: {file: r.txt, time_step: 1e15 s, units: g0}\n"
+        "    periods: {from: 1e-6 s, to: 1e-5 s, count: 5}\n",
+        encoding="utf-8",
+    )
+    result = cli("spectrum", path, "--format", "none", "--json")
+    assert result.exit_code == 0, result.stderr
+    assert "numerical warning" not in result.stderr
+
+
+def test_the_work_limit_and_its_message_apply_to_pulses(cli, tmp_path):
+    out = tmp_path / "out"
+    path = tmp_path / "p.yaml"
+    path.write_text(
+        "command: spectrum\ncases:\n  - name: p\n    pulse: {shape: half-sine, duration: 1 s, amplitude: 1 m/s^2}\n"
+        "    periods: {from: 1e-9 s, to: 1e-8 s, count: 5}\n",
+        encoding="utf-8",
+    )
+    result = cli("spectrum", path, "-o", out)
+    assert_rejected(result, path, out, ["p.yaml:3: cases[0]: the pulse (", "more than the 2e+09 computed"])
+
+
+def test_a_collision_pulse_beyond_the_work_limit_stops_before_it_is_sampled(tmp_path):
+    text = (
+        "command: spectrum\ncases:\n  - name: c\n    pulse:\n      shape: collision\n"
+        "      projectile: {mass: 1000 kg, velocity: 10 m/s, stiffness: 1000 kN/m, restitution: 0.5}\n"
+        "      target: {mass: 5000 kg, period: 0.5 s}\n"
+        "    periods: {from: 1e-9 s, to: 1e-8 s, count: 50}\n"
+    )
+    path = tmp_path / "c.yaml"
+    path.write_text(text, encoding="utf-8")
+    loaded = runner.load_file(path, None)
+    with pytest.raises(CalculationError, match=r"the pulse \(\d+ samples at .* more than the 2e\+09 computed"):
+        runner.compute(loaded)
+
+
+def test_a_record_is_read_once_and_the_worker_computes_the_samples_validated(tmp_path, monkeypatch):
+    from actions_cli import records
+
+    record = tmp_path / "r.txt"
+    record.write_text("".join(f"{math.sin(i / 7):.6f}\n" for i in range(400)), encoding="utf-8")
+    path = record_case(tmp_path, "a.yaml", "file: r.txt\ntime_step: 0.01 s\nunits: g0\n")
+    reads = []
+    real = records.read_record
+    monkeypatch.setattr(records, "read_record", lambda *a, **k: reads.append(a) or real(*a, **k))
+    loaded = runner.load_file(path, None)
+    assert len(reads) == 1
+    expected = runner.compute(loaded)[0].results["peak_ground_acceleration"].value
+    # the file changes after validation: the work item carries the parsed samples, not the file
+    record.write_text("not a record\n", encoding="utf-8")
+    result = runner.process((str(path), loaded.command, loaded.source, loaded.records, ()))
+    assert result.error is None and len(reads) == 1
+    assert result.sheets[0].results["peak_ground_acceleration"].value == expected
+
+
+def test_the_input_hash_covers_the_record_file(tmp_path):
+    import hashlib
+
+    for name, scale in (("one", 1.0), ("two", 2.0)):
+        folder = tmp_path / name
+        folder.mkdir()
+        (folder / "r.txt").write_text("".join(f"{scale * math.sin(i / 7):.6f}\n" for i in range(50)))
+        record_case(folder, "a.yaml", "file: r.txt\ntime_step: 0.01 s\nunits: g0\n")
+    one, two = (runner.load_file(tmp_path / n / "a.yaml", None) for n in ("one", "two"))
+    assert one.source == two.source and one.input_sha256 != two.input_sha256
+    # sha256sum a.yaml r.txt | cut -c1-64 | sha256sum
+    lines = "".join(hashlib.sha256((tmp_path / "one" / f).read_bytes()).hexdigest() + "\n" for f in ("a.yaml", "r.txt"))
+    assert one.input_sha256 == hashlib.sha256(lines.encode()).hexdigest()
+    assert [name for name, _, _ in one.inputs()] == [str(tmp_path / "one" / "a.yaml"), "r.txt"]
+    pulses = runner.load_file(PULSES, None)  # a file that reads no other: its own SHA-256, as before
+    assert pulses.input_sha256 == hashlib.sha256(PULSES.read_bytes()).hexdigest()
+
+
+def test_the_package_lists_the_record_file_in_appendix_a(cli, tmp_path):
+    import hashlib
+
+    folder = tmp_path / "job"
+    folder.mkdir()
+    (folder / "r.txt").write_text("".join(f"{math.sin(i / 7):.6f}\n" for i in range(50)))
+    path = record_case(folder, "a.yaml", "file: r.txt\ntime_step: 0.01 s\nunits: g0\n")
+    out = tmp_path / "job.html"
+    result = cli("package", path, "-o", out)
+    assert result.exit_code == 0, result.stderr
+    html = out.read_text(encoding="utf-8")
+    sha = hashlib.sha256((folder / "r.txt").read_bytes()).hexdigest()
+    assert f"Reads <code>r.txt</code> ({(folder / 'r.txt').stat().st_size} bytes), SHA-256 <code>{sha}</code>" in html
+    assert runner.load_file(path, None).input_sha256 in html

@@ -145,3 +145,29 @@ def test_read_never_hands_numbers_to_pint():
     magnitude, unit = units.read("1.5e3 kN*m/s^2")
     assert magnitude == 1500.0 and unit == units.registry().parse_units("kN*m/s^2")
     assert units.read("1/500") == (0.002, units.registry().dimensionless)
+
+
+@pytest.mark.parametrize(
+    ("text", "fragment"),
+    [
+        ("10 kg**9**9**9", "a power of a power"),  # pint would compute 9**387420489 and never return
+        ("10 kg^9^9", "a power of a power"),
+        ("10 (kg**9)**9", "a power of a power"),
+        ("10 m²^2", "a power of a power"),
+        ("10 kg**99999", "powers of units beyond 6"),
+        ("10 m⁹⁹⁹", "powers of units beyond 6"),
+        ("10 m^-7", "powers of units beyond 6"),
+    ],
+)
+def test_towers_and_large_powers_of_units_are_refused_before_pint(text, fragment):
+    with pytest.raises(units.QuantityError, match=fragment):
+        units.read(text)
+
+
+def test_unit_powers_within_the_bound_are_read():
+    assert units.parse("86.4e6 mm^4", "second moment of area") == pytest.approx(86.4e-6)
+    assert units.parse("86.4e6 mm⁴", "second moment of area") == pytest.approx(86.4e-6)
+    assert units.parse("3 m*s⁻²", "acceleration") == pytest.approx(3.0)
+    # a record's unit (record.units) goes through the same reader
+    with pytest.raises(units.QuantityError, match="a power of a power"):
+        units.unit_factor("m/s**2**99", "acceleration")

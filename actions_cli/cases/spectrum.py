@@ -37,11 +37,14 @@ from actions_cli.cases.seismic import AnnualProbability, Site
 from actions_cli.errors import shown
 from actions_cli.provisions import as1170_4
 
-#: Largest record file read (a 60 000-sample record in columns is about 1 MB).
+#: Largest record file read (a 60 000-sample record in columns is about 1 MB). At two bytes a
+#: line it holds 10 million samples, which numpy parses in a few seconds, once (the worker
+#: is handed the parsed samples); over the default 200 periods they are MAX_WORK.
 MAX_RECORD_BYTES = 20_000_000
 #: Peaks are searched at least this many times per period (steps subdivided exactly below it).
 STEPS_PER_PERIOD = 20
-#: Most oscillator steps of one case (samples × periods, subdivided steps counted): about 20 s.
+#: Most oscillator steps of one case (samples × periods, subdivided steps counted), a record's
+#: or a pulse's: about 20 s.
 MAX_WORK = 2_000_000_000
 #: Most ordinates reported as results.
 MAX_AT_PERIODS = 50
