@@ -58,9 +58,9 @@ def _jobs(jobs: int | None) -> int:
 
 
 def _stderr():
-    from rich.console import Console
+    from actions_cli.console import console
 
-    return Console(stderr=True, highlight=False, soft_wrap=True)
+    return console(stderr=True, highlight=False, soft_wrap=True)
 
 
 def _formats(text: str) -> tuple[str, ...]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 
@@ -56,3 +57,14 @@ def shown(value: object) -> str:
     except ValueError:  # an int beyond Python's int-to-string limit
         return "a number too long to show"
     return text if len(text) <= MAX_ECHO else text[: MAX_ECHO - 20] + f"… ({len(text)} characters)"
+
+
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069\ud800-\udfff]")
+
+
+def printable(text: str) -> str:
+    """``text`` as the terminal (and a CI log) is to show it: every control character (line
+    breaks, ESC, ...), bidirectional control and lone surrogate written as an escape such as
+    ``\\x1b`` or ``\\u202e``, so that a file name can neither move the cursor, erase or forge
+    a line, nor reverse the text after it."""
+    return _UNPRINTABLE.sub(lambda m: ascii(m.group())[1:-1], text)

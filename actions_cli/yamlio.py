@@ -52,6 +52,38 @@ _MERGE_TAG = "tag:yaml.org,2002:merge"
 _CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x84\x86-\x9f\ufffe\uffff]")
 _CONTROL_IN_TEXT = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
 _CONTROL_NAMES = {0: "NUL", 7: "BEL", 8: "backspace", 27: "ESC", 127: "DEL"}
+# what text fields may not hold besides control characters (a quoted "\u202E" gives them):
+# bidirectional controls, which reverse the text after them in a header or a warning; lone
+# surrogates, which no report can encode; and noncharacters, which XML (SVG) cannot carry
+_BIDI = re.compile("[\u202a-\u202e\u2066-\u2069]")
+_SURROGATE = re.compile("[\ud800-\udfff]")
+_NONCHARACTER = re.compile(
+    "[\ufdd0-\ufdef" + "".join(chr(plane << 16 | 0xFFFE) + chr(plane << 16 | 0xFFFF) for plane in range(17)) + "]"
+)
+
+
+def text_problem(value: str) -> str | None:
+    """What makes ``value`` unfit for a text field (None if nothing): a control character, a
+    bidirectional control, a lone surrogate or a noncharacter, named with its code point."""
+    bad = _CONTROL_IN_TEXT.search(value)
+    if bad:
+        return f"text contains the control character {_control_name(bad.group())}"
+    bad = _BIDI.search(value)
+    if bad:
+        return (
+            f"text contains the bidirectional control U+{ord(bad.group()):04X}, which would reverse the text "
+            "after it on the sheet: remove it"
+        )
+    bad = _SURROGATE.search(value)
+    if bad:
+        return f"text contains the lone surrogate U+{ord(bad.group()):04X}, which is not a character: remove it"
+    bad = _NONCHARACTER.search(value)
+    if bad:
+        return (
+            f"text contains the noncharacter U+{ord(bad.group()):04X}, which the reports (SVG, XML) cannot "
+            "carry: remove it"
+        )
+    return None
 
 
 def format_path(path: KeyPath) -> str:
@@ -177,9 +209,9 @@ class _Walker:
                 message = f"cannot read {shown(node.value)}"
             raise self.problem(node, path, message) from None
         if isinstance(value, str):
-            bad = _CONTROL_IN_TEXT.search(value)
-            if bad:
-                raise self.problem(node, path, f"text contains the control character {_control_name(bad.group())}")
+            problem = text_problem(value)
+            if problem:
+                raise self.problem(node, path, problem)
         return value
 
 

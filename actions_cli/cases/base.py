@@ -241,10 +241,26 @@ def lookup(call, *args):
         raise ValueError(message) from None
 
 
+MAX_TEXT = 200
+"""Longest text field (a title, a name, a reference): what a line of the title block, the
+running header on every page or a figure legend can lay out (a longer one makes every page's
+header a page of its own)."""
+
+
 def _text(value: Any) -> str:
     if isinstance(value, bool) or value is None or isinstance(value, (list, dict)):
         raise PydanticCustomError("text", f"expected text, got {shown(value)}")
-    return str(value)
+    text = str(value)
+    if len(text) > MAX_TEXT:
+        raise PydanticCustomError(
+            "text_length",
+            f"{len(text)} characters: a text field holds at most {MAX_TEXT} (what a sheet's title block, "
+            "running header and figure legends can lay out)",
+        )
+    problem = yamlio.text_problem(text)
+    if problem:  # text from YAML was checked on reading; this keeps models built otherwise as safe
+        raise PydanticCustomError("text", problem)
+    return text
 
 
 def _name(value: Any) -> str:

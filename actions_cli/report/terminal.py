@@ -11,6 +11,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
+from actions_cli.console import console as _console
+from actions_cli.errors import printable
 from actions_cli.sheet import value_text
 
 
@@ -21,7 +23,7 @@ def progress(names: list[str], cases: int, hidden: bool, unit: str = "cases") ->
     and there is more than one case (never with --quiet, never on stdout); yields
     ``advance(cases_done)``, called as each file is done, in order. ``unit`` names what is
     counted ("files" for `actions check`, which counts files)."""
-    console = Console(stderr=True)
+    console = _console(stderr=True)
     if hidden or cases < 2 or not console.is_terminal:
         yield lambda n: None
         return
@@ -37,7 +39,7 @@ def progress(names: list[str], cases: int, hidden: bool, unit: str = "cases") ->
 
     def describe() -> str:
         i = min(done[0], len(names) - 1)
-        return f"computing: file {i + 1} of {len(names)} {Path(names[i]).name[:40]}"
+        return f"computing: file {i + 1} of {len(names)} {printable(Path(names[i]).name[:40])}"
 
     with bar:
         task = bar.add_task(describe(), total=cases)
@@ -107,9 +109,9 @@ def _table_width(widths: list[int]) -> int:
 def results_table(loaded, sheets, console: Console | None = None) -> None:
     """The key results of each case of one file: a table of one row per case where it fits
     the terminal, else one compact block per case (result, value); nothing is cut."""
-    console = console or Console(highlight=False)
+    console = console or _console(highlight=False)
     keys, headers = _summary(loaded, sheets)
-    console.print(f"{loaded.path} — actions {loaded.command}", markup=False, overflow="fold")
+    console.print(f"{printable(str(loaded.path))} — actions {loaded.command}", markup=False, overflow="fold")
     widths = _column_widths(keys, headers, sheets)
     natural = _column_widths(keys, headers, sheets, unwrapped=True)
     if _table_width(natural) <= console.width:
@@ -141,7 +143,7 @@ def _outcomes_table(outcomes, title: str) -> Table:
         table.add_column(col, overflow="fold")
     for o in outcomes:
         verdict = "[green]pass[/]" if o.ok else "[bold red]FAIL[/]"
-        table.add_row(Path(o.file).name, o.case, o.key, o.expected, o.got, verdict)
+        table.add_row(printable(Path(o.file).name), o.case, o.key, o.expected, o.got, verdict)
     return table
 
 
@@ -162,15 +164,15 @@ def check_table(report, quiet: bool, verbose: bool = False) -> None:
     """`actions check`: one line per file (✓/✗, expectations met), the table of each failing
     file (of every file with ``verbose``), then the summary line. ``quiet``: nothing when
     every check passes, else only the failing files."""
-    out = Console(highlight=False)
-    err = Console(stderr=True, highlight=False, soft_wrap=True)
+    out = _console(highlight=False)
+    err = _console(stderr=True, highlight=False, soft_wrap=True)
     for check in report.checks:
         passed, line = _check_line(check, report.allow_empty)
         if quiet and passed:
             continue
         out.print(line, markup=False, style=None if passed else "bold red", soft_wrap=True)
         if check.outcomes and (verbose or not passed):
-            out.print(_outcomes_table(check.outcomes, f"actions check {check.file}"))
+            out.print(_outcomes_table(check.outcomes, f"actions check {printable(check.file)}"))
     for f in report.failures:
         err.print(f"calculation failed: {f}", markup=False)
     for f in report.files_without_expect:
@@ -192,7 +194,7 @@ def check_table(report, quiet: bool, verbose: bool = False) -> None:
 
 def warnings(results) -> None:
     """Every warning of the run as text on stderr, each once, with its file and case."""
-    err = Console(stderr=True, highlight=False, soft_wrap=True)
+    err = _console(stderr=True, highlight=False, soft_wrap=True)
     for loaded, sheets in results:
         for sheet in sheets:
             for text in dict.fromkeys(sheet.warnings):
@@ -203,6 +205,6 @@ def summary(results, seconds: float) -> None:
     """The closing line of a batch on stderr: files, cases, warnings, time."""
     cases = sum(len(sheets) for _, sheets in results)
     warned = sum(len(dict.fromkeys(s.warnings)) for _, sheets in results for s in sheets)
-    Console(stderr=True, highlight=False, soft_wrap=True).print(
+    _console(stderr=True, highlight=False, soft_wrap=True).print(
         f"{len(results)} files, {cases} cases, {warned} warnings, {seconds:.1f} s", markup=False
     )

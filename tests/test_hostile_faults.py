@@ -1,0 +1,94 @@
+"""Hostile inputs and faults on the newer surfaces: text characters and lengths, file names
+on the terminal, figures' text, folder searches, the small writers (`new`, `schema -o`,
+`package -o`), worker processes and interrupts of the Typst compile.
+
+Each test is the regression test of one root cause: bad input exits 2 with a located
+message and writes nothing; a fault is reported, never an internal error or a hang.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import SECTION4
+
+from actions_cli.cases.base import MAX_TEXT
+from actions_cli.errors import printable
+
+
+def _written(out: Path) -> list[Path]:
+    return sorted(out.rglob("*")) if out.exists() else []
+
+
+def _refused(result, path: Path, line: int, key: str, fragments: list[str]) -> None:
+    assert result.exit_code == 2, result.output
+    assert "Traceback" not in result.output and "internal error" not in result.stderr
+    assert f"{path}:{line}: {key}: " in result.stderr, result.stderr
+    for fragment in fragments:
+        assert fragment in result.stderr, result.stderr
+
+
+# -- text fields: characters a report cannot carry or that change what it shows ------------
+@pytest.mark.parametrize(
+    ("escape", "fragment"),
+    [
+        (r"\u202E", "bidirectional control U+202E"),  # RIGHT-TO-LEFT OVERRIDE
+        (r"\u2066", "bidirectional control U+2066"),  # LEFT-TO-RIGHT ISOLATE
+        (r"\uD800", "lone surrogate U+D800"),
+        (r"\uFFFF", "noncharacter U+FFFF"),
+        (r"\uFDD0", "noncharacter U+FDD0"),
+        (r"\U0010FFFE", "noncharacter U+10FFFE"),
+    ],
+)
+@pytest.mark.parametrize(
+    ("template", "line", "key"),
+    [
+        ('project: {{title: "A {c} B"}}', 2, "project.title"),
+        ('project: {{revisions: [{{rev: A, description: "x{c}"}}]}}', 2, "project.revisions[0].description"),
+    ],
+)
+def test_text_refuses_bidi_surrogates_and_noncharacters(
+    tmp_path, cli, case_file, escape, fragment, template, line, key
+):  # noqa: E501
+    text = SECTION4.replace("project: {title: Section 4}", template.format(c=escape))
+    path = case_file(text)
+    result = cli("impact", path, "-o", tmp_path / "out")
+    _refused(result, path, line, key, [fragment])
+    assert not _written(tmp_path / "out")
+
+
+def test_case_name_with_a_surrogate_is_refused_with_its_line(tmp_path, cli, case_file):
+    path = case_file(SECTION4.replace("name: Section 4 example", 'name: "A\\uD800"'))
+    _refused(cli("impact", path, "-o", tmp_path / "out"), path, 4, "cases[0].name", ["lone surrogate U+D800"])
+
+
+def test_text_fields_are_bounded(tmp_path, cli, case_file):
+    title = "x" * (MAX_TEXT + 1)
+    path = case_file(SECTION4.replace("{title: Section 4}", f"{{title: {title}}}"))
+    result = cli("impact", path, "-o", tmp_path / "out")
+    _refused(result, path, 2, "project.title", [f"at most {MAX_TEXT}"])
+    assert title not in result.stderr  # the message does not echo it
+    ok = case_file(SECTION4.replace("{title: Section 4}", f"{{title: {'x' * MAX_TEXT}}}"), "ok.yaml")
+    assert cli("impact", ok, "--format", "none").exit_code == 0
+
+
+# -- file names on the terminal -------------------------------------------------------------
+def test_printable_escapes_controls_and_bidi():
+    assert printable("a\rb\x1b[2Kc\n\u202ed\ud800") == "a\\rb\\x1b[2Kc\\n\\u202ed\\ud800"
+    assert printable("ordinary — name ü.yaml") == "ordinary — name ü.yaml"
+
+
+def test_control_characters_in_file_names_are_escaped_on_the_terminal(tmp_path, cli, case_file):
+    name = "a\rb\x1b[2K\u202ec.yaml"
+    path = case_file(SECTION4, name)
+    result = cli("check", tmp_path)
+    assert result.exit_code == 1, result.output  # no expect: block
+    for stream in (result.stdout, result.stderr):
+        assert "\x1b" not in stream and "\r" not in stream and "\u202e" not in stream
+    assert "a\\rb\\x1b[2K\\u202ec.yaml" in result.stdout
+    bad = case_file("command: impact\ncases: 3\n", "b\x1bad.yaml")
+    result = cli("impact", bad, "-o", tmp_path / "out")
+    assert result.exit_code == 2 and "b\\x1bad.yaml:2: cases:" in result.stderr
+    assert "\x1b" not in result.stderr
+    assert path.exists()
