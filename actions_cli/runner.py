@@ -128,7 +128,19 @@ def guarded(case_name: str, figure: str | None = None) -> Iterator[list[str]]:
     # Conditions a user can cause are raised as CalculationError where they are detected.
     interrupts.checkpoint()
     for w in caught:
-        messages.append(f"numerical warning in {where}: {w.message} (check the values that depend on it)")
+        glyph = _MISSING_GLYPH.match(str(w.message))
+        if glyph:  # matplotlib's font has no such character: not a numerical matter
+            char = chr(int(glyph["code"]))
+            messages.append(
+                f"{where}: the character {char!r} (U+{ord(char):04X}) is not in the figure font "
+                f"({glyph['font']}) and is drawn as an empty box"
+            )
+        else:
+            messages.append(f"numerical warning in {where}: {w.message} (check the values that depend on it)")
+
+
+_MISSING_GLYPH = re.compile(r"Glyph (?P<code>\d+) .*missing from font\(s\) (?P<font>.+?)\.?$")
+"""matplotlib's warning that a figure font lacks a character of a text."""
 
 
 def _not_finite(sheet: CaseSheet) -> str | None:

@@ -50,7 +50,7 @@ def _refused(result, path: Path, line: int, key: str, fragments: list[str]) -> N
 )
 def test_text_refuses_bidi_surrogates_and_noncharacters(
     tmp_path, cli, case_file, escape, fragment, template, line, key
-):  # noqa: E501
+):
     text = SECTION4.replace("project: {title: Section 4}", template.format(c=escape))
     path = case_file(text)
     result = cli("impact", path, "-o", tmp_path / "out")
@@ -92,3 +92,34 @@ def test_control_characters_in_file_names_are_escaped_on_the_terminal(tmp_path, 
     assert result.exit_code == 2 and "b\\x1bad.yaml:2: cases:" in result.stderr
     assert "\x1b" not in result.stderr
     assert path.exists()
+
+
+# -- text in figures -------------------------------------------------------------------------
+PIER = """\
+command: pier-collision
+cases:
+  - name: c
+    vehicle: {mass: 30 t, speed: 90 km/h, stiffness: 300 kN/m}
+    pier: {mass: 20 t, stiffness: 100 MN/m}
+    code_loads: [{name: 'NAME', force: 3000 kN, reference: R}]
+"""
+
+
+def test_dollars_in_user_text_are_drawn_as_written(tmp_path, cli, case_file):
+    from actions_cli.report.figures.style import literal
+
+    assert literal("Option $2M vs $3M") == r"Option \$2M vs \$3M"
+    for name in (r"Brief $\sqrt{$ load", "Option $2M vs $3M"):
+        path = case_file(PIER.replace("NAME", name))
+        result = cli("pier-collision", path, "-o", tmp_path / "out", "--format", "md")
+        assert result.exit_code == 0, result.output
+        chart = (tmp_path / "out" / "case_figures" / "01-c-design-chart.svg").read_text()
+        assert f"{name}: 3000 kN" in chart.replace("&#36;", "$")  # the text itself, not math
+
+
+def test_a_missing_glyph_is_not_a_numerical_warning(tmp_path, cli, case_file):
+    path = case_file(PIER.replace("NAME", "桥 load"))
+    result = cli("pier-collision", path, "-o", tmp_path / "out", "--format", "md")
+    assert result.exit_code == 0, result.output
+    assert "numerical warning" not in result.stderr
+    assert "the character '桥' (U+6865) is not in the figure font (DejaVu Sans)" in result.stderr

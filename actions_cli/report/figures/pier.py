@@ -32,6 +32,7 @@ from actions_cli.report.figures.style import (
     SOFT,
     add_g_axis,
     label_point,
+    literal,
     new_figure,
     set_limits,
     styled,
@@ -194,7 +195,7 @@ def design_chart(data: DesignChartData) -> str:
             )
         for i, (label, F) in enumerate(code_loads):
             color, ls = CODE_STYLES[i % len(CODE_STYLES)]
-            ax.axhline(F / 1e3, color=color, ls=ls, lw=1.0, label=label)
+            ax.axhline(F / 1e3, color=color, ls=ls, lw=1.0, label=literal(label))
             top = max(top, F)
         for v, F in covered:
             ax.plot([v * 3.6], [F / 1e3], "o", mfc="white", color=DEMAND, ms=5, zorder=5)

@@ -26,6 +26,7 @@ from actions_cli.report.figures.style import (
     GREY,
     add_g_axis,
     label_point,
+    literal,
     new_figure,
     period_line,
     styled,
@@ -89,7 +90,7 @@ def _corners(ax, c: SpectrumCurves) -> None:
 def _compare(ax, c: SpectrumCurves, key: str, x, scale: float = 1.0) -> None:
     cmp = c.compare
     if cmp is not None:
-        ax.plot(x, getattr(cmp, key) * scale, color=GREY, ls="--", lw=1.1, label=cmp.label)
+        ax.plot(x, getattr(cmp, key) * scale, color=GREY, ls="--", lw=1.1, label=literal(cmp.label))
 
 
 def rsa_figure(c: SpectrumCurves) -> str:
@@ -190,7 +191,7 @@ def action_diagram(c: SpectrumCurves) -> str:
         y_max = 1.25 * c.amax / G
         cmp = c.compare
         if cmp is not None:
-            ax.plot(cmp.adrs[0] * 1e3, cmp.adrs[1] / G, color=GREY, ls="--", lw=1.1, label=cmp.label)
+            ax.plot(cmp.adrs[0] * 1e3, cmp.adrs[1] / G, color=GREY, ls="--", lw=1.1, label=literal(cmp.label))
             x_max = max(x_max, 1.3 * float(np.nanmax(cmp.adrs[0])))
             y_max = max(y_max, 1.25 * float(np.nanmax(cmp.adrs[1])) / G)
         for name, t in zip(CORNER_LABELS, (c.t1, c.t2), strict=True):

@@ -20,6 +20,7 @@ from actions_cli.report.figures.style import (
     GREY,
     SOFT,
     add_g_axis,
+    literal,
     new_figure,
     period_line,
     set_limits,
@@ -80,7 +81,7 @@ def time_history_figure(h: TimeHistory) -> str:
             ax.axhline(0.0, color=GREY, lw=0.6)
             ax.set_ylabel(label)
         set_limits(axes[-1], x=(float(h.t[0]), float(h.t[-1])))
-        axes[0].set_title(h.title, fontsize=8.5)
+        axes[0].set_title(literal(h.title), fontsize=8.5)
         axes[-1].set_xlabel("time t (s)")
         return to_svg(fig)
 
@@ -98,10 +99,10 @@ def _corners(ax, c: SpectrumCurves) -> None:
 
 
 def _spectrum_axes(ax, c: SpectrumCurves, values, fit_values, code_values, scale: float) -> None:
-    ax.plot(c.periods, values * scale, color=DEMAND, lw=1.6, label=c.label)
+    ax.plot(c.periods, values * scale, color=DEMAND, lw=1.6, label=literal(c.label))
     ax.plot(c.periods, fit_values * scale, color=FIT, ls="--", lw=1.2, label=_fit_label(c))
     if code_values is not None:
-        ax.plot(c.periods, code_values * scale, color=CODE, ls="-.", lw=1.1, label=c.code_label)
+        ax.plot(c.periods, code_values * scale, color=CODE, ls="-.", lw=1.1, label=literal(c.code_label))
     _corners(ax, c)
 
 
@@ -179,7 +180,7 @@ def _ad_axes(ax, curves: list[tuple[SpectrumCurves, str]], code: SpectrumCurves 
     xs, ys = [], []
     for c, colour in curves:
         fit_d, fit_a = np.asarray(c.fit.rsd(c.periods)), np.asarray(c.fit.rsa(c.periods))
-        ax.plot(c.sd * 1e3, c.psa, color=colour, lw=1.6, label=c.label)
+        ax.plot(c.sd * 1e3, c.psa, color=colour, lw=1.6, label=literal(c.label))
         ax.plot(fit_d * 1e3, fit_a, color=colour, ls="--", lw=1.0, alpha=0.8, label=_fit_label(c))
         xs += [c.sd.max(), fit_d[np.isfinite(fit_d)].max()]
         ys += [c.psa.max(), c.fit.amax]
@@ -190,7 +191,7 @@ def _ad_axes(ax, curves: list[tuple[SpectrumCurves, str]], code: SpectrumCurves 
             color=CODE,
             ls="-.",
             lw=1.1,
-            label=code.code_label,
+            label=literal(code.code_label),
         )
     x_max, y_max = 1.25 * max(xs), 1.2 * max(ys)
     set_limits(ax, x=(0.0, x_max * 1e3), y=(0.0, y_max))
@@ -227,9 +228,9 @@ def comparison_figure(ground: SpectrumCurves, collision: SpectrumCurves) -> str:
         (a, v), (d, ad) = fig.subplots(2, 2)
         pairs = ((ground, CAPACITY), (collision, DEMAND))
         for c, colour in pairs:
-            a.plot(c.periods, c.psa, color=colour, lw=1.4, label=c.label)
-            v.loglog(c.periods, c.psv * 1e3, color=colour, lw=1.4, label=c.label)
-            d.plot(c.periods, c.sd * 1e3, color=colour, lw=1.4, label=c.label)
+            a.plot(c.periods, c.psa, color=colour, lw=1.4, label=literal(c.label))
+            v.loglog(c.periods, c.psv * 1e3, color=colour, lw=1.4, label=literal(c.label))
+            d.plot(c.periods, c.sd * 1e3, color=colour, lw=1.4, label=literal(c.label))
             for ax, values, scale in (
                 (a, c.fit.rsa(c.periods), 1.0),
                 (v, c.fit.rsv(c.periods), 1e3),

@@ -70,6 +70,14 @@ CURVE_DASHES = ((0, (7, 2)), (0, (2, 1.5)), (0, (9, 2, 2, 2)), (0, (1, 1.2)), (0
 and white too; the highlighted curve of the family is solid."""
 
 
+def literal(text: str) -> str:
+    """Text from the input (a case or code-load name) as a figure is to draw it, as written:
+    matplotlib reads text between two ``$`` as mathtext (``Option $2M vs $3M`` would be drawn
+    as math, and ``$\\sqrt{$`` would not draw at all), so every ``$`` is escaped. Every label,
+    title or annotation holding such text passes through here."""
+    return text.replace("$", r"\$")
+
+
 def sequential_colours(n: int) -> list:
     """``n`` colours of a sequential family (viridis, its light and dark ends left out)."""
     from matplotlib import colormaps
