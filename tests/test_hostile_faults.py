@@ -123,3 +123,34 @@ def test_a_missing_glyph_is_not_a_numerical_warning(tmp_path, cli, case_file):
     assert result.exit_code == 0, result.output
     assert "numerical warning" not in result.stderr
     assert "the character '桥' (U+6865) is not in the figure font (DejaVu Sans)" in result.stderr
+
+
+# -- members: a point of interest next to another (or to an end) -----------------------------
+@pytest.mark.parametrize("gap", [1e-4, 1e-6, 1e-9, 1e-12])
+def test_a_point_next_to_the_tip_is_computed_not_a_linalg_error(gap):
+    """A cantilever's first mode does not depend on where it is struck: ω₁ = 1.8751²·√(EI/μL⁴)
+    (the closed form), and M(a) → μL/4 as a → L (φ(L)² = 4 ∫φ² / L for the cantilever)."""
+    import numpy as np
+
+    from actions_cli.mechanics import modes
+
+    EI, mu, L = 1e7, 100.0, 1.5
+    exact = 1.8751040687**2 * np.sqrt(EI / (mu * L**4))
+    got = modes.fundamental_mode("cantilever", EI, mu, L, L - gap)
+    assert got.omega == pytest.approx(exact, rel=1e-7)
+    assert got.mass == pytest.approx(mu * L / 4, rel=1e-3)
+    with_masses = modes.fundamental_mode("cantilever", EI, mu, L, L / 2, [(L / 2 + gap, 1.0), (L - gap, 2.0)])
+    at_nodes = modes.fundamental_mode("cantilever", EI, mu, L, L / 2, [(L / 2, 1.0), (L, 2.0)])
+    assert with_masses.omega == pytest.approx(at_nodes.omega, rel=2e-5)  # the masses moved by at most 0.1 mm
+    assert with_masses.mass == pytest.approx(at_nodes.mass, rel=1e-4)
+
+
+def test_a_point_inside_an_element_is_interpolated_continuously():
+    """Moving the impact point across the merging distance changes M smoothly (no jump where
+    it stops being a node of its own)."""
+    from actions_cli.mechanics import modes
+
+    L = 1.5
+    tol = modes.SHORTEST_ELEMENT * L / modes.ELEMENTS
+    masses = [modes.fundamental_mode("cantilever", 1e7, 100.0, L, L - g).mass for g in (1.01 * tol, 0.99 * tol)]
+    assert masses[0] == pytest.approx(masses[1], rel=1e-4)

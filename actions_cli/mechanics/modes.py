@@ -80,20 +80,46 @@ class FundamentalMode:
         return self.mass * self.impact_fraction**2
 
 
+SHORTEST_ELEMENT = 0.1
+"""Shortest element, as a fraction of the mesh's regular length L/n: points of interest
+closer together (an impact point 0.1 mm from a cantilever's free end) share a node, since an
+element much shorter than its neighbours leaves the stiffness matrix too ill-conditioned to
+factor (and its eigenvalue inaccurate well before that). A point that is not a node is taken
+inside its element by the element's Hermite shape functions (:func:`_at`): no approximation
+beyond the mesh's."""
+
+
 def _mesh(L: float, points, n: int) -> np.ndarray:
-    """Node positions on [0, L] including ``points``, about n elements, at least 2 per interval."""
+    """Node positions on [0, L] including ``points``, about n elements, at least 2 per interval;
+    points within :data:`SHORTEST_ELEMENT` of an element length of the previous node (or of an
+    end) are not nodes of their own."""
     raw = np.unique(np.clip(np.concatenate([[0.0, L], np.asarray(points, dtype=float)]), 0.0, L))
+    tol = SHORTEST_ELEMENT * L / n
     keep = [raw[0]]
-    for x in raw[1:]:  # points closer than 1e-9 L are one node (no vanishing element)
-        if x - keep[-1] > 1e-9 * L:
+    for x in raw[1:-1]:
+        if x - keep[-1] > tol and L - x > tol:
             keep.append(x)
-    keep[-1] = L
+    keep.append(L)
     breaks = np.asarray(keep)
     nodes = [breaks[:1]]
     for lo, hi in itertools.pairwise(breaks):
         k = max(2, int(np.ceil(n * (hi - lo) / L)))
         nodes.append(np.linspace(lo, hi, k + 1)[1:])
     return np.concatenate(nodes)
+
+
+def _at(xi: np.ndarray, x: float) -> tuple[slice, np.ndarray]:
+    """The degrees of freedom and weights that give the deflection at ``x``: a node's own
+    deflection where ``x`` is (within 1e-9 of) a node, else the Hermite shape functions of the
+    element holding ``x`` (deflection and rotation at both its ends)."""
+    node = int(np.argmin(np.abs(xi - x)))
+    if abs(xi[node] - x) <= 1e-9:
+        return slice(2 * node, 2 * node + 1), np.ones(1)
+    e = min(int(np.searchsorted(xi, x)) - 1, len(xi) - 2)
+    h = xi[e + 1] - xi[e]
+    s = (x - xi[e]) / h
+    weights = np.array([1 - 3 * s**2 + 2 * s**3, h * (s - 2 * s**2 + s**3), 3 * s**2 - 2 * s**3, h * (s**3 - s**2)])
+    return slice(2 * e, 2 * e + 4), weights
 
 
 def _element_matrices(h: float) -> tuple[np.ndarray, np.ndarray]:
@@ -146,9 +172,9 @@ def fundamental_mode(support: str, EI: float, mu: float, L: float, a: float, lum
         idx = slice(2 * e, 2 * e + 4)
         K[idx, idx] += k
         M[idx, idx] += m
-    for x, m in lumped:
-        node = int(np.argmin(np.abs(xi - x / L)))
-        M[2 * node, 2 * node] += m / (mu * L)
+    for x, m in lumped:  # a point mass: m N(x)ᵀ N(x), N the weights of the deflection at x
+        idx, weights = _at(xi, x / L)
+        M[idx, idx] += m / (mu * L) * np.outer(weights, weights)
     (w0, r0), (wL, rL) = _HELD[support]
     last = 2 * (len(xi) - 1)
     held = [d for d, h in ((0, w0), (1, r0), (last, wL), (last + 1, rL)) if h]
@@ -164,8 +190,8 @@ def fundamental_mode(support: str, EI: float, mu: float, L: float, a: float, lum
     phi[free] = y / np.sqrt(y @ Mf @ y)  # normalised: φᵀ M φ = 1 (units of μL)
     lam = 1.0 / values[-1]
     w = phi[0::2]
-    i_a = int(np.argmin(np.abs(xi - a / L)))
-    w_a = w[i_a]
+    idx, weights = _at(xi, a / L)
+    w_a = float(phi[idx] @ weights)
     if not abs(w_a) > 1e-12 * np.max(np.abs(w)):
         raise ValueError(f"the impact point a = {a:g} m does not move in the first mode (at a support)")
     omega = float(np.sqrt(lam * EI / (mu * L**4)))
