@@ -76,11 +76,12 @@ def case_files(paths: list[Path], command: str) -> list[Path]:
             files.append(p)  # read as named: the loader reports what is wrong with it
             continue
         try:
-            found, _ = discover([p])
+            found, trouble = discover([p])
         except InputError:
-            found = []
+            found, trouble = [], []
+        problems += trouble  # unreadable sub-folders, links to files outside the folder
         mine = [f for f in found if _for_command(f, command)]
-        if not mine:
+        if not mine and not trouble:
             problems.append(Problem(str(p), None, "", f"is a folder without case files for 'actions {command}'"))
         files += mine
     if problems:

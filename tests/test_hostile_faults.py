@@ -8,6 +8,7 @@ message and writes nothing; a fault is reported, never an internal error or a ha
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -154,3 +155,70 @@ def test_a_point_inside_an_element_is_interpolated_continuously():
     tol = modes.SHORTEST_ELEMENT * L / modes.ELEMENTS
     masses = [modes.fundamental_mode("cantilever", 1e7, 100.0, L, L - g).mass for g in (1.01 * tol, 0.99 * tol)]
     assert masses[0] == pytest.approx(masses[1], rel=1e-4)
+
+
+# -- folder searches ---------------------------------------------------------------------------
+def test_searches_refuse_links_to_files_outside_the_folder(tmp_path, cli, case_file):
+    outside = tmp_path / "elsewhere"
+    outside.mkdir()
+    (outside / "secret.yaml").write_text("command: impact\nsecret: 4242\n")
+    tree = tmp_path / "tree"
+    (tree / "sub").mkdir(parents=True)
+    (tree / "ok.yaml").write_text(SECTION4)
+    (tree / "sub" / "link.yaml").symlink_to(outside / "secret.yaml")
+    (tree / "sub" / "inside.yaml").symlink_to(tree / "ok.yaml")  # a link within the folder is read
+    expected = f"{tree / 'sub' / 'link.yaml'}: is a symbolic link to a file outside {tree}; not read"
+    for args in (
+        ("check", tree),
+        ("impact", tree, "-o", tmp_path / "out"),
+        ("package", tree, "-o", tmp_path / "p.html"),
+    ):
+        result = cli(*args)
+        assert result.exit_code == 2, (args, result.output)
+        assert expected in result.stderr
+        assert "4242" not in result.output + result.stderr
+    assert not (tmp_path / "out").exists() and not (tmp_path / "p.html").exists()
+    assert cli("impact", tree / "sub" / "inside.yaml", "--format", "none").exit_code == 0
+
+
+def test_a_very_deep_tree_is_searched_without_recursion(tmp_path):
+    from actions_cli import check
+
+    top = tmp_path / "deep"
+    top.mkdir()
+    fd = os.open(top, os.O_RDONLY)
+    for _ in range(1500):  # deeper than Python's recursion limit
+        os.mkdir("a", dir_fd=fd)
+        inner = os.open("a", os.O_RDONLY, dir_fd=fd)
+        os.close(fd)
+        fd = inner
+    file = os.open("x.yaml", os.O_WRONLY | os.O_CREAT, 0o644, dir_fd=fd)
+    os.write(file, SECTION4.encode())
+    os.close(file)
+    os.close(fd)
+    found, problems = check.discover([top])
+    assert problems == [] and len(found) == 1 and found[0].name == "x.yaml"
+
+
+def test_an_unreadable_folder_is_reported_by_name(tmp_path, cli, monkeypatch):
+    tree = tmp_path / "tree"
+    (tree / "locked").mkdir(parents=True)
+    (tree / "ok.yaml").write_text(SECTION4)
+    real = os.scandir
+
+    def scandir(path="."):
+        if Path(path).name == "locked":
+            raise PermissionError(13, "Permission denied", str(path))
+        return real(path)
+
+    def exists(path):
+        if Path(path).parent.name == "locked":
+            raise PermissionError(13, "Permission denied", str(path))  # what Path.exists raises there
+        return os.path.lexists(path)
+
+    monkeypatch.setattr(os, "scandir", scandir)
+    monkeypatch.setattr(Path, "exists", exists)
+    result = cli("check", tree, "--allow-empty")
+    assert result.exit_code == 2, result.output
+    assert f"{tree / 'locked'}: cannot read the folder (permission denied); its files are not searched" in result.stderr
+    assert "Traceback" not in result.output and "internal error" not in result.stderr
