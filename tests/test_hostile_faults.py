@@ -186,18 +186,24 @@ def test_a_very_deep_tree_is_searched_without_recursion(tmp_path):
 
     top = tmp_path / "deep"
     top.mkdir()
-    fd = os.open(top, os.O_RDONLY)
-    for _ in range(1500):  # deeper than Python's recursion limit
-        os.mkdir("a", dir_fd=fd)
-        inner = os.open("a", os.O_RDONLY, dir_fd=fd)
-        os.close(fd)
-        fd = inner
-    file = os.open("x.yaml", os.O_WRONLY | os.O_CREAT, 0o644, dir_fd=fd)
-    os.write(file, SECTION4.encode())
-    os.close(file)
-    os.close(fd)
-    found, problems = check.discover([top])
-    assert problems == [] and len(found) == 1 and found[0].name == "x.yaml"
+    depth = 1500  # deeper than Python's recursion limit (and than PATH_MAX allows to name at once)
+    fds = [os.open(top, os.O_RDONLY)]
+    try:
+        for _ in range(depth):
+            os.mkdir("a", dir_fd=fds[-1])
+            fds.append(os.open("a", os.O_RDONLY, dir_fd=fds[-1]))
+        file = os.open("x.yaml", os.O_WRONLY | os.O_CREAT, 0o644, dir_fd=fds[-1])
+        os.write(file, SECTION4.encode())
+        os.close(file)
+        found, problems = check.discover([top])
+        assert problems == [] and len(found) == 1 and found[0].name == "x.yaml"
+    finally:  # removed bottom up here: pytest's own clean-up of tmp_path recurses
+        if len(fds) == depth + 1:
+            os.unlink("x.yaml", dir_fd=fds[-1])
+        for parent in reversed(fds[:-1]):
+            os.close(fds.pop())
+            os.rmdir("a", dir_fd=parent)
+        os.close(fds.pop())
 
 
 def test_an_unreadable_folder_is_reported_by_name(tmp_path, cli, monkeypatch):
