@@ -6,7 +6,6 @@ commands, never at module level, so `actions --help` starts quickly.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import typer
@@ -126,7 +125,7 @@ def _calculate(
         from functools import partial
 
         from actions_cli import runner
-        from actions_cli.report import terminal
+        from actions_cli.report import terminal, writer
 
         start = time.perf_counter()
         files = runner.case_files(paths, command)
@@ -135,7 +134,7 @@ def _calculate(
         progress = partial(terminal.progress, hidden=quiet)
         results, written = runner.run(loaded, out, formats, progress, _jobs(jobs))
         if as_json:
-            sys.stdout.write(runner.dumps([runner.to_json(lf, s) for lf, s in results]) + "\n")
+            writer.write_stdout(runner.dumps([runner.to_json(lf, s) for lf, s in results]) + "\n")
         elif not quiet:  # the tables, then the warnings under them (in --json they are in the JSON)
             for lf, sheets in results:
                 terminal.results_table(lf, sheets)
@@ -270,9 +269,11 @@ def schema(
     def body() -> None:
         from actions_cli import schema as sc
 
+        from actions_cli.report import writer
+
         names = _command_names() if every else [command]
         if out is None:
-            sys.stdout.write(sc.dumps(sc.case_file_schema(names[0])))
+            writer.write_stdout(sc.dumps(sc.case_file_schema(names[0])))
             return
         written = sc.write(names, out, folder=every)
         _stderr().print("wrote " + ", ".join(map(str, written)), markup=False)
@@ -293,10 +294,13 @@ def new(
 
     def body() -> None:
         from actions_cli import starter
+        from actions_cli.report import writer
 
+        if file is not None:  # checked before the starter case is computed
+            writer.refuse_special(file)
         text = starter.starter(command)
         if file is None:
-            sys.stdout.write(text)
+            writer.write_stdout(text)
             return
         starter.write_new(file, text)
         _stderr().print(f"wrote {file}: run it with `actions {command} {file}`", markup=False)

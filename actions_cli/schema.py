@@ -133,11 +133,11 @@ def write(commands_: list[str], out: Path, *, folder: bool) -> list[Path]:
     (:mod:`actions_cli.report.writer`). Returns the paths written."""
     from actions_cli.report import writer
 
-    if folder:
-        target, files = out, {file_name(c): dumps(case_file_schema(c)) for c in commands_}
-    else:
-        target, files = out.parent, {out.name: dumps(case_file_schema(commands_[0]))}
-    with writer.transaction(target, []) as tx:
-        for name, text in files.items():
-            tx.add(name, text)
+    names = [file_name(c) for c in commands_] if folder else [out.name]
+    target = out if folder else out.parent
+    with writer.transaction(target, []) as tx:  # the folder and the targets checked before any schema is made
+        for name in names:
+            writer.refuse_special(target / name)
+        for name, command in zip(names, commands_, strict=True):
+            tx.add(name, dumps(case_file_schema(command)))
         return tx.commit()

@@ -233,15 +233,14 @@ def starter(command: str) -> str:
 
 
 def write_new(path: Path, text: str) -> None:
-    """Write ``text`` to a new file ``path``; an existing file is never overwritten (InputError)."""
-    from actions_cli.report.writer import reason
+    """Write ``text`` to a new file ``path``, all or nothing (a temporary linked into place:
+    :func:`actions_cli.report.writer.write_new`); an existing file is never overwritten
+    (InputError)."""
+    from actions_cli.report import writer
 
     try:
-        with open(path, "x", encoding="utf-8", newline="\n") as fh:  # "x": create, never overwrite
-            fh.write(text)
+        writer.write_new(path, text)
     except FileExistsError:
         raise InputError(
             [Problem(str(path), None, "", "already exists: not overwritten (choose another name)")]
         ) from None
-    except OSError as exc:
-        raise InputError([Problem(str(path), None, "", f"cannot write: {reason(exc)}")]) from None

@@ -9,10 +9,13 @@ message and writes nothing; a fault is reported, never an internal error or a ha
 from __future__ import annotations
 
 import os
+import stat
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
-from conftest import SECTION4
+from conftest import EXAMPLES, SECTION4
 
 from actions_cli.cases.base import MAX_TEXT
 from actions_cli.errors import printable
@@ -228,3 +231,71 @@ def test_an_unreadable_folder_is_reported_by_name(tmp_path, cli, monkeypatch):
     assert result.exit_code == 2, result.output
     assert f"{tree / 'locked'}: cannot read the folder (permission denied); its files are not searched" in result.stderr
     assert "Traceback" not in result.output and "internal error" not in result.stderr
+
+
+# -- the small writers: stdout, `new FILE`, `schema -o`, `package -o` --------------------------
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full")
+@pytest.mark.parametrize("args", [("new", "impact"), ("schema", "impact")])
+def test_stdout_full_or_closed_is_cannot_write(args):
+    with open("/dev/full", "w") as full:
+        cmd = [sys.executable, "-m", "actions_cli", *args]
+        result = subprocess.run(cmd, stdout=full, stderr=subprocess.PIPE, text=True, timeout=300)
+    assert result.returncode == 1 and result.stderr == "error: cannot write to stdout: disk full\n", result.stderr
+    closed = subprocess.run(
+        [sys.executable, "-c", "import sys; sys.stdout.close(); sys.stdout = None; from actions_cli.cli import main; "
+         f"sys.argv = ['actions', *{list(args)!r}]; main()"],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert closed.returncode == 1 and closed.stderr == "error: cannot write to stdout: it is closed\n", closed.stderr
+
+
+def test_new_file_is_written_whole_or_not_at_all(tmp_path, cli, monkeypatch):
+    from actions_cli.report import writer
+
+    target = tmp_path / "case.yaml"
+    real = writer._write
+
+    def full(fd, text):
+        real(fd, text[:10])
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(writer, "_write", full)
+    result = cli("new", "impact", target)
+    assert result.exit_code == 1 and f"cannot write {target}: disk full" in result.stderr
+    assert list(tmp_path.iterdir()) == []  # no truncated file, no temporary
+    monkeypatch.setattr(writer, "_write", real)
+    assert cli("new", "impact", target).exit_code == 0  # the next attempt is not refused
+    assert target.read_text().startswith("# A starter case file")
+    again = cli("new", "impact", target)
+    assert again.exit_code == 2 and "already exists: not overwritten" in again.stderr
+
+
+@pytest.mark.parametrize("args", [("schema", "impact", "-o"), ("new", "impact"), ("package", str(EXAMPLES), "-o")])
+def test_a_fifo_or_a_folder_as_the_target_is_refused_before_computing(tmp_path, cli, args, monkeypatch):
+    from actions_cli import runner, schema, starter
+
+    def never(*a, **k):
+        raise AssertionError("computed before the target was checked")
+
+    for module, name in ((schema, "case_file_schema"), (starter, "starter"), (runner, "load_files")):
+        monkeypatch.setattr(module, name, never)
+    suffix = ".pdf" if args[0] == "package" else ".json"
+    fifo = tmp_path / f"fifo{suffix}"
+    os.mkfifo(fifo)
+    folder = tmp_path / f"folder{suffix}"
+    folder.mkdir()
+    for target, kind in ((fifo, "a FIFO"), (folder, "a folder")):
+        result = cli(*args, target)
+        assert result.exit_code == 2, result.output
+        assert f"cannot write {target}: it is {kind}, not a regular file (not replaced)" in result.stderr
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and folder.is_dir() and not any(folder.iterdir())
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([folder.name, fifo.name])
+
+
+def test_a_report_name_taken_by_a_fifo_is_refused(tmp_path, cli, case_file):
+    out = tmp_path / "out"
+    out.mkdir()
+    os.mkfifo(out / "case.md")
+    result = cli("impact", case_file(SECTION4), "-o", out)
+    assert result.exit_code == 2 and "it is a FIFO, not a regular file" in result.stderr
+    assert [p.name for p in out.iterdir()] == ["case.md"]

@@ -67,11 +67,22 @@ def two_runs(tmp_path, cli, case_file):
 
 
 # -- all or nothing ----------------------------------------------------------------------
-def test_last_target_a_folder_leaves_every_earlier_report_byte_identical(two_runs, cli):
+def test_last_target_a_folder_leaves_every_earlier_report_byte_identical(two_runs, cli, monkeypatch):
     out, files, before = two_runs
     (out / "b.html").unlink()
     (out / "b.html").mkdir()
     del before["b.html"]
+    result = cli("impact", *files, "-o", out)  # refused before anything is computed
+    assert_clean_failure(result, 2, [f"cannot write {out / 'b.html'}: it is a folder, not a regular file"])
+    assert snapshot(out) == before
+    (out / "b.html").rmdir()
+    commit = writer.Transaction.commit
+
+    def folder_meanwhile(tx):  # a folder put in the way while the run computed
+        (out / "b.html").mkdir()
+        return commit(tx)
+
+    monkeypatch.setattr(writer.Transaction, "commit", folder_meanwhile)
     result = cli("impact", *files, "-o", out)
     assert_clean_failure(result, 1, [f"cannot write {out / 'b.html'}: a folder of that name is in the way"])
     assert snapshot(out) == before

@@ -104,6 +104,30 @@ def _refuse_link(path: Path) -> None:
         )
 
 
+def _kind(mode: int) -> str:
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "not a regular file"
+
+
+def refuse_special(path: Path) -> None:
+    """Refuse to replace ``path`` if it exists and is not a regular file (or a symbolic link,
+    which :func:`_refuse_link` refuses): renaming onto a FIFO or a device (``/dev/null``) would
+    replace the device itself, and a folder cannot be replaced (exit code 2)."""
+    try:
+        mode = os.lstat(path).st_mode
+    except OSError:
+        return  # absent (or unreachable: the write reports it)
+    if not (stat.S_ISREG(mode) or stat.S_ISLNK(mode)):
+        raise OutputError(f"cannot write {path}: it is {_kind(mode)}, not a regular file (not replaced)", 2)
+
+
 @contextmanager
 def _signals_held():
     """Hold SIGINT/SIGTERM while renaming, so a commit or a rollback is never cut in half;
@@ -160,6 +184,8 @@ class Transaction:
         for stem in stems:
             for name in (f"{stem}.md", f"{stem}.html", f"{stem}.pdf", f"{stem}_figures"):
                 _refuse_link(self.out / name)
+            for name in (f"{stem}.md", f"{stem}.html", f"{stem}.pdf"):
+                refuse_special(self.out / name)
 
     def _mkdirs(self, folder: Path) -> None:
         missing = []
@@ -236,6 +262,7 @@ class Transaction:
             _refuse_link(p.target)
             if p.target.is_dir():
                 raise OutputError(f"cannot write {p.target}: {_REASONS[errno.EISDIR]}", 1)
+            refuse_special(p.target)  # a FIFO or a device put there during the run
         with _signals_held():
             current = None
             try:
@@ -303,6 +330,62 @@ def _quietly(undo, *args) -> None:
         undo(*args)
     except OSError:
         pass
+
+
+def write_new(path: Path, text: str) -> None:
+    """Write ``text`` to the new file ``path``, all or nothing: to a temporary next to it, then
+    hard-linked into place (which fails if ``path`` exists: it is never overwritten, even by a
+    file created meanwhile). A failed write leaves nothing behind. Raises FileExistsError, or
+    OutputError: the folder unusable (exit code 2), the write failed (1)."""
+    tx = Transaction(path.parent)
+    tx.mode = 0o666 & ~_umask()
+    if os.path.lexists(path):
+        raise FileExistsError(errno.EEXIST, "exists", str(path))
+    try:
+        fd, temp = tx._temp(path)
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {reason(exc)}", 2) from None
+    try:
+        try:
+            _write(fd, text)
+        except OSError as exc:
+            raise OutputError(f"cannot write {path}: {reason(exc)}", 1) from None
+        with _signals_held():
+            try:
+                os.link(temp, path)
+            except FileExistsError:
+                raise
+            except OSError:  # no hard links here (some file systems): claim the name, then rename onto it
+                try:
+                    os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, tx.mode))
+                    os.replace(temp, path)
+                except FileExistsError:
+                    raise
+                except OSError as exc:
+                    raise OutputError(f"cannot write {path}: {reason(exc)}", 1) from None
+    finally:
+        _quietly(os.unlink, temp)
+
+
+def write_stdout(text: str) -> None:
+    """Write ``text`` to standard output and flush it; a closed or failing stdout (``> /dev/full``,
+    a closed pipe) is an OutputError "cannot write to stdout" (exit code 1, as any write that
+    fails during a run)."""
+    import sys
+
+    stream = sys.stdout
+    if stream is None:
+        raise OutputError("cannot write to stdout: it is closed", 1)
+    try:
+        stream.write(text)
+        stream.flush()
+    except (OSError, ValueError) as exc:  # ValueError: a closed file object
+        why = reason(exc) if isinstance(exc, OSError) else "it is closed"
+        try:  # what could not be written must not be flushed again (and fail again) at exit
+            sys.stdout = open(os.devnull, "w")
+        except OSError:
+            sys.stdout = None
+        raise OutputError(f"cannot write to stdout: {why}", 1) from None
 
 
 @contextmanager
