@@ -6,20 +6,25 @@ writes exactly what a serial run does. The work function and its items must be p
 (a module-level function; paths, bytes, plain data); so must its results. With one job, or
 one item, it runs in this process, without a pool.
 
-Workers ignore Ctrl-C: the main process handles interrupts (it terminates the pool and
-cleans up, :mod:`actions_cli.interrupts`), so a worker never prints a traceback. The
-calculation commands, ``actions check`` (and any later batch command) use this module.
+Workers ignore Ctrl-C: the main process handles interrupts (it kills the workers and
+cleans up, :mod:`actions_cli.interrupts`), so a worker never prints a traceback. A worker
+that dies (the out-of-memory killer, SIGKILL, a crash in native code) fails the run at once
+with :class:`WorkerDied`, naming the file it was computing, instead of waiting for a result
+that never comes. The calculation commands, ``actions check``, ``actions package`` (and any
+later batch command) use this module.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import os
-import signal
-import sys
 from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
-from typing import TypeVar
+from typing import Any, TypeVar
+
+from actions_cli import interrupts
+from actions_cli.errors import CalculationError
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -33,17 +38,30 @@ def cpu_count() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _context():
-    """Fork where it is safe and cheap (Linux: the workers inherit the loaded modules); spawn
-    elsewhere (macOS and Windows), where the items are pickled to fresh interpreters."""
-    if sys.platform.startswith("linux"):
-        return multiprocessing.get_context("fork")
-    return multiprocessing.get_context("spawn")
+class WorkerDied(CalculationError):
+    """A worker process ended without giving its result back (exit code 1)."""
 
 
-def _worker_init() -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+_STARTED, _DONE = 1, 2
+_state: Any = None  # in a worker: the shared state of every item (0, _STARTED, _DONE)
+
+
+def _worker_init(state) -> None:
+    global _state  # noqa: PLW0603 - the one per-process handle of the shared array
+    _state = state
+    interrupts.worker_signals()
+
+
+def _call(work: Callable[[T], R], index: int, item: T) -> R:
+    _state[index] = _STARTED
+    result = work(item)
+    _state[index] = _DONE
+    return result
+
+
+def _name(item: Any) -> str:
+    """The file an item is about: the item, or its first element (a path)."""
+    return str(item[0] if isinstance(item, tuple) else item)
 
 
 @contextmanager
@@ -51,15 +69,32 @@ def ordered(work: Callable[[T], R], items: Sequence[T], jobs: int) -> Iterator[I
     """A context giving ``work(item)`` for each item, in the order of ``items``, computed on up
     to ``jobs`` worker processes. The workers start on entering (before a progress bar's
     thread, so that no thread is running when they are forked) and are stopped on leaving,
-    whether the results were all read or not (an error, an interrupt)."""
+    whether the results were all read or not (an error, an interrupt). A worker that dies
+    raises :class:`WorkerDied` naming the files that were being computed (an item is a path,
+    or a tuple whose first element is one)."""
     jobs = min(jobs, len(items))
     if jobs <= 1:
         yield map(work, items)
         return
-    pool = _context().Pool(jobs, initializer=_worker_init)
+    context = interrupts.worker_context()
+    state = context.Array("b", len(items), lock=False)
+    pool = ProcessPoolExecutor(jobs, mp_context=context, initializer=_worker_init, initargs=(state,))
     try:
-        yield pool.imap(work, items, chunksize=1)
-        pool.close()
+        futures = [pool.submit(_call, work, i, item) for i, item in enumerate(items)]
+
+        def results() -> Iterator[R]:
+            for future in futures:
+                try:
+                    yield future.result()
+                except BrokenProcessPool:
+                    lost = [_name(item) for i, item in enumerate(items) if state[i] == _STARTED]
+                    files = " or ".join(lost) or "a file"
+                    raise WorkerDied(
+                        f"a worker process died while computing {files} (killed, out of memory, or crashed); "
+                        "nothing was written"
+                    ) from None
+
+        yield results()
+        pool.shutdown(wait=True)  # every result read (or the block left normally): the workers end by themselves
     finally:
-        pool.terminate()
-        pool.join()
+        interrupts.stop_workers(pool)  # after an error or an interrupt: at once

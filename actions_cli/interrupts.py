@@ -11,11 +11,15 @@ signals do nothing, so interpreter shutdown prints nothing either.
 
 from __future__ import annotations
 
+import multiprocessing
 import signal
 import sys
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from typing import Any, TypeVar
+
+R = TypeVar("R")
 
 
 class Terminated(KeyboardInterrupt):
@@ -73,3 +77,54 @@ def ignore() -> None:
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGINT, signal.SIG_IGN)
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
+# --- worker processes a signal can stop ---------------------------------------------------
+def worker_context():
+    """Fork where it is safe and cheap (Linux: the workers inherit the loaded modules); spawn
+    elsewhere (macOS and Windows), where the items are pickled to fresh interpreters."""
+    if sys.platform.startswith("linux"):
+        return multiprocessing.get_context("fork")
+    return multiprocessing.get_context("spawn")
+
+
+def stop_workers(pool) -> None:
+    """Stop the workers now (a dead worker, an error or an interrupt): nothing more is computed."""
+    processes = list((pool._processes or {}).values())  # the executor has no public kill
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        if process.is_alive():
+            process.kill()
+    for process in processes:
+        process.join()
+
+
+def worker_signals() -> None:
+    """In a worker process: Ctrl-C (which a terminal sends to the whole process group) is left
+    to the main process, and SIGTERM ends the worker (the main process cleans up)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def isolated(func: Callable[..., R], *args: Any) -> R:
+    """``func(*args)`` computed in a worker process of its own, for work that cannot be
+    interrupted where it runs (the Typst compiler, native code that does not return to Python
+    for many seconds): Ctrl-C or SIGTERM in this process stops it at once (the worker is
+    killed). ``func``, its arguments and its result (or exception) must be picklable. In a
+    worker process already (a batch job, killed with its batch) or outside the main thread it
+    is simply called."""
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
+    from actions_cli.errors import CalculationError
+
+    if multiprocessing.parent_process() is not None or threading.current_thread() is not threading.main_thread():
+        return func(*args)
+    pool = ProcessPoolExecutor(1, mp_context=worker_context(), initializer=worker_signals)
+    try:
+        result = pool.submit(func, *args).result()
+    except BrokenProcessPool:
+        raise CalculationError("a worker process died (killed, out of memory, or crashed)") from None
+    finally:
+        stop_workers(pool)
+    return result

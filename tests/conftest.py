@@ -61,3 +61,47 @@ def assert_rejected(result, path: Path, out: Path, fragments: list[str]) -> None
     for fragment in fragments:
         assert fragment in err, f"{fragment!r} not in {err!r}"
     assert not out.exists() or not any(out.rglob("*")), "no report files on bad input"
+
+
+MARK_SCRIPT = """\
+import os, sys, time
+MARK = int(sys.argv[1])
+
+
+def mark_then_wait():
+    \"\"\"Tell the test the run got here (on its pipe), then wait to be signalled.\"\"\"
+    os.write(MARK, b"here\\n")
+    time.sleep(600)
+
+
+{patch}
+from actions_cli.cli import main
+sys.argv = ["actions", *sys.argv[2:]]
+main()
+"""
+
+
+def start_at_mark(patch: str, *args):
+    """Start `actions ARGS...` in a real process with ``patch`` (Python source run first, which
+    may call ``mark_then_wait()`` where the test is to signal the run) and return the
+    subprocess.Popen once it has reached that point: no sleeping, no polling, whatever the machine's load."""
+    import os
+    import select
+    import subprocess
+    import sys
+
+    read, write = os.pipe()
+    script = MARK_SCRIPT.format(patch=patch)
+    cmd = [sys.executable, "-c", script, str(write), *map(str, args)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, pass_fds=(write,))
+    os.close(write)
+    try:
+        ready, _, _ = select.select([read], [], [], 300)
+        got = os.read(read, 5) if ready else b""
+    finally:
+        os.close(read)
+    if got != b"here\n":
+        proc.kill()
+        _, err = proc.communicate()
+        raise AssertionError(f"the run did not reach the mark (exit {proc.returncode}): {err[-2000:]}")
+    return proc

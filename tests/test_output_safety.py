@@ -12,7 +12,6 @@ import signal
 import stat
 import subprocess
 import sys
-import time
 import types
 import urllib.parse
 import warnings
@@ -21,7 +20,7 @@ from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-from conftest import SECTION4
+from conftest import SECTION4, start_at_mark
 from markdown_it import MarkdownIt
 
 from actions_cli import commands
@@ -277,25 +276,29 @@ SWEEP_CASE = """\
       target_period: {{from: 0.02 s, to: 1.0 s, count: 40, spacing: log}}
       projectile_period: [0.05 s, 0.1257 s, 0.3 s]
 """
+AFTER_FIRST_TEMPORARY = """
+from actions_cli.report import writer
+add = writer.Transaction.add
+def add_then_wait(tx, rel, text):
+    add(tx, rel, text)
+    mark_then_wait()
+writer.Transaction.add = add_then_wait
+"""
 
 
 @pytest.fixture
 def slow_run(tmp_path, cli, case_file):
-    """A report of fast.yaml already in out/, then a run of (changed) fast.yaml and slow.yaml
-    (six design-chart sweeps, seconds of figure drawing) started as a real process and
-    caught while its first temporaries exist. Yields (process, out, snapshot before)."""
+    """A report of fast.yaml already in out/, then a run of (changed) fast.yaml and b.yaml
+    started as a real process and held just after it wrote its first temporary (it says so on
+    a pipe, :func:`conftest.start_at_mark`). Yields (process, out, snapshot before)."""
     fast = case_file(section4("fast v1"), "fast.yaml")
-    slow = case_file("command: impact\ncases:\n" + "".join(SWEEP_CASE.format(i=i) for i in range(6)), "slow.yaml")
+    other = case_file(section4("other"), "b.yaml")
     out = tmp_path / "out"
     assert cli("impact", fast, "-o", out).exit_code == 0
     before = snapshot(out)
     fast.write_text(section4("fast v2"))
-    cmd = [sys.executable, "-m", "actions_cli", "impact", str(fast), str(slow), "-o", str(out)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = start_at_mark(AFTER_FIRST_TEMPORARY, "impact", fast, other, "-o", out)
     try:
-        deadline = time.monotonic() + 120
-        while not temporaries(out) and proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.005)
         assert temporaries(out), "the run wrote no temporaries"
         yield proc, out, before
     finally:

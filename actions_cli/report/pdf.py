@@ -95,19 +95,25 @@ def source(doc: Document, checked: bool = False) -> str:
     return template.render(doc=doc, cite=doc.cite, project=doc.project)
 
 
+def _compile(source_bytes: bytes, inputs: dict[str, str]) -> bytes:
+    """Typst source to PDF bytes, with the bundled fonts only."""
+    import typst
+
+    return typst.compile(source_bytes, format="pdf", sys_inputs=inputs, ignore_system_fonts=True)
+
+
 def pdf(doc: Document) -> bytes:
     """The document as PDF bytes (deterministic: no date, bundled fonts only). A formula that
     does not compile is shown as its LaTeX source instead (the document is compiled again,
     each formula checked)."""
     import typst
 
+    from actions_cli import interrupts
+
     def compile_(checked: bool) -> bytes:
-        return typst.compile(
-            source(doc, checked).encode("utf-8"),
-            format="pdf",
-            sys_inputs=figure_inputs(doc),
-            ignore_system_fonts=True,
-        )
+        # in a process of its own: the compiler does not return to Python until it is done (a
+        # long document takes seconds), and Ctrl-C or SIGTERM must stop the run at once
+        return interrupts.isolated(_compile, source(doc, checked).encode("utf-8"), figure_inputs(doc))
 
     try:
         return compile_(False)
