@@ -9,6 +9,7 @@ message and writes nothing; a fault is reported, never an internal error or a ha
 from __future__ import annotations
 
 import os
+import signal
 import stat
 import subprocess
 import sys
@@ -299,3 +300,71 @@ def test_a_report_name_taken_by_a_fifo_is_refused(tmp_path, cli, case_file):
     result = cli("impact", case_file(SECTION4), "-o", out)
     assert result.exit_code == 2 and "it is a FIFO, not a regular file" in result.stderr
     assert [p.name for p in out.iterdir()] == ["case.md"]
+
+
+# -- worker processes and signals --------------------------------------------------------------
+def _die_on_two(x: int) -> int:
+    if x == 2:
+        os.kill(os.getpid(), signal.SIGKILL)  # the out-of-memory killer, say
+    return x
+
+
+def test_a_dead_worker_fails_the_batch_naming_its_item():
+    from actions_cli import batch
+
+    with pytest.raises(batch.WorkerDied, match=r"a worker process died while computing 2"):
+        with batch.ordered(_die_on_two, [1, 2, 3, 4], 2) as results:
+            list(results)
+
+
+def _killed_on_b(item):
+    from actions_cli import runner
+
+    if Path(item[0]).name == "b.yaml":
+        os.kill(os.getpid(), signal.SIGKILL)
+    return runner.FileResult([], {})
+
+
+def test_a_dead_worker_stops_the_run_and_writes_nothing(tmp_path, cli, case_file, monkeypatch):
+    from actions_cli import runner
+
+    files = [case_file(SECTION4, f"{n}.yaml") for n in "abc"]
+    monkeypatch.setattr(runner, "process", _killed_on_b)  # the forked workers inherit it
+    result = cli("impact", *files, "-o", tmp_path / "out", "--jobs", "2")
+    assert result.exit_code == 1, result.output
+    assert f"a worker process died while computing {files[1]}" in result.stderr
+    assert "nothing was written" in result.stderr
+    assert not (tmp_path / "out").exists()
+
+
+WORKERS_WAIT = """
+from actions_cli import runner
+def process(item):
+    mark_then_wait()
+runner.process = process
+"""
+COMPILE_WAITS = """
+from actions_cli.report import pdf
+def compile_(source, inputs):
+    mark_then_wait()  # in the compiler's process: the main process waits for it
+pdf._compile = compile_
+"""
+
+
+@pytest.mark.parametrize(("sig", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
+@pytest.mark.parametrize(("patch", "extra"), [(WORKERS_WAIT, ("--jobs", "2")), (COMPILE_WAITS, ("--format", "pdf"))])
+def test_signals_stop_workers_and_the_typst_compile_at_once(tmp_path, case_file, sig, code, patch, extra):
+    from conftest import start_at_mark
+
+    files = [case_file(SECTION4, f"{n}.yaml") for n in "ab"]
+    out = tmp_path / "out"
+    proc = start_at_mark(patch, "impact", *files, "-o", out, *extra)
+    try:
+        proc.send_signal(sig)
+        stdout, stderr = proc.communicate(timeout=60)  # the waiting process is killed, not waited for
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == code, stderr
+    assert stdout == "" and stderr == ""
+    assert not out.exists() or not any(out.rglob("*"))
