@@ -65,7 +65,7 @@ def _project(cover: Path | None, first: runner.LoadedFile, out: Path) -> dict[st
     from actions_cli.report.document import project_fields
 
     if cover is not None:
-        raw, lines = yamlio.load(cover)
+        raw, lines = yamlio.load(cover, top="project")
         project = project_fields(validate_package(raw, lines, str(cover)))
     else:
         project = project_fields(first.data.project)

@@ -86,7 +86,7 @@ def resolve_path(base: str | Path, name: str | Path) -> Path:
     root = Path(base).resolve()
     path = (root / name).resolve()
     if not path.is_relative_to(root):
-        raise RecordError(f"{name}: the record file must be inside the case file's folder {root}")
+        raise RecordError(f"the record file must be inside the case file's folder {root}")  # the caller names it
     return path
 
 

@@ -279,9 +279,14 @@ def _check_case_count(node: yaml.MappingNode, file: str) -> None:
                 )
 
 
-def load(path: str | Path, text: bytes | None = None) -> tuple[dict[str, Any], dict[KeyPath, int]]:
-    """Load a case file: its data (a mapping) and the line of each key path."""
+def load(
+    path: str | Path, text: bytes | None = None, *, top: str = "cases"
+) -> tuple[dict[str, Any], dict[KeyPath, int]]:
+    """Load a case file: its data (a mapping) and the line of each key path. ``top`` is the
+    key the file is expected to hold, for the message on an empty file ("project" for a
+    package.yaml)."""
     file = str(path)
+    expected = f"a mapping with '{top}:'"
     if text is None:
         text = read_bytes(path)
     elif len(text) > MAX_BYTES:
@@ -306,11 +311,9 @@ def load(path: str | Path, text: bytes | None = None) -> tuple[dict[str, Any], d
         except yaml.YAMLError as exc:
             raise InputError([Problem(file, None, "", f"malformed YAML: {exc}")]) from None
         if node is None:
-            raise InputError([Problem(file, None, "", "the file is empty: expected a mapping with 'cases:'")])
+            raise InputError([Problem(file, None, "", f"the file is empty: expected {expected}")])
         if not isinstance(node, yaml.MappingNode):
-            raise InputError(
-                [Problem(file, node.start_mark.line + 1, "", "the top level must be a mapping with 'cases:'")]
-            )
+            raise InputError([Problem(file, node.start_mark.line + 1, "", f"the top level must be {expected}")])
         _check_case_count(node, file)
         walker = _Walker(loader, file)
         data = walker.walk(node, ())

@@ -8,6 +8,7 @@ message and writes nothing; a fault is reported, never an internal error or a ha
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import stat
@@ -368,3 +369,58 @@ def test_signals_stop_workers_and_the_typst_compile_at_once(tmp_path, case_file,
     assert proc.returncode == code, stderr
     assert stdout == "" and stderr == ""
     assert not out.exists() or not any(out.rglob("*"))
+
+
+# -- custom code loads ---------------------------------------------------------------------------
+def _pier_loads(loads: str) -> str:
+    return PIER.replace("    code_loads: [{name: 'NAME', force: 3000 kN, reference: R}]", f"    code_loads: {loads}")
+
+
+def test_blank_code_load_names_and_references_are_refused(tmp_path, cli, case_file):
+    path = case_file(_pier_loads("[{name: ' ', force: 1 kN, reference: R}, {name: X, force: 1 kN, reference: ''}]"))
+    result = cli("pier-collision", path, "-o", tmp_path / "out")
+    _refused(result, path, 6, "cases[0].code_loads[0].name", ["cannot be empty"])
+    assert f"{path}:6: cases[0].code_loads[1].reference: cannot be empty" in result.stderr
+
+
+def test_code_load_keys_are_unique(tmp_path, cli, case_file):
+    from actions_cli.cases.pier_collision import slug
+
+    assert slug("桥墩") != slug("日本") and slug("桥墩").startswith("code-load-")
+    assert slug("AASHTO 3.6.5 (2020)") == "aashto-3.6.5-2020"  # names with letters keep their readable key
+    path = case_file(_pier_loads("[{name: 桥墩, force: 1 kN, reference: R}, {name: 日本, force: 2 kN, reference: R}]"))
+    result = cli("pier-collision", path, "--format", "none", "--json")
+    assert result.exit_code == 0, result.output
+    keys = {k for k in json.loads(result.stdout)["cases"][0]["results"] if k.startswith("code_load:")}
+    assert keys == {f"code_load:{slug('桥墩')}", f"code_load:{slug('日本')}"}
+    loads = "[{name: Load A, force: 1 kN, reference: R}, {name: load-a, force: 1 kN, reference: R}]"
+    clash = case_file(_pier_loads(loads))
+    result = cli("pier-collision", clash, "-o", tmp_path / "out")
+    _refused(result, clash, 6, "cases[0].code_loads", ["'Load A' and 'load-a' have the same result key 'load-a'"])
+
+
+# -- smaller messages ------------------------------------------------------------------------------
+def test_package_yaml_messages_name_project(tmp_path, cli):
+    folder = tmp_path / "pk"
+    folder.mkdir()
+    (folder / "a.yaml").write_text(SECTION4)
+    for text, message in (("[1]\n", "the top level must be a mapping with 'project:'"),
+                          ("", "the file is empty: expected a mapping with 'project:'")):  # fmt: skip
+        (folder / "package.yaml").write_text(text)
+        result = cli("package", folder, "-o", tmp_path / "p.html")
+        assert result.exit_code == 2 and message in result.stderr, result.stderr
+        assert "cases:" not in result.stderr
+
+
+def test_record_outside_the_folder_is_named_once(tmp_path, cli):
+    (tmp_path / "secret.txt").write_text("0\n1\n0\n")
+    folder = tmp_path / "case"
+    folder.mkdir()
+    path = folder / "s.yaml"
+    path.write_text(
+        "command: spectrum\ncases:\n  - name: c\n"
+        "    record: {file: ../secret.txt, format: columns, time_step: 0.01 s, units: m/s^2}\n"
+    )
+    result = cli("spectrum", path, "-o", tmp_path / "out")
+    assert result.exit_code == 2
+    assert result.stderr.count("../secret.txt") == 1, result.stderr

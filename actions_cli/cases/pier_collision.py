@@ -23,11 +23,12 @@ with its file, line and key path.
 
 from __future__ import annotations
 
+import hashlib
 from typing import Any, ClassVar, Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from actions_cli.cases.base import DAMPING_USUAL, CaseBase, OneOf, Strict, Text, lookup, quantity
+from actions_cli.cases.base import DAMPING_USUAL, CaseBase, Filled, OneOf, Strict, Text, lookup, quantity
 from actions_cli.errors import shown
 from actions_cli.cases.impact import DesignModel
 from actions_cli.cases.member import Member
@@ -59,8 +60,11 @@ ChartMass = quantity("mass", gt=0)
 
 
 def slug(text: str) -> str:
-    """Result-key id of a custom code load: lower case, runs of other characters than '.' as '-'."""
-    return slugs.slug(text, keep=".", default="code-load")
+    """Result-key id of a custom code load: lower case, runs of other characters than '.' as '-';
+    a name without ASCII letters or digits ("桥墩") gets ``code-load-`` and 8 hex digits of its
+    SHA-256, so that two such names do not share a key."""
+    key = slugs.slug(text, keep=".", default="")
+    return key or "code-load-" + hashlib.sha256(text.encode("utf-8")).hexdigest()[:8]
 
 
 class Vehicle(Strict):
@@ -232,14 +236,14 @@ class CodeLoadEntry(Strict):
 
     id: Text | None = Field(default=None, json_schema_extra={"enum": cl.code_load_ids()})
     """A built-in code load (its fields may be overridden)."""
-    name: Text | None = None
-    """Name of a custom code load."""
+    name: Filled | None = None
+    """Name of a custom code load (not blank)."""
     force: OptForce = None
     """Force of a custom code load (or an override of a built-in one)."""
     height: OptLength = None
     """Height of application of the load."""
-    reference: Text | None = None
-    """The document and clause of a custom code load."""
+    reference: Filled | None = None
+    """The document and clause of a custom code load (not blank)."""
 
     @model_validator(mode="before")
     @classmethod
@@ -324,11 +328,17 @@ class PierCollisionCase(CaseBase):
     @classmethod
     def _unique(cls, value: list[CodeLoadEntry] | None) -> list[CodeLoadEntry] | None:
         if value is not None:
-            seen: set[str] = set()
+            seen: dict[str, CodeLoadEntry] = {}
             for entry in value:
-                if entry.key in seen:
+                first = seen.get(entry.key)
+                if first is not None and (first.name or first.id) != (entry.name or entry.id):
+                    raise ValueError(
+                        f"code loads {shown(first.name or first.id)} and {shown(entry.name or entry.id)} have the same "
+                        f"result key {shown(entry.key)}: give names that differ in their letters or digits"
+                    )
+                if first is not None:
                     raise ValueError(f"code load {shown(entry.key)} is listed twice (its result keys would clash)")
-                seen.add(entry.key)
+                seen[entry.key] = entry
         return value
 
     def code_load_entries(self) -> tuple[list[CodeLoadEntry], bool]:
