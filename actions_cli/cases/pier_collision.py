@@ -237,13 +237,13 @@ class CodeLoadEntry(Strict):
     id: Text | None = Field(default=None, json_schema_extra={"enum": cl.code_load_ids()})
     """A built-in code load (its fields may be overridden)."""
     name: Filled | None = None
-    """Name of a custom code load (not blank)."""
+    """Name of a custom code load."""
     force: OptForce = None
     """Force of a custom code load (or an override of a built-in one)."""
     height: OptLength = None
     """Height of application of the load."""
     reference: Filled | None = None
-    """The document and clause of a custom code load (not blank)."""
+    """The document and clause of a custom code load."""
 
     @model_validator(mode="before")
     @classmethod
