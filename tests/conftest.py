@@ -69,8 +69,12 @@ MARK = int(sys.argv[1])
 
 
 def mark_then_wait():
-    \"\"\"Tell the test the run got here (on its pipe), then wait to be signalled.\"\"\"
-    os.write(MARK, b"here\\n")
+    \"\"\"Tell the test the run got here (on its pipe; a second worker may find it closed),
+    then wait to be signalled.\"\"\"
+    try:
+        os.write(MARK, b"here\\n")
+    except OSError:
+        pass
     time.sleep(600)
 
 
@@ -93,7 +97,9 @@ def start_at_mark(patch: str, *args):
     read, write = os.pipe()
     script = MARK_SCRIPT.format(patch=patch)
     cmd = [sys.executable, "-c", script, str(write), *map(str, args)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, pass_fds=(write,))
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, pass_fds=(write,), start_new_session=True
+    )
     os.close(write)
     try:
         ready, _, _ = select.select([read], [], [], 300)

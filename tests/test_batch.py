@@ -9,13 +9,10 @@ import os
 import re
 import shutil
 import signal
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLES, SECTION4
+from conftest import EXAMPLES, SECTION4, start_at_mark
 
 from actions_cli import batch
 
@@ -145,18 +142,21 @@ def test_summary_line_counts_files_cases_and_warnings(tmp_path, cli, case_file):
     ids=["SIGTERM to the main process", "Ctrl-C to the process group"],
 )
 def test_a_signal_while_workers_compute_stops_cleanly(tmp_path, sig, group, code):
-    files = _copy(["impact/section5-sweep.yaml", "impact/section5-two-dof.yaml"], tmp_path / "in")
+    """The workers are held computing (each says so on a pipe, :func:`conftest.start_at_mark`)
+    when the signal comes: deterministic whatever the machine's load."""
+    files = _copy(["impact/section4-hard-projectile.yaml", "impact/section5-two-dof.yaml"], tmp_path / "in")
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "actions_cli", "impact", *map(str, files), "-o", str(out), "--jobs", "2"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
-    time.sleep(1.5)  # started, computing in the workers
-    if group:  # a terminal's Ctrl-C reaches every process of the group: the workers ignore it
-        os.killpg(proc.pid, sig)
-    else:
-        proc.send_signal(sig)
-    stdout, stderr = proc.communicate(timeout=60)
-    if proc.returncode == 0:
-        pytest.skip("the run finished before the signal")
+    patch = "from actions_cli import runner\ndef process(item):\n    mark_then_wait()\nrunner.process = process\n"
+    proc = start_at_mark(patch, "impact", *files, "-o", out, "--jobs", "2")
+    try:
+        if group:  # a terminal's Ctrl-C reaches every process of the group: the workers ignore it
+            os.killpg(proc.pid, sig)
+        else:
+            proc.send_signal(sig)
+        stdout, stderr = proc.communicate(timeout=60)  # the waiting workers are killed, not waited for
+    finally:
+        if proc.poll() is None:
+            proc.kill()
     assert proc.returncode == code, stderr
     assert stdout == "" and stderr == ""  # no traceback from the main process or a worker
     assert not out.exists() or not any(out.rglob("*"))

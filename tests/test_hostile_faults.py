@@ -338,12 +338,6 @@ def test_a_dead_worker_stops_the_run_and_writes_nothing(tmp_path, cli, case_file
     assert not (tmp_path / "out").exists()
 
 
-WORKERS_WAIT = """
-from actions_cli import runner
-def process(item):
-    mark_then_wait()
-runner.process = process
-"""
 COMPILE_WAITS = """
 from actions_cli.report import pdf
 def compile_(source, inputs):
@@ -353,8 +347,8 @@ pdf._compile = compile_
 
 
 @pytest.mark.parametrize(("sig", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
-@pytest.mark.parametrize(("patch", "extra"), [(WORKERS_WAIT, ("--jobs", "2")), (COMPILE_WAITS, ("--format", "pdf"))])
-def test_signals_stop_workers_and_the_typst_compile_at_once(tmp_path, case_file, sig, code, patch, extra):
+@pytest.mark.parametrize(("patch", "extra"), [(COMPILE_WAITS, ("--format", "pdf"))])  # workers: test_batch.py
+def test_signals_stop_the_typst_compile_at_once(tmp_path, case_file, sig, code, patch, extra):
     from conftest import start_at_mark
 
     files = [case_file(SECTION4, f"{n}.yaml") for n in "ab"]
