@@ -100,11 +100,12 @@ def case_files(paths: list[Path], command: str) -> list[Path]:
             files.append(p)  # read as named: the loader reports what is wrong with it
             continue
         try:
-            found, _ = discover([p])
+            found, trouble = discover([p])
         except InputError:
-            found = []
+            found, trouble = [], []
+        problems += trouble  # unreadable sub-folders, links to files outside the folder
         mine = [f for f in found if _for_command(f, command)]
-        if not mine:
+        if not mine and not trouble:
             problems.append(Problem(str(p), None, "", f"is a folder without case files for 'actions {command}'"))
         files += mine
     if problems:
@@ -152,7 +153,19 @@ def guarded(case_name: str, figure: str | None = None) -> Iterator[list[str]]:
     # Conditions a user can cause are raised as CalculationError where they are detected.
     interrupts.checkpoint()
     for w in caught:
-        messages.append(f"numerical warning in {where}: {w.message} (check the values that depend on it)")
+        glyph = _MISSING_GLYPH.match(str(w.message))
+        if glyph:  # matplotlib's font has no such character: not a numerical matter
+            char = chr(int(glyph["code"]))
+            messages.append(
+                f"{where}: the character {char!r} (U+{ord(char):04X}) is not in the figure font "
+                f"({glyph['font']}) and is drawn as an empty box"
+            )
+        else:
+            messages.append(f"numerical warning in {where}: {w.message} (check the values that depend on it)")
+
+
+_MISSING_GLYPH = re.compile(r"Glyph (?P<code>\d+) .*missing from font\(s\) (?P<font>.+?)\.?$")
+"""matplotlib's warning that a figure font lacks a character of a text."""
 
 
 def _not_finite(sheet: CaseSheet) -> str | None:
