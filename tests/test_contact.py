@@ -16,7 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
-from test_twodof import REFERENCE_CASES
+from test_twodof import REFERENCE_CASES, reference_peaks
 
 from actions_cli.mechanics import contact, twodof
 
@@ -112,7 +112,11 @@ def test_critically_damped_target_after_an_elastic_impact():
     w, V = math.sqrt(K / M), m * 2.0 * v0 / (m + M)
     run = contact.rigid_contact(m, M, K, 1.0, v0, 1.0)
     assert run.displacement == pytest.approx(V / (w * math.e), rel=1e-12)
-    assert run.time_of_peak_reaction == pytest.approx(1.0 / w, rel=1e-9)
+    assert run.time_of_peak_displacement == pytest.approx(1.0 / w, rel=1e-9)
+    # the support reaction R = Kx + cẋ = MVω·e^(−ωt)(2 − ωt) (c = 2Mω) is largest at once: cV
+    assert run.reaction_force == pytest.approx(2.0 * M * w * V, rel=1e-12)
+    assert run.time_of_peak_reaction == 0.0
+    assert run.spring_force == pytest.approx(K * V / (w * math.e), rel=1e-12)
 
 
 def test_run_ends_after_the_rebound():
@@ -162,9 +166,9 @@ def _hysteretic_reference(m, k, M, K, zeta, v0, nu, t_end):
 
     fastest = math.sqrt(ku / min(m, M) + K / M)
     sol = solve_ivp(rhs, (0, t_end), [0, 0, v0, 0, 0], max_step=TWO_PI / fastest / 400, rtol=1e-10, atol=1e-13)
-    x = sol.y[1]
+    reaction = K * sol.y[1] + c * sol.y[3]  # the support reaction: spring and dashpot
     contact_forces = [force(y) for y in sol.y.T]
-    return K * x.max(), K * x.min(), max(contact_forces)
+    return reaction.max(), reaction.min(), max(contact_forces)
 
 
 @pytest.mark.parametrize(
@@ -257,3 +261,174 @@ def test_duration_before_the_first_peak_is_flagged():
 def test_invalid_inputs_are_rejected(args):
     with pytest.raises(ValueError):
         contact.rigid_contact(*args)
+
+
+# --- A downward projectile keeps its weight ---------------------------------------------------
+
+G = 9.80665
+
+
+def _plastic_drop_reference(m, M, K, zeta, v0, t_end, g=G):
+    """solve_ivp of a rigid, plastic (ν = 0) projectile under its weight on M, K, c.
+
+    Together, (m + M)ẍ = mg − Kx − cẋ until the contact force m(Mg + Kx + cẋ)/(m + M) falls to
+    zero; apart, the projectile falls freely (ẍ_p = g) and the target is M on K, c, until the
+    projectile meets it again, a plastic impact (common velocity by momentum). Peaks of x, of
+    the reaction R = Kx + cẋ (both ways) and of the target's |ẍ| are located as events.
+    """
+    c = 2.0 * zeta * math.sqrt(K * M)
+    out = {"x": 0.0, "R": 0.0, "R_min": 0.0, "a": 0.0}
+
+    def together(t, y):
+        return [y[1], (m * g - K * y[0] - c * y[1]) / (m + M)]
+
+    def apart(t, y):
+        return [y[2], y[3], g, (-K * y[1] - c * y[3]) / M]
+
+    def target(rhs, y):  # (x, v, a) of the target
+        d = rhs(0.0, y)
+        return (y[0], y[1], d[1]) if len(y) == 2 else (y[1], y[3], d[3])
+
+    def separates(t, y):
+        return M * g + K * y[0] + c * y[1]
+
+    def meets(t, y):
+        return y[0] - y[1]
+
+    separates.terminal, separates.direction = True, -1.0
+    meets.terminal, meets.direction = True, 1.0
+    t, state, rhs = 0.0, np.array([0.0, m * v0 / (m + M)]), together
+    while t < t_end:
+        events = [
+            separates if rhs is together else meets,
+            lambda t, y, rhs=rhs: target(rhs, y)[1],  # displacement peak
+            lambda t, y, rhs=rhs: K * target(rhs, y)[1] + c * target(rhs, y)[2],  # reaction peak
+            lambda t, y, rhs=rhs: K * target(rhs, y)[1] + c * target(rhs, y)[2],  # |a| peak: a ∝ −R (+ const)
+        ]
+        sol = solve_ivp(rhs, (t, t_end), state, method="DOP853", rtol=1e-10, atol=1e-14, events=events)
+        ys = np.concatenate([sol.y.T] + [e for e in sol.y_events[1:] if e.size])
+        x, v, a = np.array([target(rhs, y) for y in ys]).T
+        r = K * x + c * v
+        out["x"], out["R"] = max(out["x"], x.max()), max(out["R"], r.max())
+        out["R_min"], out["a"] = min(out["R_min"], r.min()), max(out["a"], np.abs(a).max())
+        if sol.status != 1:
+            break
+        t, y = sol.t_events[0][0], sol.y_events[0][0]
+        if rhs is together:
+            state, rhs = np.array([y[0], y[0], y[1], y[1]]), apart
+        else:
+            state, rhs = np.array([y[1], (m * y[2] + M * y[3]) / (m + M)]), together
+    return out
+
+
+def test_plastic_drop_matches_its_closed_form():
+    # 100 kg dropped 0.3 m on 1000 kg, K = 1 MN/m, undamped: they move together for good, the
+    # oscillation about mg/K never lifting the projectile off (ρ < (m + M)g/K):
+    # x_max = mg/K + √((mg/K)² + (V/ω)²), V = m√(2gh)/(m + M), ω = √(K/(m + M)).
+    m, M, K, h = 100.0, 1000.0, 1e6, 0.3
+    v0 = math.sqrt(2.0 * G * h)
+    V, w, x_st = m * v0 / (m + M), math.sqrt(K / (m + M)), m * G / K
+    rho = math.hypot(x_st, V / w)
+    assert rho < (m + M) * G / K  # the closed form's premise: no separation
+    x_max = x_st + rho
+    run = contact.rigid_contact(m, M, K, 0.0, v0, 0.0, g=G)
+    assert run.displacement == pytest.approx(x_max, rel=1e-12)
+    assert run.reaction_force == pytest.approx(K * x_max, rel=1e-12)
+    assert run.time_of_peak_displacement == pytest.approx((math.pi - math.atan2(V / w, x_st)) / w, rel=1e-10)
+    assert run.reaction_force_min == pytest.approx(min(0.0, K * (x_st - rho)), abs=1e-9 * K * x_max)
+    assert run.acceleration == pytest.approx(K * rho / (m + M), rel=1e-12)  # |ẍ| = ω²|x − x_st|
+    assert run.settled and run.contacts == 1
+    # without the weight the same drop gives V/ω only (the paper's plastic impact)
+    assert contact.rigid_contact(m, M, K, 0.0, v0, 0.0).displacement == pytest.approx(V / w, rel=1e-12)
+
+
+@pytest.mark.slow
+def test_heavy_plastic_drop_with_damping_against_numerical_integration():
+    # 2 t dropped 0.3 m onto a 150 kg stop on 8 MN/m at 5 %: the load is thrown off, falls back
+    # and strikes again until it rests on the stop; every peak against solve_ivp.
+    m, M, K, zeta = 2000.0, 150.0, 8e6, 0.05
+    v0 = math.sqrt(2.0 * G * 0.3)
+    run = contact.rigid_contact(m, M, K, zeta, v0, 0.0, g=G)
+    ref = _plastic_drop_reference(m, M, K, zeta, v0, run.end_time + 0.2)
+    assert run.settled and run.contacts > 5
+    assert run.reaction_force == pytest.approx(ref["R"], rel=1e-8)  # 309.75 kN
+    assert run.displacement == pytest.approx(ref["x"], rel=1e-8)
+    assert K * run.displacement == pytest.approx(309.648e3, rel=1e-5)  # the spring's share, K·Δ
+    assert run.reaction_force_min == pytest.approx(ref["R_min"], rel=1e-8)
+    assert run.acceleration == pytest.approx(ref["a"], rel=1e-8)
+    # the weight adds 6.4 % to the 289.9 kN of the weightless model
+    assert contact.rigid_contact(m, M, K, zeta, v0, 0.0).spring_force == pytest.approx(289.906e3, rel=1e-5)
+
+
+def test_elastic_soft_projectile_bounces_until_it_rests_against_numerical_integration():
+    # a 5 kg soft projectile (k = 50 kN/m, ν = 1) dropped 0.5 m on 50 kg, K = 200 kN/m, ζ = 10 %:
+    # it bounces 20 times before it rests on the target; the reference follows every contact.
+    m, k, M, K, zeta = 5.0, 5e4, 50.0, 2e5, 0.1
+    v0 = math.sqrt(2.0 * G * 0.5)
+    run = contact.hysteretic_contact(m, k, M, K, zeta, v0, 1.0, g=G)
+    ref = reference_peaks(m, k, M, K, zeta, v0, run.end_time + 0.5, g=G)
+    assert run.settled and run.contacts == ref["contacts"] > 5
+    assert run.reaction_force == pytest.approx(ref["reaction"], rel=1e-7)
+    assert run.displacement == pytest.approx(ref["x"], rel=1e-7)
+    assert run.contact_force == pytest.approx(ref["contact"], rel=1e-7)
+
+
+def _hysteretic_weight_reference(m, k, M, K, zeta, v0, nu, t_end, g=G):
+    """As :func:`_hysteretic_reference`, with the projectile's weight: (R max, R min, contact max)."""
+    c = 2.0 * zeta * math.sqrt(K * M)
+    ku = k / nu**2
+
+    def force(y):
+        delta, dmax = y[0] - y[1], max(y[4], y[0] - y[1])
+        return max(0.0, min(k * delta, ku * (delta - dmax * (1.0 - nu**2))))
+
+    def rhs(t, y):
+        f = force(y)
+        rate = y[2] - y[3]
+        grow = rate if (y[0] - y[1] >= y[4] and rate > 0) else 0.0
+        return [y[2], y[3], g - f / m, (f - K * y[1] - c * y[3]) / M, grow]
+
+    fastest = math.sqrt(ku / min(m, M) + K / M)
+    sol = solve_ivp(rhs, (0, t_end), [0, 0, v0, 0, 0], max_step=TWO_PI / fastest / 400, rtol=1e-10, atol=1e-13)
+    reaction = K * sol.y[1] + c * sol.y[3]
+    return reaction.max(), reaction.min(), max(force(y) for y in sol.y.T)
+
+
+@pytest.mark.slow
+def test_hysteretic_bounces_under_weight_against_numerical_integration():
+    # ν = 0.6: the projectile rebounds, falls back and reloads the contact; over the first 0.6 s
+    m, k, M, K, zeta, nu = 5.0, 5e4, 50.0, 2e5, 0.1, 0.6
+    v0 = math.sqrt(2.0 * G * 0.5)
+    run = contact.hysteretic_contact(m, k, M, K, zeta, v0, nu, duration=0.6, g=G)
+    ref_max, ref_min, ref_contact = _hysteretic_weight_reference(m, k, M, K, zeta, v0, nu, 0.6)
+    assert run.contacts >= 3
+    assert run.reaction_force == pytest.approx(ref_max, rel=1e-4)
+    assert run.reaction_force_min == pytest.approx(ref_min, rel=1e-4)
+    assert run.contact_force == pytest.approx(ref_contact, rel=1e-4)
+
+
+def test_weight_is_off_for_a_horizontal_projectile():
+    args = (1200.0, 80.0, 2.4e6, 0.05, 3.0, 0.7)
+    a, b = contact.rigid_contact(*args), contact.rigid_contact(*args, g=0.0)
+    assert (a.reaction_force, a.displacement, a.contacts) == (b.reaction_force, b.displacement, b.contacts)
+
+
+def test_a_projectile_that_never_rests_fails_loudly(monkeypatch):
+    # an elastic hard projectile on an undamped target never comes to rest: no partial peak
+    monkeypatch.setattr(contact, "_MAX_PHASES", 50)
+    with pytest.raises(contact.IncompleteRunError, match="still bouncing"):
+        contact.rigid_contact(10.0, 100.0, 1e5, 0.0, 3.0, 1.0, g=G)
+
+
+def test_support_reaction_includes_the_dashpot():
+    # 30 kg soft projectile at 8 m/s, k = 100 kN/m, on 10 kg with T = 0.03 s at 10 %: the
+    # reaction K·x + c·ẋ is 0.4 % above K·Δ; both engines against solve_ivp
+    M = 10.0
+    K = M * (TWO_PI / 0.03) ** 2
+    case = (30.0, 1e5, M, K, 0.1, 8.0)
+    ref = reference_peaks(*case, 0.2)
+    soft = contact.hysteretic_contact(*case, 1.0)
+    elastic = twodof.peaks(*case)
+    assert soft.reaction_force == pytest.approx(ref["reaction"], rel=1e-8)
+    assert float(elastic.reaction_force) == pytest.approx(ref["reaction"], rel=1e-8)
+    assert soft.reaction_force / (K * soft.displacement) - 1.0 == pytest.approx(0.0038, abs=2e-4)

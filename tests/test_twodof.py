@@ -28,8 +28,9 @@ TWO_PI = 2.0 * math.pi
 # ---------------------------------------------------------------------------------------
 
 
-def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
-    """Peaks of the 2DOF model by solve_ivp over [0, t_end], switching phases at events.
+def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11, g=0.0):
+    """Peaks of the 2DOF model by solve_ivp over [0, t_end], switching phases at events
+    (``g``: gravity on the projectile along its motion, a downward projectile).
 
     Contact opens where the gap x_p − x_t falls through zero and closes where it rises
     through zero; target peaks (v_t = 0) and contact-force peaks (gap rate = 0) are events,
@@ -45,7 +46,7 @@ def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
     def rhs(contact):
         def f(t, y):
             force = k * (y[0] - y[1]) if contact else 0.0
-            return [y[2], y[3], -force / m, (force - K * y[1] - c * y[3]) / M]
+            return [y[2], y[3], g - force / m, (force - K * y[1] - c * y[3]) / M]
 
         return f
 
@@ -58,11 +59,19 @@ def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
     def gap_rate(t, y):
         return y[2] - y[3]
 
+    def reaction_rate(contact):
+        def f(t, y):  # d/dt (K x_t + c v_t) = K v_t + c a_t
+            return K * y[3] + c * rhs(contact)(t, y)[3]
+
+        f.direction = -1.0
+        return f
+
     gap.terminal = True
     target_velocity.direction = -1.0
     gap_rate.direction = -1.0
     t, y, contact = 0.0, np.array([0.0, 0.0, v0, 0.0]), True
     out = {"x": 0.0, "t_x": 0.0, "gap": 0.0, "t_gap": 0.0, "t_sep": math.nan, "contacts": 1, "nfev": 0}
+    out["reaction"], out["t_R"] = 0.0, 0.0
     while t < t_end:
         gap.direction = -1.0 if contact else 1.0
         sol = solve_ivp(
@@ -72,7 +81,7 @@ def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
             method=method,
             rtol=rtol,
             atol=atol,
-            events=[gap, target_velocity, gap_rate],
+            events=[gap, target_velocity, gap_rate, reaction_rate(contact)],
             first_step=first_step,
         )
         out["nfev"] += sol.nfev
@@ -80,6 +89,10 @@ def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
         ts = np.concatenate([sol.t, sol.t_events[1]])
         if xs.max() > out["x"]:
             out["x"], out["t_x"] = xs.max(), ts[xs.argmax()]
+        states = np.concatenate([sol.y.T, sol.y_events[3]]) if sol.y_events[3].size else sol.y.T
+        rs = K * states[:, 1] + c * states[:, 3]  # the support reaction: spring and dashpot
+        if rs.max() > out["reaction"]:
+            out["reaction"], out["t_R"] = rs.max(), np.concatenate([sol.t, sol.t_events[3]])[rs.argmax()]
         if contact and sol.t_events[2].size:
             gaps = sol.y_events[2][:, 0] - sol.y_events[2][:, 1]
             if gaps.max() > out["gap"]:
@@ -92,7 +105,7 @@ def reference_peaks(m, k, M, K, zeta, v0, t_end, method="DOP853", rtol=1e-11):
             out["t_sep"] = t
         contact = not contact
         out["contacts"] += contact
-    out["reaction"], out["contact"] = K * out["x"], k * out["gap"]
+    out["contact"] = k * out["gap"]
     return out
 
 
@@ -143,8 +156,10 @@ def test_matches_solve_ivp_reference(case):
     assert float(got.displacement) == pytest.approx(ref["x"], rel=1e-6)
     assert float(got.contact_force) == pytest.approx(ref["contact"], rel=1e-6)
     # Undamped, the free target repeats its peak every period T: the reference may pick any.
-    cycles = round((ref["t_x"] - float(got.time_of_peak_reaction)) / T) if case[4] == 0 else 0
-    assert float(got.time_of_peak_reaction) + cycles * T == pytest.approx(ref["t_x"], abs=1e-6 * T)
+    cycles = round((ref["t_x"] - float(got.time_of_peak_displacement)) / T) if case[4] == 0 else 0
+    assert float(got.time_of_peak_displacement) + cycles * T == pytest.approx(ref["t_x"], abs=1e-6 * T)
+    cycles = round((ref["t_R"] - float(got.time_of_peak_reaction)) / T) if case[4] == 0 else 0
+    assert float(got.time_of_peak_reaction) + cycles * T == pytest.approx(ref["t_R"], abs=1e-6 * T)
     assert float(got.time_of_peak_contact) == pytest.approx(ref["t_gap"], abs=1e-6 * T)
     assert float(got.separation_time) == pytest.approx(ref["t_sep"], abs=1e-8 * T)
     assert int(got.contacts) == ref["contacts"]
@@ -400,7 +415,8 @@ def test_time_history_agrees_with_peaks(period_ratio, mass_ratio, zeta):
     at = twodof.time_history(*case, np.array([float(got.time_of_peak_reaction), float(got.time_of_peak_contact)]))
     assert at["reaction_force"][0] == pytest.approx(float(got.reaction_force), rel=1e-12)
     assert at["contact_force"][1] == pytest.approx(float(got.contact_force), rel=1e-12)
-    assert np.allclose(h["reaction_force"], K * h["x_target"])
+    c = twodof.dashpot_coefficient(case[4], K, case[2])
+    assert np.allclose(h["reaction_force"], K * h["x_target"] + c * h["v_target"])  # spring and dashpot
     gap = h["x_projectile"] - h["x_target"]
     assert np.all(h["contact_force"] >= 0.0)
     assert np.all(gap[h["contact_force"] == 0.0] <= 1e-12 * float(got.displacement) + 1e-15)

@@ -4,7 +4,8 @@ Model (Figure 9). A projectile of mass ``m`` moving at ``v0`` meets a target of 
 through a contact spring ``k`` that acts in compression only: it carries the contact force
 ``k·(x_projectile − x_target)`` while that is positive, the bodies separate when the force
 would become tensile, and they may touch again later. The target sits on a support spring
-``K`` with a dashpot ``c = 2ζ√(KM)`` in parallel; the reaction is ``K·x_target``. At
+``K`` with a dashpot ``c = 2ζ√(KM)`` in parallel; the support reaction is the force of both,
+``R = K·x_target + c·ẋ_target``. At
 ``t = 0`` both bodies are at ``x = 0``, the target at rest, the projectile moving at ``v0``
 and the contact closed with zero force.
 
@@ -54,8 +55,9 @@ _MAX_WINDOWS = 20_000
 _NEWTON_ITERS = 60
 _STEP_RTOL = 1e-8  # Newton step (relative to the grid step) after which the iterate is final
 # Root codes: the gap δ = x_p − x_t (contact opens/closes), its rate δ̇ (peak contact
-# force) and the target velocity v_t (target displacement peak).
-_GAP, _GAP_RATE, _TARGET_VEL = 0, 1, 2
+# force), the target velocity v_t (target displacement peak) and the rate of the support
+# reaction R = K x_t + c v_t (peak reaction).
+_GAP, _GAP_RATE, _TARGET_VEL, _REACTION_RATE = 0, 1, 2, 3
 _CONTACT, _APART, _DONE = 0, 1, 2
 
 
@@ -76,11 +78,13 @@ class TwoDofPeaks:
     """Peak response of the 2DOF impact model (Section 5, Figures 10-15).
 
     Every field is an ndarray of the broadcast shape of the inputs (0-d for scalars).
-    ``reaction_force`` and ``displacement`` peak together (reaction = K·x_target).
+    ``reaction_force`` is the support reaction R = K·x_target + c·v_target (spring and
+    dashpot), which peaks before the displacement; K·displacement is the spring's share.
     """
 
-    reaction_force: np.ndarray  # max K·x_target over the run [N]
+    reaction_force: np.ndarray  # max K·x_target + c·v_target over the run [N]
     time_of_peak_reaction: np.ndarray  # [s]
+    time_of_peak_displacement: np.ndarray  # [s]
     contact_force: np.ndarray  # max contact force [N]
     time_of_peak_contact: np.ndarray  # [s]
     displacement: np.ndarray  # max target displacement [m]
@@ -167,7 +171,7 @@ class _ContactModes:
             p0, p1 = np.zeros_like(y0), np.zeros_like(y0)
             phi[free], p0[free], p1[free] = _free_contact(y0[free], p.m[free], p.M[free], self.w_rel[idx][free])
             poly = (p0, p1)
-        return _ContactPhase(self.lam[idx], phi, poly)
+        return _ContactPhase(self.lam[idx], phi, poly, p.K, p.c)
 
 
 def _free_contact(y0, m, M, w_rel):
@@ -187,20 +191,27 @@ def _free_contact(y0, m, M, w_rel):
 class _ContactPhase:
     """Closed-form contact phase y(τ) = Re Σⱼ Φⱼ exp(λⱼ τ) [+ p₀ + p₁ τ] (Section 5).
 
-    The modal coefficients of the state, of the signals (δ, δ̇, v_t) and of their
-    derivatives (δ̈, a_t) are stacked so one product gives them all.
+    The modal coefficients of the state, of the signals (δ, δ̇, v_t), of their derivatives
+    (δ̈, a_t) and of the reaction's rate Ṙ = K v_t + c a_t and its derivative are stacked so
+    one product gives them all.
     """
 
-    def __init__(self, lam, phi, poly):
+    def __init__(self, lam, phi, poly, K, c):
         self.lam = lam
         sig = phi @ _SIGNALS  # (n, mode, 3)
         rates = lam[:, :, None] * sig[:, :, 1:]  # δ̈, a_t
-        self.coef = np.concatenate([phi, sig, rates], axis=2)  # (n, 4 modes, 9)
+        r_rate = (K[:, None] + c[:, None] * lam) * phi[:, :, 3]  # Ṙ = K v_t + c a_t
+        r_rates = np.stack([r_rate, lam * r_rate], axis=2)
+        self.coef = np.concatenate([phi, sig, rates, r_rates], axis=2)  # (n, 4 modes, 11)
         self.poly = None
-        if poly is not None:
+        if poly is not None:  # a free target (K = 0, c = 0): no reaction
             p0, p1 = poly
             s0, s1 = p0 @ _SIGNALS, p1 @ _SIGNALS
-            self.poly = (np.concatenate([p0, s0, s1[:, 1:]], axis=1), np.concatenate([p1, s1, 0 * s1[:, 1:]], axis=1))
+            zero = np.zeros((p0.shape[0], 2))
+            self.poly = (
+                np.concatenate([p0, s0, s1[:, 1:], zero], axis=1),
+                np.concatenate([p1, s1, 0 * s1[:, 1:], zero], axis=1),
+            )
 
     def _eval(self, e, tau, cols):
         r = (e @ self.coef[:, :, cols]).real
@@ -213,9 +224,9 @@ class _ContactPhase:
         return self._eval(np.exp(tau[:, :, None] * self.lam[:, None, :]), tau, slice(0, 4))
 
     def signals(self, tau):
-        """(δ, δ̇, v_t) and their derivatives (δ̇, δ̈, a_t), each (n, C, 3)."""
-        r = self._eval(np.exp(tau[:, :, None] * self.lam[:, None, :]), tau, slice(4, 9))
-        return r[..., :3], r[..., [1, 3, 4]]
+        """(δ, δ̇, v_t, Ṙ) and their derivatives (δ̇, δ̈, a_t, R̈), each (n, C, 4)."""
+        r = self._eval(np.exp(tau[:, :, None] * self.lam[:, None, :]), tau, slice(4, 11))
+        return r[..., [0, 1, 2, 5]], r[..., [1, 3, 4, 6]]
 
     def grid(self, tau0, h, tau):
         """State and signals on the uniform grid tau = tau0 + h·j, by powers of exp(λh)."""
@@ -224,8 +235,8 @@ class _ContactPhase:
         e[:, 0] = np.exp(self.lam * tau0[:, None])
         np.cumprod(np.broadcast_to(step, (tau.shape[0], tau.shape[1] - 1, 4)), axis=1, out=e[:, 1:])
         e[:, 1:] *= e[:, :1]
-        r = self._eval(e, tau, slice(0, 7))
-        return r[..., :4], r[..., 4:7]
+        r = self._eval(e, tau, slice(0, 11))
+        return r[..., :4], r[..., [4, 5, 6, 9]]
 
 
 class _ApartPhase:
@@ -234,6 +245,7 @@ class _ApartPhase:
     def __init__(self, y0, p):
         self.xp0, self.x0, self.vp, self.v0 = (y0[:, j : j + 1] for j in range(4))
         self.sigma, self.wd, self.w, self.zeta = (a[:, None] for a in (p.sigma, p.wd, p.w, p.zeta))
+        self.K, self.c_dash = p.K[:, None], p.c[:, None]
         self.b = self.v0 + self.sigma * self.x0
         self.c = self.w**2 * self.x0 + self.sigma * self.v0
         self.still = bool(np.any(p.wd == 0))
@@ -263,20 +275,24 @@ class _ApartPhase:
         return y
 
     def signals(self, tau):
-        """(δ, δ̇, v_t) and their derivatives (δ̇, δ̈, a_t), each (n, C, 3)."""
-        F, D = np.empty(tau.shape + (3,)), np.empty(tau.shape + (3,))
+        """(δ, δ̇, v_t, Ṙ) and their derivatives (δ̇, δ̈, a_t, R̈), each (n, C, 4)."""
+        F, D = np.empty(tau.shape + (4,)), np.empty(tau.shape + (4,))
         x, F[..., 2] = self._target(tau)
         F[..., 0] = self.xp0 + self.vp * tau - x
         F[..., 1] = D[..., 0] = self.vp - F[..., 2]
-        D[..., 2] = -(self.w**2) * x - 2.0 * self.sigma * F[..., 2]
+        D[..., 2] = a = -(self.w**2) * x - 2.0 * self.sigma * F[..., 2]
         D[..., 1] = -D[..., 2]
+        F[..., 3] = self.K * F[..., 2] + self.c_dash * a
+        D[..., 3] = self.K * a + self.c_dash * (-(self.w**2) * F[..., 2] - 2.0 * self.sigma * a)
         return F, D
 
     def grid(self, tau0, h, tau):
         """State and signals on the grid ``tau``."""
         y = self.state(tau)
-        F = np.empty(tau.shape + (3,))
+        F = np.empty(tau.shape + (4,))
         F[..., 0], F[..., 1], F[..., 2] = y[..., 0] - y[..., 1], y[..., 2] - y[..., 3], y[..., 3]
+        a = -(self.w**2) * y[..., 1] - 2.0 * self.sigma * y[..., 3]
+        F[..., 3] = self.K * y[..., 3] + self.c_dash * a
         return y, F
 
 
@@ -481,7 +497,7 @@ class _Run:
         self.safe = np.full(n, np.inf)
         self.peak_done = np.zeros(n, dtype=bool)
         self.t_peak = np.full(n, np.nan)
-        self.best = {"x": (np.zeros(n), np.zeros(n)), "gap": (np.zeros(n), np.zeros(n))}
+        self.best = {key: (np.zeros(n), np.zeros(n)) for key in ("x", "gap", "R")}
         self.t_sep = np.full(n, np.nan)
         self.v_target_sep = np.full(n, np.nan)
         self.contacts = np.ones(n, dtype=int)
@@ -520,13 +536,18 @@ class _Run:
         h = np.where(clipped, np.maximum(room, 0.0) / _CELLS, h)
         return tau0, h, tau0[:, None] + h[:, None] * np.arange(_CELLS + 1), clipped
 
-    def _raise(self, key, idx, values, times):
-        """Keep the running maximum of ``key`` over candidate values/times (n, C)."""
+    def _raise(self, key, idx, values, times, rtol=0.0):
+        """Keep the running maximum of ``key`` over candidate values/times (n, C); a later
+        candidate must exceed it by more than ``rtol`` (a repeat of the peak, equal to rounding,
+        keeps the first time)."""
         best, when = self.best[key]
         j = np.argmax(values, axis=1)
         rows = np.arange(values.shape[0])
+        if rtol:  # of candidates equal to the window's largest within rtol, the earliest
+            top = values >= (values[rows, j] - rtol * np.abs(values[rows, j]))[:, None]
+            j = np.argmin(np.where(top, times, np.inf), axis=1)
         v, t = values[rows, j], times[rows, j]
-        up = v > best[idx]
+        up = v > best[idx] * (1.0 + rtol)
         best[idx[up]], when[idx[up]] = v[up], t[up]
 
     def _finish(self, idx, t_end, v_projectile):
@@ -546,6 +567,7 @@ class _Run:
             (g_cross[:, None], cross[:, None], _GAP),
             (*_all_cells(_falls(F[..., 1]) & before), _GAP_RATE),
             (*_all_cells(_falls(F[..., 2]) & before), _TARGET_VEL),
+            (*_all_cells(_falls(F[..., 3]) & before), _REACTION_RATE),
             (*_all_cells(hidden), _GAP_RATE),
         ]
         cells, code, valid = _assemble(groups)
@@ -561,6 +583,9 @@ class _Run:
         self._raise("x", idx, *_candidates(y[..., 1], in_window, ys[:, :-1, 1], found & (code == 2), tau, root, t_abs))
         gap = ys[:, :-1, 0] - ys[:, :-1, 1]
         self._raise("gap", idx, *_candidates(tau * g, in_window, gap, found & (code == 1), tau, root, t_abs))
+        r_found = np.concatenate([found & (code == _REACTION_RATE), np.ones_like(found[:, :1])], axis=1)
+        r_root = np.concatenate([root, tau_end[:, None]], axis=1)  # and the phase's end
+        self._raise_reaction(idx, y, in_window, ys, r_found, tau, r_root, t_abs)
         self._after_contact(idx, sep, tau_end, ys[:, -1], clipped)
 
     def _after_contact(self, idx, sep, tau_end, y_end, clipped):
@@ -603,21 +628,40 @@ class _Run:
         F[..., 0] = g = _gap_quotient(F[..., 0], F[..., 1], tau, tau0 == 0)
         cross, g_cross, hidden, before = _gap_cells(g, F[..., 1], -1.0)
         peak, g_peak = _first(_falls(F[..., 2]) & before & ~self.peak_done[idx][:, None])
+        r_cells, r_valid = _all_cells(_falls(F[..., 3]) & before)
+        h_cells, h_valid = _all_cells(hidden)
         groups = [
             (g_cross[:, None], cross[:, None], _GAP),
             (g_peak[:, None], peak[:, None], _TARGET_VEL),
-            (*_all_cells(hidden), _GAP_RATE),
+            (h_cells, h_valid, _GAP_RATE),
+            (r_cells, r_valid, _REACTION_RATE),
         ]
         cells, code, valid = _assemble(groups)
         root = _roots(phase, tau, F, cells, code, valid, h)
-        hit, tau_hit = _gap_event(phase, tau, g, h, -1.0, cross, root[:, 0], (cells[:, 2:], root[:, 2:], valid[:, 2:]))
+        hid = slice(2, 2 + h_cells.shape[1])
+        hidden = (cells[:, hid], root[:, hid], valid[:, hid])
+        hit, tau_hit = _gap_event(phase, tau, g, h, -1.0, cross, root[:, 0], hidden)
         tau_end = np.where(hit, tau_hit, tau[:, -1])
         peak &= root[:, 1] <= tau_end
-        ys = phase.state(np.stack([root[:, 1], tau_end], axis=1))
+        r_at = slice(2 + h_cells.shape[1], None)
+        ys = phase.state(np.concatenate([root[:, 1:2], tau_end[:, None], root[:, r_at]], axis=1))
         in_window = tau <= tau_end[:, None]
         t_abs = self.t0[idx][:, None]
         self._raise("x", idx, *_candidates(y[..., 1], in_window, ys[:, :1, 1], peak[:, None], tau, root[:, 1:2], t_abs))
+        r_found = np.concatenate(
+            [np.ones_like(hit[:, None]), valid[:, r_at] & (root[:, r_at] <= tau_end[:, None])], axis=1
+        )
+        r_root = np.concatenate([tau_end[:, None], root[:, r_at]], axis=1)  # the window's end and the peaks
+        self._raise_reaction(idx, y, in_window, ys[:, 1:], r_found, tau, r_root, t_abs)
         self._after_apart(idx, hit, tau_end, ys[:, 1], root[:, 1], peak, clipped)
+
+    def _raise_reaction(self, idx, y, in_window, ys, found, tau, root, t_abs):
+        """Keep the running maximum of the reaction K x_t + c v_t: grid samples and refined peaks."""
+        p = self.p.take(idx)
+        K, c = p.K[:, None], p.c[:, None]
+        grid_r = K * y[..., 1] + c * y[..., 3]
+        root_r = K * ys[..., 1] + c * ys[..., 3]
+        self._raise("R", idx, *_candidates(grid_r, in_window, root_r, found, tau, root, t_abs), rtol=1e-12)
 
     def _after_apart(self, idx, hit, tau_end, y_end, tau_peak, peak, clipped):
         """Re-contact, finish (no re-contact possible and the peak has passed) or advance."""
@@ -626,7 +670,9 @@ class _Run:
         # After a full undamped period without a peak (ζ near 1), stop looking once the
         # target's energy can no longer lift it above the largest displacement so far.
         p = self.p.take(idx)
-        spent = (tau_end * p.w >= TWO_PI) & (_reach(y_end, p) <= self.best["x"][0][idx])
+        reach = _reach(y_end, p)  # |x| ≤ reach and |v| ≤ ω·reach: R ≤ (K + cω)·reach
+        spent = (tau_end * p.w >= TWO_PI) & (reach <= self.best["x"][0][idx])
+        spent &= (p.K + p.c * p.w) * reach <= self.best["R"][0][idx]
         self.peak_done[idx[peak | spent]] = True
         if hit.any():
             self._enter_contact(idx[hit], t0[hit] + tau_end[hit], y_end[hit])
@@ -662,9 +708,12 @@ def peaks(m, k, M, K, zeta, v0, duration=None) -> TwoDofPeaks:
     run = _Run(p, t_stop).run()
     x, t_x = run.best["x"]
     gap, t_gap = run.best["gap"]
+    R, t_R = run.best["R"]
+    undamped = p.c == 0  # R = K·x exactly: the displacement's refined peak
     fields = {
-        "reaction_force": p.K * x,
-        "time_of_peak_reaction": t_x,
+        "reaction_force": np.where(undamped, p.K * x, R),
+        "time_of_peak_reaction": np.where(undamped, t_x, t_R),
+        "time_of_peak_displacement": t_x,
         "contact_force": p.k * gap,
         "time_of_peak_contact": t_gap,
         "displacement": x,
@@ -682,7 +731,7 @@ def time_history(m, k, M, K, zeta, v0, t) -> dict[str, np.ndarray]:
     """Exact 2DOF time history of one case at sample times ``t`` ≥ 0 (Section 5, Figs 10-11).
 
     Returns arrays shaped like ``t``: x_projectile, x_target, v_projectile, v_target [m, m/s],
-    contact_force and reaction_force [N].
+    contact_force and reaction_force (K·x_target + c·v_target) [N].
     """
     if any(np.ndim(a) for a in (m, k, M, K, zeta, v0)):
         raise ValueError("2DOF time history: parameters must be scalars")
@@ -695,7 +744,8 @@ def time_history(m, k, M, K, zeta, v0, t) -> dict[str, np.ndarray]:
     names = ("x_projectile", "x_target", "v_projectile", "v_target")
     out = {name: state[:, j].reshape(t.shape) for j, name in enumerate(names)}
     out["contact_force"] = force.reshape(t.shape)
-    out["reaction_force"] = (p.K[0] * state[:, 1]).reshape(t.shape)
+    reaction = p.K[0] * state[:, 1] + p.c[0] * state[:, 3] if p.c[0] else p.K[0] * state[:, 1]
+    out["reaction_force"] = reaction.reshape(t.shape)
     return out
 
 
