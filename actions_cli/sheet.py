@@ -106,6 +106,7 @@ class Result:
     key: str
     label: str
     value: Value
+    steps_before: int | None = None  # steps on the sheet when it was reported: its basis is among them
 
 
 @dataclass(frozen=True)
@@ -276,7 +277,7 @@ class CaseSheet:
         """Record a named result; ``value`` in SI with ``si_unit``, or a ready Value."""
         if si_unit is not None:
             value = Quantity.from_si(float(value), si_unit, display)  # type: ignore[arg-type]
-        self.results[key] = Result(key, label, value)  # type: ignore[arg-type]
+        self.results[key] = Result(key, label, value, len(self.steps))  # type: ignore[arg-type]
 
     def report(self, spec: Any, value: Any, label: str | None = None) -> None:
         """Record the result declared by ``spec`` (an :class:`actions_cli.results.ResultSpec`).
@@ -301,7 +302,7 @@ class CaseSheet:
             shown = [Quantity.from_si(float(v), spec.computed_unit, spec.unit[0]) for v in value]
         else:
             shown = Quantity.from_si(float(value), spec.computed_unit, spec.unit)
-        self.results[spec.key] = Result(spec.key, label if label is not None else spec.label, shown)
+        self.results[spec.key] = Result(spec.key, label if label is not None else spec.label, shown, len(self.steps))
 
     def warn(self, message: str) -> None:
         if message not in self.warnings:

@@ -210,8 +210,10 @@ def _texts(sheet: CaseSheet) -> list[str]:
 
 
 def _step_of(sheet: CaseSheet, result: Result) -> Any:
-    """The last step whose result is this result's value (the step that computed it)."""
-    for step in reversed(sheet.steps):
+    """The last step before the result was reported whose result is its value (the step that
+    computed it, not a later one that reuses it)."""
+    steps = sheet.steps if result.steps_before is None else sheet.steps[: result.steps_before]
+    for step in reversed(steps):
         if step.result == result.value:
             return step
     return None
