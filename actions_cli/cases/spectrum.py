@@ -228,6 +228,11 @@ class Pulse(Strict):
                 )
             if self.target.capacity is not None:
                 raise ValueError("a collision pulse uses a linear target: remove target.capacity")
+            if self.projectile.direction == "downward":
+                raise ValueError(
+                    "a collision pulse is the contact force of one impact without the projectile's weight: "
+                    "'direction: downward' applies to `actions impact`, not here"
+                )
         return self
 
     @property

@@ -200,11 +200,9 @@ def _record_two_dof(sheet: CaseSheet, d: Demands, *, nu, pier: PierModel) -> Non
     sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: peak support reaction",
         ref_2dof,
-        r"F_R = \max_t K\,x_t(t)",
+        r"F_R = \max_t \left(K\,x_t(t) + c\,\dot{x}_t(t)\right)",
         Quantity.from_si(F_th, "N"),
-        substituted=rf"{Quantity.from_si(K, 'N/m', 'MN/m').latex()} \times "
-        rf"{Quantity.from_si(x_th, 'm', 'mm').latex()}",
-        note=f"at t = {t_th:.4g} s; peak pier displacement {q(x_th, 'm', 'mm')}",
+        note=f"at t = {t_th:.4g} s; spring and dashpot; peak pier displacement {q(x_th, 'm', 'mm')}",
     )
     sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: peak contact force",
@@ -216,7 +214,7 @@ def _record_two_dof(sheet: CaseSheet, d: Demands, *, nu, pier: PierModel) -> Non
     sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: largest reverse (rebound) support reaction",
         ref_2dof,
-        r"F_{R,min} = \min_t K\,x_t(t)",
+        r"F_{R,min} = \min_t \left(K\,x_t(t) + c\,\dot{x}_t(t)\right)",
         Quantity.from_si(th.reaction_force_min, "N"),
         note=f"at t = {th.time_of_min_reaction:.4g} s",
     )
@@ -327,8 +325,9 @@ def model_warnings(sheet: CaseSheet, d: Demands, pier: PierModel, *, m, nu, damp
             "on the idealised pier."
         )
     sheet.notes.append(
-        "The design force is the equivalent static force at the impact point of the idealised pier (spring force "
-        "K·x); base shear and moments follow from applying it to the pier at the impact height."
+        "The design force is the equivalent static force at the impact point of the idealised pier (the 2DOF "
+        "reaction K·x + c·ẋ of spring and dashpot); base shear and moments follow from applying it to the pier "
+        "at the impact height."
     )
     sheet.notes.append(
         "The 2DOF contact spring unloads elastically, returning the crushing energy (about ν = 1 on a rigid "

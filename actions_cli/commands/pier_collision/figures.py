@@ -85,7 +85,7 @@ def add_figures(
     sheet.figures.append(
         FigureSpec(
             "time-history",
-            "2DOF time history: contact force and support reaction K·x against time, pier displacement "
+            "2DOF time history: contact force and support reaction K·x + c·ẋ against time, pier displacement "
             "on the right-hand axis",
             lambda: _time_history_figure(d, m=m, k=k, vr=vr, pier=pier),
         )

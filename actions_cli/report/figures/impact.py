@@ -166,7 +166,7 @@ class TimeHistoryData:
     contact_force: np.ndarray | None
     """Contact force at ``t``, N; None for a rigid contact (impulses: no contact force drawn)."""
     reaction_force: np.ndarray
-    """Support reaction K·x at ``t``, N."""
+    """Support reaction K·x + c·ẋ at ``t``, N (spring and dashpot)."""
     displacement: np.ndarray
     """Struck body's displacement at ``t``, m (right-hand axis)."""
     peak_reaction: tuple[float, float]
@@ -194,7 +194,7 @@ def time_history_figure(data: TimeHistoryData) -> str:
     """Contact and reaction force against time, the struck body's displacement on a second
     axis (paper Figures 10–11), as SVG text.
 
-    For a linear support the reaction K·x is the displacement scaled by K: it is drawn once,
+    For an undamped support the reaction K·x is the displacement scaled by K: it is drawn once,
     its right-hand axis reading the displacement x = R/K. The peak labels sit in separate
     corners of the plot (the earlier peak on the left), with leaders to their points.
     """
@@ -210,7 +210,9 @@ def time_history_figure(data: TimeHistoryData) -> str:
         if contact_force is not None:
             ax.plot(t_ms, contact, color=DEMAND, lw=1.5, label="contact force")
         reaction_label = (
-            "support reaction K·x" if K is None else f"support reaction R = K·x (right axis: {body} displacement x)"
+            "support reaction K·x + c·ẋ"
+            if K is None
+            else f"support reaction R = K·x (right axis: {body} displacement x)"
         )
         ax.plot(t_ms, reaction, color=CAPACITY, lw=1.5, label=reaction_label)
         tr, fr = peak_reaction
