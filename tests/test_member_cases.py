@@ -404,7 +404,7 @@ def test_impact_on_a_member_both_is_the_envelope():
     T1 = 2 * math.pi / ((math.pi / 6) ** 2 * math.sqrt(EI / mu))
     assert _value(modal, "target_period", "s") == pytest.approx(T1, rel=1e-6)
     titles = [step.title for step in both.steps]
-    assert "Design reaction force: the envelope of the two idealisations" in titles
+    assert "Design equivalent static force at the impact point: the envelope of the two idealisations" in titles
 
 
 def test_a_lumped_target_with_a_lever_arm_gets_its_base_moment():

@@ -41,12 +41,22 @@ class Projectile(Strict):
     """Contact stiffness k of a soft projectile (or give period; neither: a hard projectile, paper Section 4)."""
     period: OptPeriod = None
     """Period Tm = 2π√(m/k) of a soft projectile (or give stiffness)."""
+    direction: Literal["horizontal", "downward"] | None = None
+    """Direction of the projectile's motion: horizontal, or downward (its weight m·g then acts in every phase
+    of the time history); default downward when drop_height is given, else horizontal."""
 
     RULES = (OneOf(("velocity", "drop_height"), required=True), OneOf(("stiffness", "period")))
 
     @property
     def is_soft(self) -> bool:
         return self.stiffness is not None or self.period is not None
+
+    @property
+    def is_downward(self) -> bool:
+        """The projectile moves downward: given so, or by default when it falls from a drop height."""
+        if self.direction is not None:
+            return self.direction == "downward"
+        return self.drop_height is not None
 
 
 class Target(Strict):

@@ -158,6 +158,45 @@ def inertia_force(M, A):
 
 
 @formula(
+    ref="Newton's second law on the effective mass",
+    latex=r"A = F / M",
+    subst=r"\frac{<F>}{<M>}",
+    units={"F": "N", "M": "kg"},
+    result_unit="m/s^2",
+)
+def pseudo_acceleration(F, M):
+    """The pseudo-acceleration F/M of a design force: the action diagram's ordinate, not the
+    target's physical acceleration (which the time history gives)."""
+    return F / M
+
+
+@formula(
+    ref="Weight of the projectile (standard gravity)",
+    latex=r"W = m g",
+    subst=r"<m> \times <g>",
+    units={"m": "kg", "g": "m/s^2"},
+    result_unit="N",
+    display="kN",
+)
+def projectile_weight(m, g=STANDARD_GRAVITY):
+    """Weight of a downward projectile, which acts on it throughout the time history."""
+    return m * g
+
+
+@formula(
+    ref="Static deflection of a linear spring",
+    latex=r"x_{st} = W / K",
+    subst=r"\frac{<W>}{<K>}",
+    units={"W": "N", "K": "N/m"},
+    result_unit="m",
+    display="mm",
+)
+def static_deflection(W, K):
+    """Deflection of the target under the projectile resting on it (from its own static position)."""
+    return W / K
+
+
+@formula(
     ref="Unified model, Section 5 (Figure 13: radial line for T_m meets Eq. 3)",
     latex=r"F_{peak} = M \frac{2\pi}{T_m} V",
     subst=r"<M> \times \frac{2\pi}{<Tm>} \times <V>",

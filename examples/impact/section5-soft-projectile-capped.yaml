@@ -10,12 +10,13 @@
 #   hard  : A = 2π × 0.72727/0.20 = 22.848 m/s², F = 4569.6 N, Δ = 23.15 mm
 #
 # The design values are the envelope of the models the sheet runs. The 2DOF time history
-# (Section 5, Figure 9) gives a larger reaction than the flat cap: 2265.86 N at t = 0.1524 s,
-# Δ = 11.479 mm, from an independent numerical integration (scipy solve_ivp, DOP853,
-# rtol 1e-11, with event location for the contact). The peak comes at 0.152 s, before the
-# contact reaches its largest compression (0.158 s), so it lies on the loading branch of the
-# contact and is the same for any restitution ν: the elastic integration holds for ν = 0.
-# The generalised model is therefore 1454.5 / 2265.86 = 0.64 of the time history here, and
+# (Section 5, Figure 9) gives a larger support reaction R = K·x + c·ẋ (spring and dashpot)
+# than the flat cap: 2266.41 N at t = 0.1511 s, and Δ = 11.479 mm at 0.1524 s (K·Δ =
+# 2265.86 N), from an independent numerical integration (scipy solve_ivp, DOP853, rtol 1e-11,
+# with event location for the contact and the reaction's peak). Both peaks come before the
+# contact reaches its largest compression (0.158 s), so they lie on the loading branch of the
+# contact and are the same for any restitution ν: the elastic integration holds for ν = 0.
+# The generalised model is therefore 1454.5 / 2266.41 = 0.64 of the time history here, and
 # the sheet warns.
 command: impact
 project:
@@ -37,8 +38,8 @@ cases:
       projectile_period: 0.62832 s ± 0.1%
       peak_force_cap: 1454.5 N ± 0.1%
       simplified_force: 1.4545 kN ± 0.1%
-      reaction_force: 2265.86 N ± 0.01%
-      th_reaction_force: 2265.86 N ± 0.01%
+      reaction_force: 2266.41 N ± 0.01%
+      th_reaction_force: 2266.41 N ± 0.01%
       displacement: 11.479 mm ± 0.01%
       governing_model: time history (2DOF)
       hard_force: 4569.6 N ± 0.1%

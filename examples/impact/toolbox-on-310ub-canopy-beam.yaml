@@ -17,10 +17,14 @@
 #   V0  = √(2 · 9.80665 · 15)                                      = 17.152 m/s
 #   V   = 20 · 17.152 / (20 + 119.13)                              = 2.4656 m/s   (Eq. 4a, Rayleigh)
 #   hard model: F = M·2πV/T, T = 2π√(119.13/3.8411e6) = 0.03499 s  = 52.74 kN
-#   rigid contact, undamped: F ≈ V·√(K (m + M)) = 2.4656·√(3.8411e6·139.13) = 57.0 kN; 2 % damping
-#     lowers the first peak by about e^(−ζπ/2) = 0.969                 ≈ 55.2 kN   (sheet: 55.38 kN)
-#   modal idealisation: V = 20·17.152/142.64 = 2.405 m/s, F ≈ 2.405·√(3.8975e6·142.64)·0.969 = 55.0 kN
-#   envelope: the Rayleigh idealisation governs; R1 = R2 = F/2; M = FL/4 = 55.38·6/4 = 83.07 kN·m
+#   rigid contact, the toolbox falling onto the beam keeps its weight mg = 196.1 N (a downward
+#     projectile): x_st = mg/K = 0.0511 mm, V/ω = 2.4656/√(3.8411e6/139.13) = 14.839 mm; undamped
+#     (plastic drop) F = K·(x_st + √(x_st² + (V/ω)²)) = 3.8411e6 · 14.890e-3      = 57.19 kN;
+#     2 % damping of the beam is ζ√(M/(m + M)) = 1.85 % of the pair moving together, lowering the
+#     first peak by about e^(−π·0.0185/2) = 0.971                     ≈ 55.6 kN   (sheet: 55.61 kN,
+#     the reaction K·x + c·ẋ; without the weight it would be 55.38 kN)
+#   modal idealisation: V = 20·17.152/142.64 = 2.405 m/s, F ≈ 2.405·√(3.8975e6·142.64)·0.971 = 55.1 kN
+#   envelope: the Rayleigh idealisation governs; R1 = R2 = F/2; M = FL/4 = 55.6·6/4 = 83.4 kN·m
 command: impact
 project:
   title: Canopy beam — dropped toolbox
@@ -59,6 +63,6 @@ cases:
       impact_velocity: 17.152 m/s ± 0.01%
       target_velocity: 2.4656 m/s ± 0.01%
       hard_force: 52.74 kN ± 0.05%
-      reaction_force: 55.2 kN ± 1%
-      max_moment: 82.8 kN*m ± 1%
+      reaction_force: 55.6 kN ± 1%
+      max_moment: 83.4 kN*m ± 1%
       max_moment_at: 3 m ± 0.01%

@@ -43,7 +43,11 @@ def _time_history_figure(case: ImpactCase, run) -> str:
     from actions_cli.report.figures import impact as figures
 
     end = float(case.time_history.duration or 1.25 * run.end_time)
-    times = np.linspace(0.0, end, 1201)
+    samples = 1201
+    if case.projectile.is_downward:  # a long run to rest: 40 samples per period of the target alone
+        period = 2.0 * np.pi * np.sqrt(case.target.mass / run.phases[0][1].s.K)
+        samples = int(np.clip(np.ceil(40.0 * end / period), 1201, 20001))
+    times = np.linspace(0.0, end, samples)
     h = run.time_history(times)
     soft = case.projectile.is_soft
     return figures.time_history_figure(

@@ -17,7 +17,8 @@ from actions_cli.sheet import CaseSheet, Quantity
 
 from . import record as impact_record
 from . import solve as impact_solve
-from .results import RESULTS
+from .design import force_name
+from .results import MEMBER_FORCE_LABEL, RESULTS
 
 
 @dataclass(frozen=True)
@@ -68,15 +69,16 @@ def record(sheet: CaseSheet, case: ImpactCase, result: MemberImpactResult) -> Ca
     impact_record.record(sheet, lumped_case(case, ideal), run)
     sheet.model += f"; member target, {member_target.NAMES[ideal.name]} idealisation"
     if len(result.runs) > 1:
-        _envelope(sheet, result)
+        _envelope(sheet, case, result)
     sheet.report(member_target.RESULTS["target_mass"], ideal.M)
     member_target.record_effects(sheet, result.effects)
     sheet.solution = result
     return sheet
 
 
-def _envelope(sheet: CaseSheet, result: MemberImpactResult) -> None:
-    """Both idealisations: each one's design values, and the envelope the design uses."""
+def _envelope(sheet: CaseSheet, case: ImpactCase, result: MemberImpactResult) -> None:
+    """Both idealisations: each one's design values, and the envelope the design uses (each
+    design value its own step)."""
     runs = [
         member_target.IdealisationRun(
             ideal,
@@ -89,11 +91,28 @@ def _envelope(sheet: CaseSheet, result: MemberImpactResult) -> None:
         sheet,
         runs,
         result.governing,
-        what="Design reaction force",
+        what=force_name(case),
         symbol="F",
         mass_unit="kg",
-        rule=r"F = \max(F_{Rayleigh},\ F_{modal}),\ \Delta = \max(\Delta_{Rayleigh},\ \Delta_{modal})",
+        rule=r"F = \max(F_{Rayleigh},\ F_{modal})",
     )
-    sheet.report(RESULTS["reaction_force"], result.F)
+    rule = "Design rule of this sheet: the envelope of the idealisations it runs (Unified model, Section 6)"
+    displacements = ", ".join(Quantity.from_si(run.design.D, "m", "mm").latex() for _, run in result.runs)
+    sheet.record(  # a rule: the envelope of the idealisations' design displacements
+        "Design displacement: the envelope of the two idealisations",
+        rule,
+        r"\Delta = \max(\Delta_{Rayleigh},\ \Delta_{modal})",
+        Quantity.from_si(result.D, "m", "mm"),
+        substituted=rf"\max({displacements})",
+    )
+    accelerations = ", ".join(Quantity(run.design.A, "m/s^2").latex() for _, run in result.runs)
+    sheet.record(  # a rule: the envelope of the idealisations' pseudo-accelerations F/M
+        "Design pseudo-acceleration F/M: the envelope of the two idealisations",
+        rule,
+        r"A = \max(A_{Rayleigh},\ A_{modal})",
+        Quantity(result.A, "m/s^2"),
+        substituted=rf"\max({accelerations})",
+    )
+    sheet.report(RESULTS["reaction_force"], result.F, label=MEMBER_FORCE_LABEL)
     sheet.report(RESULTS["displacement"], result.D)
     sheet.report(RESULTS["acceleration"], result.A)

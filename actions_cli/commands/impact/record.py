@@ -14,7 +14,7 @@ from actions_cli.sheet import CaseSheet, Quantity
 
 from .design import record_design
 from .figures import add_figures
-from .results import RESULTS
+from .results import MEMBER_FORCE_LABEL, RESULTS
 from .solve import LIGHT_PROJECTILE_RATIO, ImpactResult
 from .time_history import record_time_history
 
@@ -61,8 +61,11 @@ def projectile_inputs(sheet: CaseSheet, p: Projectile, prefix: str = "") -> None
 
 
 def _inputs(sheet: CaseSheet, case: ImpactCase) -> None:
-    t = case.target
-    projectile_inputs(sheet, case.projectile)
+    t, p = case.target, case.projectile
+    projectile_inputs(sheet, p)
+    if p.is_downward or p.direction is not None:  # the time history honours it (its weight)
+        source = "given" if p.direction is not None else "default (drop height given)"
+        sheet.given_text(r"\text{direction}", "direction of the projectile's motion", p.direction or "downward", source)
     if t.member is None:  # a member's M and K are derived on the sheet (commands.member_target)
         sheet.given("M", "target effective mass", t.mass, "kg")
         if t.period is not None:
@@ -215,7 +218,7 @@ def _design(sheet: CaseSheet, case: ImpactCase, result: ImpactResult) -> None:
     record_design(sheet, case, design)
     sheet.report(RESULTS["acceleration"], design.A)
     sheet.report(RESULTS["displacement"], design.D)
-    sheet.report(RESULTS["reaction_force"], design.F)
+    sheet.report(RESULTS["reaction_force"], design.F, label=MEMBER_FORCE_LABEL if case.target.member else None)
     sheet.report(RESULTS["governing_model"], design.governing_model)
     if not case.target.given("damping"):
         sheet.notes.append("Damping ζ = 5 % (default): used by the time history, not by the simplified models.")

@@ -15,12 +15,13 @@ RESULTS = declare(
     ResultSpec("hard_force", "Hard model force", "kN", "N"),
     ResultSpec("peak_force_cap", "Force cap F_peak", "kN", "N"),
     ResultSpec("simplified_force", "Simplified model force", "kN", "N"),
-    ResultSpec("th_reaction_force", "Time-history peak reaction", "kN", "N"),
+    ResultSpec("th_reaction_force", "Time-history peak reaction K·x + c·ẋ", "kN", "N"),
     ResultSpec("th_displacement", "Time-history peak displacement", "mm", "m"),
     ResultSpec("th_contact_force", "Time-history peak contact force", "kN", "N"),
     ResultSpec("th_time_of_peak_reaction", "Time of the peak reaction", "s"),
     ResultSpec("th_reaction_force_min", "Largest reverse (rebound) reaction", "kN", "N"),
-    ResultSpec("acceleration", "Design acceleration A", "m/s^2"),
+    ResultSpec("th_acceleration", "Time-history peak target acceleration (physical)", "m/s^2"),
+    ResultSpec("acceleration", "Design pseudo-acceleration F/M", "m/s^2"),
     ResultSpec("displacement", "Design displacement Δ", "mm", "m"),
     ResultSpec("reaction_force", "Design reaction force F", "kN", "N"),
     ResultSpec("governing_model", "Governing model", TEXT),
@@ -33,3 +34,6 @@ RESULTS = declare(
 """Every result an impact sheet can give, in the order the sheet gives them."""
 
 SUMMARY_KEYS = ("target_velocity", "acceleration", "displacement", "reaction_force")
+
+MEMBER_FORCE_LABEL = "Design equivalent static force F at the impact point"
+"""The label of ``reaction_force`` on a member target: not a support reaction (those follow from it)."""

@@ -65,6 +65,15 @@ class Nonlinear:
 
 
 @dataclass(frozen=True)
+class Weight:
+    """A downward projectile's weight, which acts in every phase of the time history."""
+
+    g: float  # [m/s²]
+    W: float  # m·g [N]
+    x_static: float  # the target's deflection under the projectile at rest, W/K [m]
+
+
+@dataclass(frozen=True)
 class ImpactResult:
     """Everything the impact sheet shows, in SI units (also read by the seismic unified view)."""
 
@@ -77,6 +86,7 @@ class ImpactResult:
     run: object  # the exact time history (mechanics.contact.ContactRun)
     design: Design
     nonlinear: Nonlinear | None
+    weight: Weight | None = None  # a downward projectile's weight (None: horizontal)
 
     @property
     def V(self) -> float:
@@ -93,10 +103,19 @@ def solve(case: ImpactCase) -> ImpactResult:
     D_h = float(mech.hard_displacement(V=momentum.V, T=target.T))
     hard = (A_h, D_h, float(mech.inertia_force(M=t.mass, A=A_h)))
     simplified = _simplified(t.mass, momentum.V, target.T, Tm, hard)
-    run = _time_history(case, momentum.v0, target.K, k)
+    weight = _weight(case, target.K)
+    run = _time_history(case, momentum.v0, target.K, k, 0.0 if weight is None else weight.g)
     design = design_values(case, simplified=(simplified.A, simplified.D, simplified.F), run=run)
     nonlinear = _nonlinear(case, momentum.V) if t.capacity is not None else None
-    return ImpactResult(momentum, target, Tm, k, hard, simplified, run, design, nonlinear)
+    return ImpactResult(momentum, target, Tm, k, hard, simplified, run, design, nonlinear, weight)
+
+
+def _weight(case: ImpactCase, K: float) -> Weight | None:
+    """A downward projectile's weight and the target's static deflection under it (None: horizontal)."""
+    if not case.projectile.is_downward:
+        return None
+    W = float(mech.projectile_weight(m=case.projectile.mass, g=STANDARD_GRAVITY))
+    return Weight(STANDARD_GRAVITY, W, float(mech.static_deflection(W=W, K=K)))
 
 
 def _momentum(case: ImpactCase) -> Momentum:
@@ -148,16 +167,17 @@ def _simplified(M: float, V: float, T: float, Tm: float | None, hard) -> Simplif
     return SimplifiedModel(A, D, F, F_cap, capped, E, U)
 
 
-def _time_history(case: ImpactCase, v0: float, K: float, k: float | None):
-    """The exact 2DOF time history: rigid contact (hard) or hysteretic contact (soft)."""
+def _time_history(case: ImpactCase, v0: float, K: float, k: float | None, g: float):
+    """The exact 2DOF time history: rigid contact (hard) or hysteretic contact (soft); ``g``
+    the gravity on a downward projectile (0: horizontal)."""
     from actions_cli.mechanics import contact
 
     p, t = case.projectile, case.target
     duration = case.time_history.duration
     try:
         if k is not None:
-            return contact.hysteretic_contact(p.mass, k, t.mass, K, t.damping, v0, p.restitution, duration)
-        return contact.rigid_contact(p.mass, t.mass, K, t.damping, v0, p.restitution, duration)
+            return contact.hysteretic_contact(p.mass, k, t.mass, K, t.damping, v0, p.restitution, duration, g=g)
+        return contact.rigid_contact(p.mass, t.mass, K, t.damping, v0, p.restitution, duration, g=g)
     except contact.IncompleteRunError as exc:
         raise CalculationError(f"{exc}; no peak is reported") from None
 

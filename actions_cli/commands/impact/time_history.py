@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from actions_cli.cases.impact import ImpactCase
+from actions_cli.mechanics import impact as mech
 from actions_cli.sheet import CaseSheet, Quantity
 
 from .results import RESULTS
@@ -17,7 +18,8 @@ def contact_note(case: ImpactCase) -> tuple[str, str]:
             "Rigid contact (the limit k → ∞ of the 2DOF model of Section 5, Figure 9): each impact is "
             f"instantaneous, conserves momentum and reverses the relative velocity times ν = {nu:g} (Newton's "
             "restitution, as in Eq. 4a); with ν = 0 the bodies move together on K with mass m + M while the "
-            "contact force m(Kx + cẋ)/(m + M) is compressive, then separate. Every impact is found.",
+            f"contact force {'m(Mg + Kx + cẋ)' if case.projectile.is_downward else 'm(Kx + cẋ)'}/(m + M) is "
+            "compressive, then separate. Every impact is found.",
         )
     law = (
         "the elastic contact spring k of the paper"
@@ -50,14 +52,32 @@ def record_time_history(sheet: CaseSheet, case: ImpactCase, result) -> None:
         K=K,
         M=t.mass,
     )
+    if result.weight is not None:
+        w = result.weight
+        sheet.step(
+            "Weight of the downward projectile (acts on it throughout the time history)",
+            mech.projectile_weight,
+            value=w.W,
+            m=p.mass,
+            g=w.g,
+        )
+        sheet.step(
+            "Static deflection of the target under the projectile at rest (from its own static position)",
+            mech.static_deflection,
+            value=w.x_static,
+            W=w.W,
+            K=K,
+        )
     name, law = contact_note(case)
     _record_run(sheet, case, result, name=name)
-    sheet.report(RESULTS["th_reaction_force"], run.reaction_force)
+    member = t.member is not None
+    sheet.report(RESULTS["th_reaction_force"], run.reaction_force, label=MEMBER_TH_LABEL if member else None)
     sheet.report(RESULTS["th_displacement"], run.displacement)
     if p.is_soft:
         sheet.report(RESULTS["th_contact_force"], run.contact_force)
     sheet.report(RESULTS["th_time_of_peak_reaction"], run.time_of_peak_reaction)
     sheet.report(RESULTS["th_reaction_force_min"], run.reaction_force_min)
+    sheet.report(RESULTS["th_acceleration"], run.acceleration)
     duration = case.time_history.duration
     if not run.peak_found:
         sheet.warn(
@@ -65,15 +85,56 @@ def record_time_history(sheet: CaseSheet, case: ImpactCase, result) -> None:
             "displacement peak: its values are those at the end of the duration, not peaks. Lengthen "
             "time_history.duration or omit it."
         )
-    end = (
-        " (the duration given)."
-        if duration
-        else ", once the projectile cannot reach the target again and the target has passed its first peak "
-        "and its first reverse peak after the last separation."
+    if duration:
+        end = " (the duration given)."
+    elif result.weight is not None:
+        end = (
+            ", once the projectile rests on the target for good: the energy of the motion about the static "
+            "position under the projectile's weight no longer lets the contact force fall to zero, nor any later "
+            "displacement, reaction, acceleration or contact force exceed the peaks found. Every re-contact is "
+            "found up to then (an impact slower than 10⁻⁹ of the first impact speed counts as plastic); a run "
+            "still bouncing after 2000 contact phases fails rather than report a partial peak."
+        )
+    else:
+        end = (
+            ", once the projectile cannot reach the target again and the target has passed its first peak "
+            "and its first reverse peak after the last separation."
+        )
+    reaction = (
+        "The support reaction is the whole force the support carries, R = K·x + c·ẋ (spring and dashpot); "
+        "the displacement-derived force is K·Δ."
+    )
+    if member:
+        reaction = (
+            "The time history's force at the impact point is K·x + c·ẋ of the idealised member (spring and "
+            "dashpot); the design force is applied as an equivalent static load there."
+        )
+    accel = (
+        "The peak target acceleration is the physical |ẍ| of the target in the time history"
+        + (" between impacts (a rigid impact is a jump in velocity)" if not p.is_soft else "")
+        + "; the design acceleration A = F/M is a pseudo-acceleration."
     )
     sheet.notes.append(
-        f"{law} The target's dashpot c = 2ζ√(KM) acts in parallel with K; {run.contacts} contact(s). "
-        f"The run ends at {run.end_time * 1e3:.4g} ms{end}"
+        f"{law} The target's dashpot c = 2ζ√(KM) acts in parallel with K; {run.contacts} contact(s). {reaction} "
+        f"{accel} The run ends at {run.end_time * 1e3:.4g} ms{end}"
+    )
+    if result.weight is not None:
+        sheet.notes.append(weight_note(result))
+
+
+MEMBER_TH_LABEL = "Time-history peak force K·x + c·ẋ at the impact point"
+
+
+def weight_note(result) -> str:
+    """What the time history assumes about weight (a downward projectile)."""
+    w = result.weight
+    return (
+        f"Downward projectile: its weight mg = {w.W / 1e3:.4g} kN acts on it in every phase of the time history — "
+        "in contact, moving with the target, and in flight after a separation, so that it falls back and strikes "
+        "again. The target's own weight is in equilibrium with its support before the impact: its displacement "
+        f"is measured from that static position, and the projectile at rest deflects it by mg/K = "
+        f"{w.x_static * 1e3:.4g} mm more. The paper's simplified models (Sections 4 and 5) neglect the "
+        "projectile's weight; the design envelope takes the time history where it is larger."
     )
 
 
@@ -86,17 +147,34 @@ def _record_run(sheet: CaseSheet, case: ImpactCase, result, *, name: str) -> Non
     run_text += f"V0 = {v0:.4g} m/s, ν = {p.restitution:g}"
     if p.is_soft:
         run_text += f", k = {result.k / 1e3:.4g} kN/m"
+    if result.weight is not None:
+        run_text += f", the projectile's weight mg = {result.weight.W / 1e3:.4g} kN acting throughout"
     records = [
-        ("peak reaction force K·x", r"F_{TH} = \max_t K\,x(t)", run.reaction_force, "N", None, "F_{TH}"),
+        (
+            "peak support reaction K·x + c·ẋ (spring and dashpot)",
+            r"F_{TH} = \max_t \left(K\,x(t) + c\,\dot{x}(t)\right)",
+            run.reaction_force,
+            "N",
+            None,
+            "F_{TH}",
+        ),
         ("time of the peak reaction", r"t_{peak}", run.time_of_peak_reaction, "s", None, "t_{peak}"),
         ("peak target displacement", r"\Delta_{TH} = \max_t x(t)", run.displacement, "m", "mm", r"\Delta_{TH}"),
         (
             "largest reverse (rebound) reaction",
-            r"F_{TH,min} = \min_t K\,x(t)",
+            r"F_{TH,min} = \min_t \left(K\,x(t) + c\,\dot{x}(t)\right)",
             run.reaction_force_min,
             "N",
             None,
             r"F_{TH,min}",
+        ),
+        (
+            "peak target acceleration (physical)",
+            r"a_{TH} = \max_t |\ddot{x}(t)|",
+            run.acceleration,
+            "m/s^2",
+            None,
+            r"a_{TH}",
         ),
     ]
     if p.is_soft:
