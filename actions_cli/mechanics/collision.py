@@ -26,7 +26,7 @@ class MomentumDemand:
     """The demand models of a soft projectile on a target, arrays of the arguments' shape [N]."""
 
     generalised: np.ndarray  # Section 5 (Figure 13) with Eq. (4a)
-    th: np.ndarray  # the 2DOF peak support reaction K·x
+    th: np.ndarray  # the 2DOF peak support reaction K·x + c·ẋ
     contact: np.ndarray  # the 2DOF peak contact force
     complete: np.ndarray  # False where a 2DOF run could not reach its end (NaN there)
 
