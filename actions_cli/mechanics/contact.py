@@ -795,17 +795,17 @@ class BatchPeaks:
     complete: np.ndarray
 
 
-def soft_peaks(m, k, M, K, zeta, v0, nu, g=0.0) -> BatchPeaks:
+def soft_peaks(m, k, M, K, zeta, v0, nu) -> BatchPeaks:
     """Peaks of the 2DOF model with restitution ν for a batch of soft-projectile cases.
 
-    Elastic contact (ν = 1 in every case, the paper's Figure 12-15 analyses) without gravity
-    runs in one vectorised call of :func:`actions_cli.mechanics.twodof.peaks`, which reports
-    no rebound (``reaction_force_min`` NaN); otherwise each case runs through
-    :func:`hysteretic_contact` (``g``: the weight of a downward projectile, as there).
+    Elastic contact (ν = 1 in every case, the paper's Figure 12-15 analyses) runs in one
+    vectorised call of :func:`actions_cli.mechanics.twodof.peaks`, which reports no rebound
+    (``reaction_force_min`` NaN); otherwise each case runs through :func:`hysteretic_contact`.
+    The projectile's weight is left out, as in the paper's charts.
     """
     arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (m, k, M, K, zeta, v0, nu)))
     shape = arrays[0].shape
-    if np.all(arrays[6] == 1.0) and not g:
+    if np.all(arrays[6] == 1.0):
         th = twodof.peaks(*arrays[:6])
         keep = np.asarray(th.complete)
         fields = [
@@ -816,7 +816,7 @@ def soft_peaks(m, k, M, K, zeta, v0, nu, g=0.0) -> BatchPeaks:
     out = np.full((6, arrays[0].size), np.nan)
     for i, args in enumerate(zip(*(a.ravel() for a in arrays), strict=True)):
         try:
-            run = hysteretic_contact(*args, g=g)
+            run = hysteretic_contact(*args)
         except IncompleteRunError:
             out[5, i] = 0.0
             continue

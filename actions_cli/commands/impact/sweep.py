@@ -66,18 +66,17 @@ def projectile_grid(case: ImpactCase) -> tuple[np.ndarray, np.ndarray]:
 def compute(case: ImpactCase, v0: float) -> SweepData:
     """Run every analysis of the sweep: one vectorised call for elastic contact (ν = 1), else case by case.
 
-    The contact honours the case's restitution ν (:func:`contact.soft_peaks`) and a downward
-    projectile's weight; a point whose run could not finish is NaN.
+    The contact honours the case's restitution ν (:func:`contact.soft_peaks`); as in the
+    paper's charts, the projectile's weight is left out (the case's own time history has it).
+    A point whose run could not finish is NaN.
     """
-    from actions_cli.constants import STANDARD_GRAVITY
     from actions_cli.mechanics import contact
 
     p, t = case.projectile, case.target
     T = periods(case)
     Tm, k = projectile_grid(case)
     K = mech.stiffness_from_period(t.mass, T)[None, :]
-    g = STANDARD_GRAVITY if p.is_downward else 0.0
-    peaks = contact.soft_peaks(p.mass, k[:, None], t.mass, K, t.damping, v0, p.restitution, g=g)
+    peaks = contact.soft_peaks(p.mass, k[:, None], t.mass, K, t.damping, v0, p.restitution)
     V = float(mech.target_velocity(p.mass, p.restitution, v0, t.mass))
     A, D = mech.generalised_response(V, T[None, :], Tm[:, None])
     return SweepData(
@@ -145,7 +144,11 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
         note=f"{len(data.Tm)} projectile periods × {len(data.T)} target periods from {r.start:g} s to "
         f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %, contact with "
         f"restitution ν = {case.projectile.restitution:g}"
-        + ("; the projectile's weight acts throughout (downward)" if case.projectile.is_downward else ""),
+        + (
+            "; as in the paper's charts the projectile's weight is left out (the case's time history above includes it)"
+            if case.projectile.is_downward
+            else ""
+        ),
     )
     _summary_table(sheet, data)
     sheet.figures.extend(
