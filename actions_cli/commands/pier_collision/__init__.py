@@ -225,6 +225,7 @@ def _record_member_runs(sheet: CaseSheet, result: PierCollisionResult) -> None:
         mass_unit="t",
         rule=r"F_d = \max(F_{d,Rayleigh},\ F_{d,modal})",
     )
+    sheet.report(RESULTS["design_force"], runs[result.governing].F_d)  # the envelope's step is its basis
 
 
 def build(case: PierCollisionCase) -> CaseSheet:
