@@ -37,6 +37,7 @@ CONTRACT_KEYS = {
         "th_contact_force",
         "th_time_of_peak_reaction",
         "th_reaction_force_min",
+        "th_acceleration",
     ],
     "seismic": [
         "probability_factor",

@@ -61,7 +61,7 @@ def test_section5_time_history_on_the_sheet(cli):
     assert r["governing_model"] == "Section 5 generalised model"
     assert r["reaction_force"] == r["simplified_force"]
     titles = [s["title"] for s in case["steps"]]
-    assert "Time history (2DOF): peak reaction force K·x" in titles
+    assert "Time history (2DOF): peak support reaction K·x + c·ẋ (spring and dashpot)" in titles
     assert "Design reaction force" in titles
 
 
