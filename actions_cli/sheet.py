@@ -110,6 +110,7 @@ class Result:
     value: Value
     design_action: bool = False
     at: str = ""
+    steps_before: int | None = None  # steps on the sheet when it was reported: its basis is among them
 
 
 @dataclass(frozen=True)
@@ -297,7 +298,7 @@ class CaseSheet:
         """Record a named result; ``value`` in SI with ``si_unit``, or a ready Value."""
         if si_unit is not None:
             value = Quantity.from_si(float(value), si_unit, display)  # type: ignore[arg-type]
-        self.results[key] = Result(key, label, value)  # type: ignore[arg-type]
+        self.results[key] = Result(key, label, value, len(self.steps))  # type: ignore[arg-type]
 
     def report(self, spec: Any, value: Any, label: str | None = None) -> None:
         """Record the result declared by ``spec`` (an :class:`actions_cli.results.ResultSpec`).
@@ -324,7 +325,12 @@ class CaseSheet:
             shown = Quantity.from_si(float(value), spec.computed_unit, spec.unit)
         shown_label = label if label is not None else spec.label
         self.results[spec.key] = Result(
-            spec.key, shown_label, shown, getattr(spec, "design_action", False), getattr(spec, "at", "")
+            spec.key,
+            shown_label,
+            shown,
+            getattr(spec, "design_action", False),
+            getattr(spec, "at", ""),
+            len(self.steps),
         )
 
     def warn(self, message: str) -> None:

@@ -235,10 +235,12 @@ def _texts(sheet: CaseSheet) -> list[str]:
     return out
 
 
-def _step_of(sheet: CaseSheet, value: Any) -> Any:
-    """The last step whose result is this value (the step that computed it)."""
-    for step in reversed(sheet.steps):
-        if step.result == value:
+def _step_of(sheet: CaseSheet, result: Result) -> Any:
+    """The last step before the result was reported whose result is its value (the step that
+    computed it, not a later one that reuses it)."""
+    steps = sheet.steps if result.steps_before is None else sheet.steps[: result.steps_before]
+    for step in reversed(steps):
+        if step.result == result.value:
             return step
     return None
 
@@ -246,13 +248,14 @@ def _step_of(sheet: CaseSheet, value: Any) -> Any:
 def _basis(sheet: CaseSheet, result: Result, refs: References, ci: int) -> str:
     """The step that gives a result ("Step 1.12, [1] Eq. (4a)"); for a list (support reactions,
     storey forces) the step of the list, or else the steps of its elements."""
-    step = _step_of(sheet, result.value)
+    step = _step_of(sheet, result)
     if step is not None:
         return f"Step {ci}.{step.number}, {refs.cite(step.reference)}"
     if isinstance(result.value, list) and result.value:
+        before = sheet.steps if result.steps_before is None else sheet.steps[: result.steps_before]
         steps: list[Any] = []
         for v in result.value:  # each element's own step, the last not already taken
-            steps.append(next((s for s in reversed(sheet.steps) if s.result == v and s not in steps), None))
+            steps.append(next((s for s in reversed(before) if s.result == v and s not in steps), None))
         if all(steps):
             numbers = ", ".join(f"{ci}.{s.number}" for s in steps)
             return f"Steps {numbers}, {refs.cite(steps[0].reference)}"

@@ -66,8 +66,9 @@ def projectile_grid(case: ImpactCase) -> tuple[np.ndarray, np.ndarray]:
 def compute(case: ImpactCase, v0: float) -> SweepData:
     """Run every analysis of the sweep: one vectorised call for elastic contact (ν = 1), else case by case.
 
-    The contact honours the case's restitution ν (:func:`contact.soft_peaks`); a point whose
-    run could not finish is NaN.
+    The contact honours the case's restitution ν (:func:`contact.soft_peaks`); as in the
+    paper's charts, the projectile's weight is left out (the case's own time history has it).
+    A point whose run could not finish is NaN.
     """
     from actions_cli.mechanics import contact
 
@@ -142,7 +143,12 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
         f"{n} analyses",
         note=f"{len(data.Tm)} projectile periods × {len(data.T)} target periods from {r.start:g} s to "
         f"{r.stop:g} s ({r.spacing} spacing); V0 = {v0:.4g} m/s, ζ = {data.zeta * 100:.3g} %, contact with "
-        f"restitution ν = {case.projectile.restitution:g}",
+        f"restitution ν = {case.projectile.restitution:g}"
+        + (
+            "; as in the paper's charts the projectile's weight is left out (the case's time history above includes it)"
+            if case.projectile.is_downward
+            else ""
+        ),
     )
     _summary_table(sheet, data)
     sheet.figures.extend(
