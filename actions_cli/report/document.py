@@ -18,7 +18,7 @@ from typing import Any
 from actions_cli import __version__, commands
 from actions_cli.commands import Scope
 from actions_cli.report.references import References
-from actions_cli.sheet import CaseSheet, Quantity, Result, value_text
+from actions_cli.sheet import CaseSheet, Result, value_text
 
 TOOL = f"actions-cli {__version__}"
 

@@ -20,7 +20,8 @@ SCOPE = Scope(
         "Contact is compression-only: loading on the vehicle's crushing stiffness, unloading by "
         "the coefficient of restitution ν (the preset's or as given); the pier's support has "
         "viscous damping.",
-        "The speed at the pier follows the stated approach distance and deceleration (EN 1991-1-7:2006+A1:2014 Annex C, C.3).",
+        "The speed at the pier follows the stated approach distance and deceleration "
+        "(EN 1991-1-7:2006+A1:2014 Annex C, C.3).",
     ),
     (
         "No member capacity check and no local effects at the contact: the sheet gives actions, not resistances.",
