@@ -160,6 +160,9 @@ class CaseSheet:
     notes: list[str] = field(default_factory=list)
     tables: list[Table] = field(default_factory=list)
     figures: list[FigureSpec] = field(default_factory=list)
+    #: the statement of scope the sheet is under: its command's, or a variant of it
+    #: (``"seismic:en1998-1"``, a seismic case under another code); see report.scope
+    scope: str = ""
     solution: Any = None  # the command's typed result in SI (e.g. impact's ImpactResult)
 
     # -- recording -------------------------------------------------------------------

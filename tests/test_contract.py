@@ -59,6 +59,7 @@ CONTRACT_KEYS = {
         "design_coefficient",
         "base_shear",
         "level_forces",
+        "peak_ground_acceleration",  # codes other than as1170.4 (code: ts1170.5, en1998-1)
     ],
     "pier-collision": [
         "impact_speed",

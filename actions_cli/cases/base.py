@@ -393,18 +393,29 @@ def _annotation_model(annotation: Any) -> Any:
     return None
 
 
-def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
+def _field_model(model: type[BaseModel], name: str, raw: Any) -> Any:
+    """The model that validates field ``name`` of ``model``: the model's own choice from its raw
+    mapping (``field_model(name, raw)``: a field whose model depends on another field, such as
+    a seismic case's site on its code), else the one in the field's annotation."""
+    chosen = getattr(model, "field_model", None)
+    found = chosen(name, raw) if chosen is not None and isinstance(raw, dict) else None
+    return found if found is not None else _annotation_model(model.model_fields[name].annotation)
+
+
+def _model_at(model: type[BaseModel], loc: tuple, data: Any = None) -> type[BaseModel] | None:
     """The model class that validates the mapping at ``loc`` (for key suggestions)."""
     current: Any = model
+    raw = data
     for part in loc:
         if isinstance(part, int):
+            raw = raw[part] if isinstance(raw, list) and part < len(raw) else None
             continue
         if not (isinstance(current, type) and issubclass(current, BaseModel)):
             return None
-        field = current.model_fields.get(part)
-        if field is None:
+        if current.model_fields.get(part) is None:
             return None
-        current = _annotation_model(field.annotation)
+        current = _field_model(current, part, raw)
+        raw = raw.get(part) if isinstance(raw, dict) else None
     return current if isinstance(current, type) and issubclass(current, BaseModel) else None
 
 
@@ -413,11 +424,11 @@ def _clean_loc(loc: tuple) -> tuple:
     return tuple(part for part in loc if not (isinstance(part, str) and "[" in part))
 
 
-def _message(model: type[BaseModel], err: dict, loc: tuple) -> tuple[tuple, str]:
+def _message(model: type[BaseModel], err: dict, loc: tuple, data: Any = None) -> tuple[tuple, str]:
     kind = err["type"]
     if kind == "extra_forbidden":
         key = loc[-1]
-        parent = _model_at(model, loc[:-1])
+        parent = _model_at(model, loc[:-1], data)
         allowed = sorted(parent.model_fields) if parent else []
         close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
         hint = f" (did you mean '{close[0]}'?)" if close else (f" (allowed: {', '.join(allowed)})" if allowed else "")
@@ -454,11 +465,13 @@ def _line(lines: dict[tuple, int], loc: tuple) -> int | None:
     return None
 
 
-def problems_from(error: ValidationError, model: type[BaseModel], file: str, lines: dict[tuple, int]) -> list[Problem]:
-    """Turn a pydantic ValidationError into located problems."""
+def problems_from(
+    error: ValidationError, model: type[BaseModel], file: str, lines: dict[tuple, int], data: Any = None
+) -> list[Problem]:
+    """Turn a pydantic ValidationError into located problems (``data``: the raw mapping)."""
     out: list[Problem] = []
     for err in error.errors():
-        loc, message = _message(model, err, _clean_loc(tuple(err["loc"])))
+        loc, message = _message(model, err, _clean_loc(tuple(err["loc"])), data)
         out.append(Problem(file, _line(lines, loc), yamlio.format_path(loc), message))
     return out
 
@@ -473,7 +486,7 @@ def _raw_models(model: type[BaseModel], data: Any, path: tuple = ()) -> Iterator
     yield model, data, path
     for name, field in model.model_fields.items():
         key = field.alias or name
-        sub = _annotation_model(field.annotation)
+        sub = _field_model(model, name, data)
         if sub is None or key not in data:
             continue
         value = data[key]
@@ -591,7 +604,7 @@ def validate_file(
         # the context tells validators where the case file is (record files are read relative to it)
         validated = model.model_validate(data, context={"file": file})
     except ValidationError as exc:
-        problems += problems_from(exc, model, file, lines)
+        problems += problems_from(exc, model, file, lines, data)
         problems += _rule_problems(model, data, file, lines)
     problems += _name_problems(data, file, lines)
     expectations: dict[int, dict[str, expect.Expectation]] = {}

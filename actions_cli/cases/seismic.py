@@ -32,6 +32,8 @@ from actions_cli.cases.base import QUANTITY_PATTERN, CaseBase, OneOf, Strict, Te
 from actions_cli.cases.impact import Projectile
 from actions_cli.errors import shown
 from actions_cli.provisions import as1170_0, as1170_4
+from actions_cli.provisions import seismic as codes
+from actions_cli.provisions.seismic import en1998_1, ts1170_5
 
 #: Tolerance on Σ levels' weights against seismic_weight (the issue: agree within 1 %).
 WEIGHT_AGREEMENT = 0.01
@@ -100,6 +102,100 @@ class Site(Strict):
     RULES = (OneOf(("location", "hazard_factor"), required=True, hint=" (location: AS 1170.4 Table 3.2)"),)
 
 
+Acceleration = quantity("acceleration", gt=0)
+OptAcceleration = quantity("acceleration", gt=0, optional=True)
+OptSoilFactor = quantity("ratio", gt=0, optional=True)
+OptCorner = quantity("period", gt=0, optional=True)
+DampingRatio = quantity("ratio", gt=0, lt=1)
+BehaviourFactor = quantity("ratio", ge=1, optional=True)
+
+
+class TsSite(Strict):
+    """A TS 1170.5:2025 site: a Table 3.1 location, or its parameters given; the site class."""
+
+    location: Text | None = None
+    """Location in TS 1170.5 Table 3.1 (with annual_probability), or give pga, sas, tc and td."""
+    pga: OptAcceleration = None
+    """Peak ground acceleration PGA (given parameters), such as '0.34 g0'."""
+    sas: OptAcceleration = None
+    """Short-period spectral acceleration Sa,s (given parameters)."""
+    tc: OptCorner = None
+    """Spectral acceleration corner period Tc (given parameters)."""
+    td: OptCorner = None
+    """Spectral velocity corner period Td (given parameters)."""
+    site_class: Text
+    """Site class I, II, III, IV, V or VI (stated: the Vs30 classification is not encoded)."""
+
+    @field_validator("location")
+    @classmethod
+    def _known_location(cls, v: str | None) -> str | None:
+        if v is not None:
+            lookup(ts1170_5.location_name, v)
+        return v
+
+    @field_validator("site_class")
+    @classmethod
+    def _known_class(cls, v: str) -> str:
+        return lookup(ts1170_5.site_class_name, v)
+
+    @model_validator(mode="after")
+    def _location_or_parameters(self):
+        given = [n for n in ("pga", "sas", "tc", "td") if getattr(self, n) is not None]
+        if self.location is not None and given:
+            raise ValueError(
+                f"give either 'location' (Table 3.1) or the parameters, not both ({', '.join(given)} given)"
+            )
+        if self.location is None and len(given) < 4:
+            missing = [n for n in ("pga", "sas", "tc", "td") if getattr(self, n) is None]
+            raise ValueError(
+                "give 'location' (TS 1170.5 Table 3.1) or all four site parameters pga, sas, tc and td "
+                f"(missing: {', '.join(missing)})"
+            )
+        if self.tc is not None and self.td is not None and not self.td > self.tc:
+            raise ValueError(f"td ({self.td:g} s) must be greater than tc ({self.tc:g} s)")
+        if self.tc is not None and not self.tc > ts1170_5.RAMP_END_PERIOD:
+            raise ValueError(f"tc ({self.tc:g} s) must be greater than 0.1 s (the end of the short-period rise)")
+        return self
+
+
+class EnSite(Strict):
+    """An EN 1998-1:2004 site: ground type, reference peak ground acceleration, spectrum type."""
+
+    ground_type: Text
+    """Ground type A, B, C, D or E (EN 1998-1 Table 3.1; stated by the user)."""
+    reference_pga: Acceleration
+    """Reference peak ground acceleration agR on type A ground (the National Annex's zonation), such as '0.25 g0'."""
+    spectrum_type: Literal[1, 2]
+    """Spectrum type 1 or 2 (EN 1998-1 Cl 3.2.2.2: a National Annex chooses)."""
+    soil_factor: OptSoilFactor = None
+    """Soil factor S (default: the recommended value of Table 3.2 or 3.3)."""
+    tb: OptCorner = None
+    """Corner period TB (default: the recommended value)."""
+    tc: OptCorner = None
+    """Corner period TC (default: the recommended value)."""
+    td: OptCorner = None
+    """Corner period TD (default: the recommended value)."""
+
+    @field_validator("ground_type")
+    @classmethod
+    def _known_ground(cls, v: str) -> str:
+        return lookup(en1998_1.ground_type_name, v)
+
+    @model_validator(mode="after")
+    def _ordered_corners(self):
+        table = en1998_1.ground_parameters(self.spectrum_type, self.ground_type)
+        tb = self.tb if self.tb is not None else table.tb
+        tc = self.tc if self.tc is not None else table.tc
+        td = self.td if self.td is not None else table.td
+        if not tb < tc < td:
+            raise ValueError(f"the corner periods must increase: TB = {tb:g} s, TC = {tc:g} s, TD = {td:g} s")
+        return self
+
+
+#: The site model of each code other than AS 1170.4 (whose model is :class:`Site`).
+SITE_MODELS: dict[str, type[Strict]] = {"ts1170.5": TsSite, "en1998-1": EnSite}
+
+
 class Level(Strict):
     """One level of the structure: its height above the base and its seismic weight Wi."""
 
@@ -127,6 +223,8 @@ class Structure(Strict):
     """Seismic weight Wt (or the sum of the levels)."""
     levels: list[Level] | None = Field(default=None, min_length=1)
     """Levels, bottom first: {height, weight} each."""
+    behaviour_factor: BehaviourFactor = None
+    """Behaviour factor q (code: en1998-1): with it, the design spectrum and the lateral force method."""
 
     @field_validator("system")
     @classmethod
@@ -236,8 +334,12 @@ class SeismicCase(CaseBase):
         "structure": {"period": "0.6 s", "ductility": 2, "performance_factor": 0.77, "seismic_weight": "20000 kN"},
     }
 
-    site: Site
-    """The site: hazard factor and sub-soil class."""
+    code: Literal[codes.NAMES] = codes.DEFAULT  # type: ignore[valid-type]
+    """Seismic code: as1170.4 (default), ts1170.5 or en1998-1."""
+    site: Site | TsSite | EnSite
+    """The site: for as1170.4 location or hazard_factor and subsoil_class; for ts1170.5 location
+    (Table 3.1) or pga, sas, tc, td, and site_class; for en1998-1 ground_type, reference_pga and
+    spectrum_type."""
     # Order matters: each validator below sees the fields defined before it.
     probability_factor: ProbabilityFactor = None
     """Probability factor kp given directly (optional)."""
@@ -257,17 +359,46 @@ class SeismicCase(CaseBase):
     """Which spectrum (optional)."""
     impact: SeismicImpact | None = None
     """An impact on the structure: the unified view (optional)."""
+    importance_factor: Ratio = 1.0
+    """Importance factor γI (code: en1998-1; ag = γI·agR); default 1.0."""
+    damping: DampingRatio = 0.05
+    """Viscous damping ratio ξ (code: en1998-1; η = √(10/(5+ξ)) ≥ 0.55); default 5 %."""
+
+    @classmethod
+    def field_model(cls, name: str, raw: dict) -> type[Strict] | None:
+        """The site model of the case's code (for checks on the raw mapping)."""
+        if name == "site":
+            return SITE_MODELS.get(raw.get("code", codes.DEFAULT), Site)
+        return None
+
+    @field_validator("site", mode="before")
+    @classmethod
+    def _site_of_the_code(cls, v: Any, info: ValidationInfo) -> Any:
+        code = info.data.get("code", codes.DEFAULT)
+        model = SITE_MODELS.get(code, Site)
+        return model.model_validate(v) if isinstance(v, dict) else v
 
     @field_validator("annual_probability")
     @classmethod
     def _in_table_3_1(cls, v: float | None, info: ValidationInfo) -> float | None:
-        if v is not None and info.data.get("probability_factor") is None and "probability_factor" in info.data:
+        code = info.data.get("code", codes.DEFAULT)
+        if code == "ts1170.5" and v is not None and isinstance(info.data.get("site"), TsSite):
+            if info.data["site"].location is not None:
+                lookup(ts1170_5.return_period, v)
+        elif (
+            code == codes.DEFAULT
+            and v is not None
+            and info.data.get("probability_factor") is None
+            and "probability_factor" in info.data
+        ):
             lookup(as1170_4.probability_factor, v)
         return v
 
     @field_validator("importance_level")
     @classmethod
     def _il4_needs_probability(cls, v: int | None, info: ValidationInfo) -> int | None:
+        if info.data.get("code", codes.DEFAULT) != codes.DEFAULT:
+            return v
         if v == 4 and "annual_probability" in info.data and info.data.get("annual_probability") is None:
             raise ValueError(
                 "importance level 4: the annual probability of exceedance is not built in (sources "
@@ -281,7 +412,8 @@ class SeismicCase(CaseBase):
     def _life_built_in(cls, v: float, info: ValidationInfo) -> float:
         il = info.data.get("importance_level")
         if (
-            il is not None
+            info.data.get("code", codes.DEFAULT) == codes.DEFAULT
+            and il is not None
             and il != 4
             and info.data.get("annual_probability") is None
             and "annual_probability" in info.data
@@ -290,7 +422,61 @@ class SeismicCase(CaseBase):
         return v
 
     @model_validator(mode="after")
+    def _fields_of_the_code(self):
+        if self.code == codes.DEFAULT:
+            given = [n for n in ("importance_factor", "damping") if self.given(n)]
+            if given:
+                raise ValueError(f"{', '.join(given)}: belong to code en1998-1, not as1170.4")
+            if self.structure is not None and self.structure.behaviour_factor is not None:
+                raise ValueError(
+                    "structure.behaviour_factor belongs to code en1998-1 (as1170.4 takes ductility "
+                    "and performance_factor)"
+                )
+            return self
+        as_only = [
+            n
+            for n in ("probability_factor", "importance_level", "earthquake_design_category", "spectrum")
+            if self.given(n)
+        ] + (["design_working_life"] if self.given("design_working_life") else [])
+        if self.code != "en1998-1":
+            as_only += [n for n in ("importance_factor", "damping") if self.given(n)]
+        else:
+            as_only += ["annual_probability"] if self.annual_probability is not None else []
+        if as_only:
+            raise ValueError(f"{', '.join(as_only)}: not fields of code {self.code}")
+        if self.code == "ts1170.5" and self.site.location is not None and self.annual_probability is None:
+            raise ValueError(
+                "ts1170.5: a Table 3.1 location needs 'annual_probability' (1/25 … 1/2500); read AS/NZS 1170.0 "
+                "for the annual probability of exceedance of the importance level and design working life"
+            )
+        st = self.structure
+        if st is not None:
+            wrong = [n for n in ("height", "system", "ductility", "performance_factor") if st.given(n)]
+            if self.code != "en1998-1" and st.behaviour_factor is not None:
+                wrong.append("behaviour_factor")
+            if wrong:
+                raise ValueError(f"structure.{', structure.'.join(wrong)}: not fields of code {self.code}")
+            if st.period is None:
+                raise ValueError(f"{self.code}: give structure.period (the period rules of the code are not built in)")
+        return self._impact_needs_weight()
+
+    def _impact_needs_weight(self):
+        if self.impact is not None:
+            if self.structure is None:
+                raise ValueError(
+                    "'impact' strikes the seismic structure: give 'structure' (its period is the target's period)"
+                )
+            if self.structure.total_weight is None:
+                raise ValueError(
+                    "'impact': the unified view compares the base shear with the impact "
+                    "reaction: give 'structure.seismic_weight' or 'structure.levels'"
+                )
+        return self
+
+    @model_validator(mode="after")
     def _probability_source_and_impact(self):
+        if self.code != codes.DEFAULT:
+            return self
         if self.importance_level is None and self.annual_probability is None and self.probability_factor is None:
             raise ValueError(
                 "give 'importance_level' (with 'design_working_life', default 50 years), "

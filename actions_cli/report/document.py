@@ -17,7 +17,7 @@ from typing import Any
 
 from actions_cli import __version__
 from actions_cli.report.references import References
-from actions_cli.report.scope import SCOPES, Scope
+from actions_cli.report.scope import Scope, scope_of
 from actions_cli.sheet import CaseSheet, Quantity, Result, value_text
 
 TOOL = f"actions-cli {__version__}"
@@ -89,7 +89,7 @@ class Part:
 
     @property
     def scope(self) -> Scope:
-        return SCOPES[self.command]
+        return scope_of(self.command, [c.scope for c in self.cases])
 
     def warnings(self) -> list[tuple[str, str]]:
         return [(c.name, w) for c in self.cases for w in c.warnings]
@@ -156,7 +156,7 @@ class Document:
     # -- page 1 ----------------------------------------------------------------------
     @property
     def scopes(self) -> list[Scope]:
-        return [SCOPES[c] for c in dict.fromkeys(p.command for p in self.parts)]
+        return list(dict.fromkeys(p.scope for p in self.parts))
 
     def warnings(self) -> list[tuple[str, str, str]]:
         return [(p.file, case, w) for p in self.parts for case, w in p.warnings()]

@@ -125,3 +125,47 @@ SCOPES: dict[str, Scope] = {
         ),
     )
 }
+
+
+def _code_scope(name: str) -> Scope:
+    """The seismic scope of a case under a pluggable code (provisions.seismic), from the code's own statement."""
+    from actions_cli.provisions import seismic as codes
+
+    code = codes.code(name)
+    base = SCOPES["seismic"]
+    return Scope(
+        "seismic",
+        base.title,
+        f"Earthquake actions to {code.title}: the site hazard and the elastic site spectrum in the "
+        "acceleration–velocity–displacement form (Unified model, Sec. 2), and the code's equivalent static "
+        "method where this tool builds it in.",
+        (
+            "The structure is regular and responds in its first mode; its period is given.",
+            "The site's parameters and class are as stated in the input; built-in values are those the "
+            f"sheet cites ({code.built_in}).",
+        ),
+        (code.scope, "Load factors and load combinations are not applied."),
+        base.design_actions,
+        base.governing_key,
+    )
+
+
+def scope_of(command: str, keys: list[str]) -> Scope:
+    """The scope of a file's sheets: its command's, or the variant its cases are under (one
+    seismic code other than AS 1170.4); cases under different codes share a general statement."""
+    variants = {k for k in keys if k}
+    if not variants:
+        return SCOPES[command]
+    if len(variants) == 1 and not any(k == "" for k in keys):
+        return _code_scope(variants.pop().split(":", 1)[1])
+    base = SCOPES[command]
+    return Scope(
+        command,
+        base.title,
+        "Earthquake actions under the seismic code each case names (AS 1170.4–2007 incl. Amdt 2 (2018) "
+        "unless stated), with the spectrum in the acceleration–velocity–displacement form (Unified model, Sec. 2).",
+        base.assumptions,
+        base.limitations + tuple(_code_scope(k.split(":", 1)[1]).limitations[0] for k in sorted(variants)),
+        base.design_actions,
+        base.governing_key,
+    )

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.commands import Command
-from actions_cli.commands.seismic import hazard, spectrum
+from actions_cli.commands.seismic import codes, hazard, spectrum
 from actions_cli.commands.seismic._common import CORNER_NOTE, EDITION_NOTE
 from actions_cli.commands.seismic.figures import add_figures
 from actions_cli.commands.seismic.inputs import record_inputs
@@ -53,6 +53,7 @@ from actions_cli.commands.seismic.results import RESULTS, SUMMARY_KEYS
 from actions_cli.commands.seismic.structure import Structure, il1_exempt, record_structure, solve_structure
 from actions_cli.commands.seismic.unified import UnifiedView, record_unified, solve_unified
 from actions_cli.provisions import as1170_4
+from actions_cli.provisions import seismic as seismic_codes
 from actions_cli.results import reporting_units
 from actions_cli.sheet import CaseSheet
 
@@ -108,8 +109,11 @@ class SeismicResult:
     unified: UnifiedView | None  # the impact on the same structure (a case with `impact:`)
 
 
-def solve(case: SeismicCase) -> SeismicResult:
-    """The seismic case's values (pure: no sheet)."""
+def solve(case: SeismicCase) -> SeismicResult | codes.CodeResult:
+    """The seismic case's values (pure: no sheet); a case under another code than AS 1170.4
+    is solved through the seismic-code interface (:mod:`.codes`)."""
+    if case.code != seismic_codes.DEFAULT:
+        return codes.solve(case)
     h = hazard.solve_hazard(case)
     site = spectrum.solve_spectrum(case, h.kpz)
     structure = solve_structure(case, site.spec, h.kpz) if case.structure is not None else None
@@ -119,8 +123,10 @@ def solve(case: SeismicCase) -> SeismicResult:
     return SeismicResult(h, site, structure, unified)
 
 
-def record(sheet: CaseSheet, case: SeismicCase, result: SeismicResult) -> CaseSheet:
+def record(sheet: CaseSheet, case: SeismicCase, result: SeismicResult | codes.CodeResult) -> CaseSheet:
     """Lay the solved seismic case out on ``sheet``."""
+    if isinstance(result, codes.CodeResult):
+        return codes.record(sheet, case, result)
     record_inputs(sheet, case)
     sheet.notes.append(EDITION_NOTE)
     sheet.notes.append(

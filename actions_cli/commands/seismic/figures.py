@@ -116,3 +116,88 @@ def add_figures(sheet: CaseSheet, case: SeismicCase, spec, kpz: float, t, unifie
                 ),
             )
         )
+
+
+def code_curves(spec, t: float | None):
+    """The curves of a pluggable code's spectrum (:class:`~actions_cli.provisions.seismic.ElasticSpectrum`)."""
+    from actions_cli.report.figures.seismic import SpectrumCurves
+
+    t_max = max(4.0, 1.5 * t) if t is not None else 4.0
+    lin = np.linspace(0.0, t_max, CURVE_POINTS)
+    log = np.geomspace(0.01, 10.0, CURVE_POINTS)
+    adrs_t = np.concatenate([np.linspace(0.0, 0.1, 50)[:-1], np.geomspace(0.1, 8.0, CURVE_POINTS)])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rsa = np.asarray(spec.rsa(lin), dtype=float)
+        a = np.asarray(spec.rsa(adrs_t), dtype=float)
+        rsv_log = avd.rsv_from_rsa(np.asarray(spec.rsa(log), dtype=float), log)
+    point = None
+    if t is not None:
+        a_t = float(spec.rsa(t))
+        point = (t, a_t, float(avd.rsv_from_rsa(a_t, t)), float(avd.rsd_from_rsa(a_t, t)))
+    return SpectrumCurves(
+        standard=False,
+        subsoil_class="",
+        t1=spec.t1,
+        t2=spec.t2,
+        amax=spec.amax,
+        vmax=spec.vmax,
+        dmax=spec.dmax,
+        lin=lin,
+        log=log,
+        rsa=rsa,
+        rsa_esa=None,
+        rsv_log=rsv_log,
+        rsd=avd.rsd_from_rsa(rsa, lin),
+        adrs=(avd.rsd_from_rsa(a, adrs_t), a),
+        compare=None,
+        point=point,
+        label=spec.label,
+    )
+
+
+def add_code_figures(sheet: CaseSheet, case: SeismicCase, result) -> None:
+    """The four formats of paper Figure 1 for a pluggable code's spectrum and, with an impact,
+    the unified action diagram."""
+    spec, t = result.spectrum, result.t
+
+    def renderer(pick: Callable, **extra):
+        def render() -> str:
+            from actions_cli.report.figures import seismic
+
+            return pick(seismic)(code_curves(spec, t), **extra)
+
+        return render
+
+    what = spec.label
+    for name, func, caption in (
+        ("rsa", lambda f: f.rsa_figure, f"Acceleration response spectrum RSA(T) ({what}; paper Figure 1a)"),
+        ("rsv", lambda f: f.rsv_figure, f"Velocity response spectrum RSV(T), log–log axes ({what}; paper Figure 1b)"),
+        ("rsd", lambda f: f.rsd_figure, f"Displacement response spectrum RSD(T) ({what}; paper Figure 1c)"),
+        (
+            "action-diagram",
+            lambda f: f.action_diagram,
+            f"Acceleration–displacement action diagram, radial lines for the corner periods ({what}; paper Figure 1d)",
+        ),
+    ):
+        sheet.figures.append(FigureSpec(name, caption, renderer(func)))
+    if result.unified is not None:
+        static = result.static
+        base_label = (
+            f"design base shear V/M ({static.method})"
+            if static is not None
+            else "elastic seismic force F_e/M (unreduced)"
+        )
+        sheet.figures.append(
+            FigureSpec(
+                "unified-action-diagram",
+                "Unified action diagram (paper Table 2): the structure's capacity line against the seismic "
+                "demand and the impact demand (" + result.unified.governing + " governs)",
+                renderer(
+                    lambda f: f.unified_diagram,
+                    unified=result.unified,
+                    ductility=1.0,
+                    performance=1.0,
+                    base_label=base_label,
+                ),
+            )
+        )

@@ -8,6 +8,7 @@ RESULTS = declare(
     ResultSpec("hazard_factor", "Hazard design factor Z", ""),
     ResultSpec("probability_factor", "Probability factor kp", ""),
     ResultSpec("kpz", "kpZ", ""),
+    ResultSpec("peak_ground_acceleration", "Peak ground acceleration PGA", "g0", "m/s**2"),
     ResultSpec("max_acceleration", "Maximum spectral acceleration Amax", "g0", "m/s**2"),
     ResultSpec("max_velocity", "Maximum spectral velocity Vmax", "mm/s", "m/s"),
     ResultSpec("max_displacement", "Maximum spectral displacement Dmax", "mm", "m"),
@@ -34,6 +35,7 @@ RESULTS = declare(
 
 SUMMARY_KEYS = (
     "kpz",
+    "peak_ground_acceleration",  # codes other than as1170.4
     "period",
     "spectral_acceleration",
     "earthquake_design_category",

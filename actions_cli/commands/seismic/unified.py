@@ -114,8 +114,9 @@ def solve_unified(case: SeismicCase, t: float, v_base: float | None) -> UnifiedV
     return UnifiedView(sub_case, result, mass, seismic_mass, t, v_base, governing)
 
 
-def record_unified(sheet: CaseSheet, case: SeismicCase, view: UnifiedView) -> None:
-    """Step 4 on the sheet: the impact's steps (prefixed "Impact:") and the governing action."""
+def record_unified(sheet: CaseSheet, case: SeismicCase, view: UnifiedView, base_note: str | None = None) -> None:
+    """Step 4 on the sheet: the impact's steps (prefixed "Impact:") and the governing action.
+    ``base_note`` says what the seismic force compared is (default: AS 1170.4's V with Sp/μ)."""
     from actions_cli.commands import impact as impact_command
 
     _effective_mass(sheet, case, view)
@@ -130,7 +131,7 @@ def record_unified(sheet: CaseSheet, case: SeismicCase, view: UnifiedView) -> No
     source = view.impact.design.governing_model
     sheet.report(RESULTS["impact_reaction_force"], view.force)
     sheet.report(RESULTS["impact_displacement"], view.impact.design.D)
-    compared = _governing(sheet, view, source)
+    compared = _governing(sheet, view, source, base_note)
     sheet.report(RESULTS["governing_action"], view.governing)
     sheet.notes.append(f"Unified view (paper Table 2): {sub.model}; impact force from the {source}. {compared}.")
 
@@ -160,7 +161,7 @@ def _effective_mass(sheet: CaseSheet, case: SeismicCase, view: UnifiedView) -> N
         )
 
 
-def _governing(sheet: CaseSheet, view: UnifiedView, source: str) -> str:
+def _governing(sheet: CaseSheet, view: UnifiedView, source: str, base_note: str | None = None) -> str:
     """The governing action's step, the base shear V against the impact reaction F (paper Table 2);
     returns the sentence that compares them."""
     force, v_base, governing = view.force, view.base_shear, view.governing
@@ -181,7 +182,7 @@ def _governing(sheet: CaseSheet, view: UnifiedView, source: str) -> str:
         r"\max(V,\ F)",
         governing,
         substituted=rf"\max({Quantity.from_si(v_base, 'N').latex()},\ {Quantity.from_si(force, 'N').latex()})",
-        note=f"V includes Sp/μ; the impact force ({source}) is elastic",
+        note=f"V includes Sp/μ; the impact force ({source}) is elastic" if base_note is None else base_note,
     )
     return (
         f"The base shear V = {v_base / 1e3:.4g} kN and the impact reaction F = {force / 1e3:.4g} kN act on "

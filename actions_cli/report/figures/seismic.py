@@ -69,6 +69,7 @@ class SpectrumCurves:
     adrs: tuple[np.ndarray, np.ndarray]  # (RSD, RSA) along the spectrum to long periods
     compare: ComparisonCurves | None  # Table 6.4 beside the paper's construct
     point: tuple[float, float, float, float] | None  # (T, RSA, RSV, RSD) at the structure's period
+    label: str | None = None  # the spectrum's name (a pluggable code's); None: AS 1170.4 or the paper's
 
 
 #: Labels of the corner periods (mathtext): T_c1, T_c2 (the paper's T1, T2).
@@ -76,6 +77,8 @@ CORNER_LABELS = (r"$T_{c1}$", r"$T_{c2}$")
 
 
 def _label(c: SpectrumCurves) -> str:
+    if c.label is not None:
+        return c.label
     if c.standard:
         return f"AS 1170.4 Table 6.4, class {c.subsoil_class} (0–0.1 s ramp)"
     return "paper's tri-linear construct (used)"
@@ -157,13 +160,16 @@ def rsd_figure(c: SpectrumCurves) -> str:
         t = c.lin
         ax.plot(t, c.rsd * 1e3, color=DEMAND, lw=1.8, label=_label(c))
         _compare(ax, c, "rsd", t, 1e3)
-        ax.axhline(c.dmax * 1e3, color=GREY, ls="-.", lw=0.8, label=f"Dmax = {c.dmax * 1e3:.4g} mm")
+        if c.dmax is not None:
+            ax.axhline(c.dmax * 1e3, color=GREY, ls="-.", lw=0.8, label=f"Dmax = {c.dmax * 1e3:.4g} mm")
+        else:
+            ax.plot([], [], " ", label=r"no displacement plateau: RSD grows beyond $T_{c2}$")
         _corners(ax, c)
         if c.point is not None:
             T, _, _, d = c.point
             label_point(ax, T, d * 1e3, f"structure T = {T:.4g} s\nRSD = {d * 1e3:.4g} mm", CAPACITY, dy=-24)
         ax.set_xlim(0, t[-1])
-        top = max(c.dmax, np.nanmax(c.rsd))
+        top = np.nanmax(c.rsd) if c.dmax is None else max(c.dmax, np.nanmax(c.rsd))
         if c.compare is not None:
             top = max(top, np.nanmax(c.compare.rsd))
         ax.set_ylim(0, 1.2 * top * 1e3)
@@ -186,7 +192,7 @@ def action_diagram(c: SpectrumCurves) -> str:
         ax = fig.add_subplot()
         d, a = c.adrs
         ax.plot(d * 1e3, a / G, color=DEMAND, lw=1.8, label=_label(c))
-        x_max = 1.3 * c.dmax
+        x_max = 1.3 * (c.dmax if c.dmax is not None else float(np.nanmax(c.rsd)))
         y_max = 1.25 * c.amax / G
         cmp = c.compare
         if cmp is not None:
@@ -209,7 +215,9 @@ def action_diagram(c: SpectrumCurves) -> str:
         return to_svg(fig)
 
 
-def unified_diagram(c: SpectrumCurves, *, unified: UnifiedView, ductility: float, performance: float) -> str:
+def unified_diagram(
+    c: SpectrumCurves, *, unified: UnifiedView, ductility: float, performance: float, base_label: str | None = None
+) -> str:
     """One action diagram for an earthquake and an impact on the same structure (paper Table 2).
 
     ``unified`` holds the impact's target mass (kg), the seismic mass Wt/g (kg), the target
@@ -250,14 +258,14 @@ def unified_diagram(c: SpectrumCurves, *, unified: UnifiedView, ductility: float
                 color=DEMAND,
                 ls="--",
                 lw=1.0,
-                label=f"design base shear V/M (Sp/μ = {performance:g}/{ductility:g})",
+                label=base_label or f"design base shear V/M (Sp/μ = {performance:g}/{ductility:g})",
             )
         else:
             ax.plot([], [], " ", label="no design base shear: importance level 1 (AS 1170.4, Section 1)")
         label_point(ax, disp * 1e3, a_seis, f"earthquake (elastic)\nΔ = {disp * 1e3:.4g} mm", DEMAND)
         if v_base is not None:
             ax.annotate(
-                f"design base shear V = {v_base / 1e3:.4g} kN",
+                f"{'design base shear V' if base_label is None else 'seismic force'} = {v_base / 1e3:.4g} kN",
                 (0.0, a_base),
                 xytext=(4, 3),
                 textcoords="offset points",
