@@ -221,19 +221,6 @@ SPECTRUM = Piecewise(
 )
 
 
-@formula(
-    ref=f"{EQS} (the plateau); Unified model, Sec. 2",
-    latex=r"A_{max} = S_{a,s}",
-    subst=r"<sas>",
-    units={"sas": "m/s**2"},
-    result_unit="m/s**2",
-    display="g0",
-    show={"sas": "g0"},
-)
-def max_acceleration(sas):
-    return sas
-
-
 def hazard(case, log: Log) -> Hazard:
     """PGA, Sa,s, Tc, Td (Table 3.1 for a location, or given), with M and D of the row."""
     site = case.site
@@ -306,8 +293,14 @@ def _arguments(h: Hazard, period) -> dict[str, Any]:
 def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     """Amax = Sa,s, T_c1 = Tc, Vmax = Sa,s·Tc/2π, T_c2 = Td; no Dmax (displacement grows as T^0.5)."""
     q = h.parameters
-    amax = log.formula(
-        "Maximum spectral acceleration (the plateau)", max_acceleration, key="max_acceleration", sas=q["sas"]
+    amax = log.rule(
+        "Maximum spectral acceleration (the plateau)",
+        f"{EQS} (the plateau); Unified model, Sec. 2",
+        r"A_{max} = S_{a,s}",
+        q["sas"],
+        "m/s**2",
+        display="g0",
+        key="max_acceleration",
     )
     log.rule("First corner period (end of the plateau)", EQS, r"T_{c1} = T_c", q["tc"], "s", key="corner_period_1")
     log.rule(
