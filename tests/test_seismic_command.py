@@ -410,7 +410,8 @@ def test_json_output_keys(cli):
     doc = json.loads(result.stdout)
     assert doc["command"] == "seismic" and doc["file"] == str(path)
     r = doc["cases"][0]["results"]
-    assert set(r) == CONTRACT_KEYS  # exactly the DESIGN.md keys for a case without an impact
+    # exactly the contract's keys for an AS 1170.4 case without an impact (PGA: other codes only)
+    assert set(r) == CONTRACT_KEYS - {"peak_ground_acceleration"}
     from actions_cli.units import registry
 
     assert r["spectral_acceleration"]["unit"] == "g0"

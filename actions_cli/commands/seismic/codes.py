@@ -134,7 +134,10 @@ def record(sheet: CaseSheet, case: SeismicCase, result: CodeResult) -> CaseSheet
     code, spec = result.code, result.spectrum
     sheet.scope = f"seismic:{code.name}"
     _inputs(sheet, case, result)
-    sheet.notes.append(f"Seismic code: {code.title} (code: {code.name}). Built in: {code.built_in}.")
+    sheet.notes.append(
+        f"Edition: this sheet applies {code.title} (code: {code.name}); clause, table and equation numbers "
+        f"are those of that edition. Built in: {code.built_in}."
+    )
     _replay(sheet, result.log)
     for w in result.log.warnings:
         sheet.warn(w)
@@ -156,7 +159,7 @@ def record(sheet: CaseSheet, case: SeismicCase, result: CodeResult) -> CaseSheet
         record_unified(sheet, case, result.unified, base_note=f"{base} of {code.title}; the impact force is elastic")
     sheet.notes.append(f"Scope: {code.scope}")
     model = (
-        f"{spec.label} elastic site spectrum in the acceleration–velocity–displacement form of the "
+        f"{code.title}: {spec.label} elastic site spectrum in the acceleration–velocity–displacement form of the "
         "unified model (Sec. 2)"
     )
     if result.static is not None:

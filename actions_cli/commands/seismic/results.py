@@ -44,3 +44,15 @@ SUMMARY_KEYS = (
     "impact_reaction_force",  # the unified view (cases with impact:) only
     "governing_action",
 )
+
+#: What page 1 lists as the design actions of a seismic case, in this order (where the sheet
+#: gives them): the earthquake design category, kpZ, the design coefficient Cd, the base shear
+#: and the storey (level) forces, which act at the level heights of structure.levels.
+DESIGN_ACTIONS = (
+    "earthquake_design_category",
+    "kpz",
+    "peak_ground_acceleration",
+    "design_coefficient",
+    "base_shear",
+    "level_forces",
+)

@@ -229,6 +229,11 @@ def _edc_from_table(sheet: CaseSheet, il: int, table: tuple[str, str], kpz_floor
         f"and kpZ are applied.{lost} Check the category against the current Table 2.1, and state "
         "earthquake_design_category in the case to override it."
     )
+    sheet.warn(
+        f"The earthquake design category EDC {cat} comes from the 2007 form of Table 2.1: Amendment 2 "
+        "amended the table and the amended form could not be verified. Check the category against the "
+        "current Table 2.1 (state earthquake_design_category to fix it)."
+    )
     return cat
 
 
@@ -273,6 +278,13 @@ def _edc(sheet: CaseSheet, case: SeismicCase, sol: Structure, kpz_floor: float |
         sheet.report(RESULTS["earthquake_design_category"], NOT_REQUIRED)
     else:
         sheet.report(RESULTS["earthquake_design_category"], NOT_DETERMINED)
+        sheet.warn(
+            f"The earthquake design category cannot be determined ({reason}"
+            + (", importance level 4" if il == 4 else "")
+            + "): Table 2.1 needs the importance level and the structure height hn. The design "
+            "forces follow the equivalent static analysis; state structure.height or "
+            "earthquake_design_category."
+        )
         sheet.notes.append(
             f"Earthquake design category not determined ({reason}): Table 2.1 needs the "
             "importance level and the structure height; state earthquake_design_category "

@@ -216,14 +216,14 @@ def plateau_displacement(vmax, t2):
     ref="Unified model, Sec. 6 (F = M·RSA, elastic)",
     latex=r"F_e = \frac{W_t}{g}\,RSA(T_1)",
     subst=rf"\frac{{<wt>}}{{{_G_LATEX}}} \times <rsa>",
-    units={"wt": "N", "rsa": "m/s**2"},
+    units={"wt": "N", "rsa": "m/s**2", "g": "m/s**2"},
     result_unit="N",
     display="kN",
     show={"rsa": "g0"},
 )
-def elastic_force(wt, rsa):
+def elastic_force(wt, rsa, g=STANDARD_GRAVITY):
     """The elastic (unreduced) seismic force on the structure's mass Wt/g at RSA(T1) (N)."""
-    return wt / STANDARD_GRAVITY * rsa
+    return wt / g * rsa
 
 
 # ---------------------------------------------------------------------------------------

@@ -186,7 +186,7 @@ def elastic_rise(period, ag, s, eta, tb, tc, td):
     show=_SHOW,
 )
 def elastic_plateau(period, ag, s, eta, tb, tc, td):
-    return 2.5 * ag * s * eta + 0.0 * period
+    return 2.5 * ag * s * eta
 
 
 @formula(
@@ -253,7 +253,7 @@ def design_rise(period, ag, s, q, beta, tb, tc, td):
     show=_SHOW,
 )
 def design_plateau(period, ag, s, q, beta, tb, tc, td):
-    return ag * s * 2.5 / q + 0.0 * period
+    return ag * s * 2.5 / q
 
 
 @formula(
@@ -305,27 +305,27 @@ DESIGN_SPECTRUM = Piecewise(
     ref=f"{STANDARD} Cl 4.3.3.2.2(1), Eq. (4.5)",
     latex=r"F_b = S_d(T_1)\,m\,\lambda = S_d(T_1)\,\frac{W_t}{g}\,\lambda",
     subst=r"<sd> \times \frac{<wt>}{g} \times <lam>",
-    units={"sd": "m/s**2", "wt": "N", "lam": ""},
+    units={"sd": "m/s**2", "wt": "N", "lam": "", "g": "m/s**2"},
     result_unit="N",
     display="kN",
     show={"sd": "g0"},
 )
-def base_shear(sd, wt, lam):
+def base_shear(sd, wt, lam, g=STANDARD_GRAVITY):
     """Seismic base shear force Fb (N) from Sd(T1) (m/s²), the seismic weight W = m·g (N) and λ."""
-    return sd * wt / STANDARD_GRAVITY * lam
+    return sd * wt / g * lam
 
 
 @formula(
     ref=f"{STANDARD} Cl 4.3.3.2.2(1), Eq. (4.5)",
     latex=r"\frac{F_b}{W_t} = \frac{S_d(T_1)\,\lambda}{g}",
     subst=r"\frac{<sd> \times <lam>}{g}",
-    units={"sd": "m/s**2", "lam": ""},
+    units={"sd": "m/s**2", "lam": "", "g": "m/s**2"},
     result_unit="",
     show={"sd": "g0"},
 )
-def base_shear_coefficient(sd, lam):
+def base_shear_coefficient(sd, lam, g=STANDARD_GRAVITY):
     """The base shear as a fraction of the seismic weight, Sd(T1)·λ/g."""
-    return sd * lam / STANDARD_GRAVITY
+    return sd * lam / g
 
 
 @formula(

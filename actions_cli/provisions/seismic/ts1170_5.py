@@ -160,13 +160,14 @@ _SHOW = {"pga": "g0", "sas": "g0"}
     ref=EQS,
     latex=r"S_a = PGA + (S_{a,s} - PGA)\,\frac{T}{0.1\,\mathrm{s}}",
     subst=r"<pga> + (<sas> - <pga>) \times \frac{<period>}{0.1\,\mathrm{s}}",
-    units=_ARGS,
+    units={**_ARGS, "t0": "s"},
     result_unit="m/s**2",
     display="g0",
     show=_SHOW,
 )
-def rise(period, pga, sas, tc, td):
-    return pga + (sas - pga) * period / RAMP_END_PERIOD
+def rise(period, pga, sas, tc, td, t0=RAMP_END_PERIOD):
+    """The short-period rise from PGA at T = 0 to Sa,s at T = t0 = 0.1 s."""
+    return pga + (sas - pga) * period / t0
 
 
 @formula(
@@ -179,7 +180,7 @@ def rise(period, pga, sas, tc, td):
     show=_SHOW,
 )
 def plateau(period, pga, sas, tc, td):
-    return sas + 0.0 * period
+    return sas
 
 
 @formula(
@@ -354,8 +355,8 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
     """None: no equivalent static method is built in for TS 1170.5 (the scope says so)."""
     log.note(
         f"{STANDARD} gives the site hazard; this sheet gives the elastic site spectrum and the spectral values "
-        "at T1 only. No equivalent static method is applied (the design actions follow the structural "
-        "provisions used with the specification: check them there)."
+        "at T1 only. No equivalent static method is applied (the design actions follow the structural design "
+        "standard used with the specification: check them there)."
     )
     return None
 
