@@ -328,3 +328,66 @@ def test_new_lists_the_code_field(cli, tmp_path):
     assert cli("new", "seismic", path).exit_code == 0
     text = path.read_text()
     assert "# code: as1170.4" in text and "en1998-1" in text and "behaviour_factor" in text
+
+
+# ---------------------------------------------------------------------------------------
+# The spectrum command's site overlay under each code (the same interface)
+# ---------------------------------------------------------------------------------------
+
+PULSE = """command: spectrum
+cases:
+  - name: p
+    pulse: {shape: ground-displacement, displacement: 25 mm, duration: 1 s}
+    damping: DAMPING
+    periods: {from: 0.02 s, to: 10 s, count: 60, spacing: log}
+    at_periods: [0.2 s, 1 s]
+"""
+
+
+@pytest.mark.parametrize(
+    "overlay, damping, expected_g",
+    [
+        # EN 1998-1 Type 1, ground C, agR 0.1 g at 5 %: plateau 2.5·0.1·1.15 = 0.2875 g (T = 0.2 s);
+        # at 1 s: 0.2875·0.6/1.0 = 0.1725 g
+        (
+            "code: en1998-1\n    site: {ground_type: C, reference_pga: 0.1 g0, spectrum_type: 1}",
+            "5 %",
+            (0.2875, 0.1725),
+        ),
+        # the EN overlay follows the case's damping: at 10 %, η = √(10/15)
+        (
+            "code: en1998-1\n    site: {ground_type: C, reference_pga: 0.1 g0, spectrum_type: 1}",
+            "10 %",
+            (0.2875 * math.sqrt(10 / 15), 0.1725 * math.sqrt(10 / 15)),
+        ),
+        # TS 1170.5 Auckland class VI 1/500: Sa,s 0.53 g (0.2 s on the plateau), 0.53·0.79/1.0 at 1 s
+        (
+            "code: ts1170.5\n    site: {location: Auckland, site_class: VI}\n    annual_probability: 1/500",
+            "5 %",
+            (0.53, 0.53 * 0.79),
+        ),
+    ],
+)
+def test_spectrum_overlay_under_each_code(overlay, damping, expected_g, cli, case_file, tmp_path):
+    text = PULSE.replace("DAMPING", damping) + f"    {overlay}\n"
+    path = case_file(text, "sp.yaml")
+    out = tmp_path / "o"
+    result = cli("spectrum", path, "-o", out, "--format", "md", "--json")
+    assert result.exit_code == 0, result.stderr
+    steps = json.loads(result.stdout)["cases"][0]["steps"]
+    code = [s for s in steps if s["title"].startswith("Code spectral acceleration at T")]
+    assert [s["result"]["value"] for s in code] == pytest.approx(expected_g, rel=1e-9)
+    assert any(s["title"].startswith("Code overlay: ") for s in steps)
+    md = (out / "sp.md").read_text()
+    assert "Record against the" in md
+
+
+def test_spectrum_overlay_refusals(cli, case_file, tmp_path):
+    text = PULSE.replace("DAMPING", "5 %") + "    code: ts1170.5\n    site: {location: Auckland, site_class: VI}\n"
+    path = case_file(text, "bad.yaml")
+    assert_rejected(cli("spectrum", path, "-o", tmp_path / "o"), path, tmp_path / "o", ["needs 'annual_probability'"])
+    text = PULSE.replace("DAMPING", "5 %") + "    site: {location: Auckland, site_class: VI}\n"
+    path = case_file(text, "bad2.yaml")
+    assert_rejected(
+        cli("spectrum", path, "-o", tmp_path / "o"), path, tmp_path / "o", ["site.site_class", "unknown key"]
+    )

@@ -33,9 +33,11 @@ from pydantic_core import PydanticCustomError
 from actions_cli import records, units
 from actions_cli.cases.base import DAMPING_USUAL, CaseBase, OneOf, Strict, Text, lookup, quantity
 from actions_cli.cases.impact import PeriodRange, Projectile, Target
-from actions_cli.cases.seismic import AnnualProbability, Site
+from actions_cli.cases.seismic import SITE_MODELS, AnnualProbability, EnSite, Ratio, Site, TsSite
 from actions_cli.errors import shown
 from actions_cli.provisions import as1170_4
+from actions_cli.provisions import seismic as codes
+from actions_cli.provisions.seismic import ts1170_5
 
 #: Largest record file read (a 60 000-sample record in columns is about 1 MB).
 MAX_RECORD_BYTES = 20_000_000
@@ -255,8 +257,13 @@ class SpectrumCase(CaseBase):
     periods: PeriodRange = Field(default_factory=lambda: PeriodRange.model_validate(DEFAULT_PERIODS))
     at_periods: list[AtPeriod] = Field(default_factory=list, max_length=MAX_AT_PERIODS)
     baseline: Baseline = "none"
-    site: Site | None = None
+    code: Literal[codes.NAMES] = codes.DEFAULT  # type: ignore[valid-type]
+    """Seismic code of the site overlay: as1170.4 (default), ts1170.5 or en1998-1 (as in `actions seismic`)."""
+    site: Site | TsSite | EnSite | None = None
+    """The site of the code overlay, as in `actions seismic` for the code."""
     annual_probability: AnnualProbability = None
+    importance_factor: Ratio = 1.0
+    """Importance factor γI of the en1998-1 overlay (ag = γI·agR); default 1.0."""
 
     RULES = (OneOf(("record", "pulse"), required=True),)
 
@@ -279,17 +286,43 @@ class SpectrumCase(CaseBase):
             raise ValueError(f"at_periods lists {', '.join(repeated)} more than once")
         return v
 
+    @classmethod
+    def field_model(cls, name: str, raw: dict) -> type[Strict] | None:
+        """The site model of the overlay's code (for checks on the raw mapping)."""
+        if name == "site":
+            return SITE_MODELS.get(raw.get("code", codes.DEFAULT), Site)
+        return None
+
+    @field_validator("site", mode="before")
+    @classmethod
+    def _site_of_the_code(cls, v: Any, info: ValidationInfo) -> Any:
+        model = SITE_MODELS.get(info.data.get("code", codes.DEFAULT), Site)
+        return model.model_validate(v) if isinstance(v, dict) else v
+
     @field_validator("annual_probability")
     @classmethod
-    def _in_table_3_1(cls, v: float | None) -> float | None:
-        if v is not None:
+    def _in_table_3_1(cls, v: float | None, info: ValidationInfo) -> float | None:
+        code = info.data.get("code", codes.DEFAULT)
+        if v is not None and code == codes.DEFAULT:
             lookup(as1170_4.probability_factor, v)
+        elif v is not None and code == "ts1170.5" and getattr(info.data.get("site"), "location", None) is not None:
+            lookup(ts1170_5.return_period, v)
         return v
 
     @model_validator(mode="after")
     def _consistent(self):
         if self.annual_probability is not None and self.site is None:
-            raise ValueError("'annual_probability' belongs to the AS 1170.4 overlay: give 'site' too")
+            overlay = "AS 1170.4" if self.code == codes.DEFAULT else self.code
+            raise ValueError(f"'annual_probability' belongs to the {overlay} overlay: give 'site' too")
+        if self.code != "en1998-1" and self.given("importance_factor"):
+            raise ValueError("'importance_factor' belongs to the en1998-1 overlay (code: en1998-1)")
+        if self.code == "en1998-1" and self.annual_probability is not None:
+            raise ValueError("'annual_probability' is not a field of the en1998-1 overlay (agR is given)")
+        if self.code == "ts1170.5" and getattr(self.site, "location", None) is not None:
+            if self.annual_probability is None:
+                raise ValueError(
+                    "the ts1170.5 overlay at a Table 3.1 location needs 'annual_probability' (1/25 … 1/2500)"
+                )
         keys = {period_key(t) for t in self.at_periods}
         for key in self.expect or {}:
             name, at, rest = str(key).partition("@")

@@ -10,6 +10,7 @@ the code's notes and warnings, the figures. Nothing here knows a particular code
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -110,9 +111,11 @@ def _given_field(sheet: CaseSheet, model, name: str, key: str, source: str = "gi
         sheet.given_text(symbol, label, str(value), source)
 
 
-def _replay(sheet: CaseSheet, log: codes.Log) -> None:
-    """The log's steps on the sheet, in order, with the result each one gives."""
-    for s in log.steps:
+def replay(sheet: CaseSheet, log: codes.Log, report: bool = True, prefix: str = "") -> None:
+    """A code's steps on the sheet, in order (the seismic command's and the spectrum command's
+    site overlay), with the result each one gives when ``report``; ``prefix`` opens each title."""
+    for step in log.steps:
+        s = step if not prefix else dataclasses.replace(step, title=prefix + step.title[0].lower() + step.title[1:])
         if s.formula is not None and np.ndim(s.value) > 0:
             sheet.step_vector(s.title, s.formula, note=s.note, values=s.value, **s.arguments)
             value = np.asarray(s.value, dtype=float)
@@ -123,7 +126,7 @@ def _replay(sheet: CaseSheet, log: codes.Log) -> None:
             shown = s.value if isinstance(s.value, str) else Quantity.from_si(s.value, s.unit, s.display)
             sheet.record(s.title, s.ref, s.latex, shown, substituted=s.substituted, note=s.note)
             value = s.value
-        if s.key:
+        if s.key and report:
             sheet.report(RESULTS[s.key], list(value) if isinstance(value, np.ndarray) else value)
 
 
@@ -138,7 +141,7 @@ def record(sheet: CaseSheet, case: SeismicCase, result: CodeResult) -> CaseSheet
         f"Edition: this sheet applies {code.title} (code: {code.name}); clause, table and equation numbers "
         f"are those of that edition. Built in: {code.built_in}."
     )
-    _replay(sheet, result.log)
+    replay(sheet, result.log)
     for w in result.log.warnings:
         sheet.warn(w)
     sheet.notes.extend(result.log.notes)

@@ -12,7 +12,7 @@ import io
 import numpy as np
 
 from actions_cli.cases.spectrum import SpectrumCase
-from actions_cli.commands.spectrum.solve import SpectrumResult
+from actions_cli.commands.spectrum.solve import SiteCodeSpectrum, SpectrumResult
 from actions_cli.mechanics import spectrum as avd
 from actions_cli.sheet import CaseSheet, FigureSpec
 
@@ -23,6 +23,12 @@ MAX_DRAWN_SAMPLES = 20_000
 def _label(case_name: str, r: SpectrumResult) -> str:
     kind = "record" if r.excitation.kind == "record" else f"{r.excitation.kind} pulse"
     return f"{case_name} ({kind}, ζ = {r.spectrum.damping * 100:g} %)"
+
+
+def _code_label(code) -> str:
+    if isinstance(code, SiteCodeSpectrum):
+        return code.label
+    return f"AS 1170.4 Table 6.4, class {code.site_class}, kpZ = {code.kpz:.3g}"
 
 
 def curves(case_name: str, r: SpectrumResult):
@@ -38,7 +44,7 @@ def curves(case_name: str, r: SpectrumResult):
         psa=s.psa,
         fit=r.fit.as_trilinear(),
         code_rsa=None if code is None else code.rsa,
-        code_label="" if code is None else f"AS 1170.4 Table 6.4, class {code.site_class}, kpZ = {code.kpz:.3g}",
+        code_label="" if code is None else _code_label(code),
     )
 
 
@@ -102,7 +108,13 @@ def add_figures(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
 
         return render
 
-    overlay = " and the AS 1170.4 spectrum" if r.code is not None else ""
+    overlay = ""
+    if r.code is not None:
+        overlay = (
+            f" and the {r.code.label} spectrum"
+            if isinstance(r.code, SiteCodeSpectrum)
+            else " and the AS 1170.4 spectrum"
+        )
     sheet.figures += [
         FigureSpec(
             "time-history",

@@ -10,7 +10,8 @@ import numpy as np
 
 from actions_cli.commands.seismic._common import with_corner_symbols
 from actions_cli.cases.spectrum import STEPS_PER_PERIOD, SpectrumCase, period_key
-from actions_cli.commands.spectrum.solve import SpectrumResult
+from actions_cli.commands.spectrum.solve import SiteCodeSpectrum, SpectrumResult
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import formula
 from actions_cli.mechanics import impact as impact_mech
 from actions_cli.mechanics import response_spectrum as rs
@@ -427,9 +428,54 @@ def _at_period_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) ->
         sheet.report(SPECTRAL_DISPLACEMENT.item(key, t=t), sd)
 
 
+def _site_code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult, c: SiteCodeSpectrum) -> None:
+    """The overlay of a pluggable code: its steps, then the record against it at at_periods."""
+    from actions_cli.commands.seismic.codes import replay
+
+    replay(sheet, c.log, report=False, prefix="Code overlay: ")
+    spec = c.spectrum
+    if case.code != "en1998-1" and not math.isclose(case.damping, 0.05):
+        sheet.warn(
+            f"The {spec.label} spectrum is 5 % damped; the record's spectra are computed at ζ = "
+            f"{case.damping * 100:g} %: the ratios compare different dampings."
+        )
+    rows = []
+    for i, t in enumerate(case.at_periods):
+        args = spec.arguments(t)
+        code = sheet.step(
+            f"Code spectral acceleration at T = {t:g} s",
+            spec.piecewise,
+            note=spec.piecewise.choose(**args).when,
+            value=float(c.rsa_at[i]),
+            **args,
+        )
+        ratio = sheet.step(f"Record over code at T = {t:g} s", code_ratio, rsa=float(r.at.psa[i]), rsa_code=code)
+        g = STANDARD_GRAVITY
+        rows.append([f"{t:g}", format_number(float(r.at.psa[i]) / g), format_number(code / g), format_number(ratio, 3)])
+    sheet.notes.append(
+        f"Code overlay: the {spec.label} elastic site spectrum, drawn in the same four formats (RSV = RSA·T/2π, "
+        "RSD = RSA·(T/2π)², Eq. 2a, 2c); the CSV gives the record/code ratio at every period. " + spec.construct
+    )
+    sheet.notes.extend(c.log.notes)
+    for w in c.log.warnings:
+        sheet.warn(w)
+    if rows:
+        sheet.tables.append(
+            Table(
+                f"Record against the {spec.label} spectrum",
+                f"{spec.piecewise.ref}; Unified model, Eq. (2c)",
+                ["T (s)", "RSA record (g)", "RSA code (g)", "record/code"],
+                rows,
+            )
+        )
+
+
 def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None:
     c = r.code
     if c is None:
+        return
+    if isinstance(c, SiteCodeSpectrum):
+        _site_code_steps(sheet, case, r, c)
         return
     std = as1170_4.STANDARD
     if c.location is not None:

@@ -15,6 +15,7 @@ from actions_cli.mechanics import impact as impact_mech
 from actions_cli.mechanics import response_spectrum as rs
 from actions_cli.mechanics.collision_pulse import collision_pulse
 from actions_cli.provisions import as1170_4
+from actions_cli.provisions import seismic as codes
 
 #: A record whose peak is at most this fraction of its peak before the baseline correction
 #: is zero (rounding noise of a record that was all drift).
@@ -67,6 +68,21 @@ class CodeSpectrum:
 
 
 @dataclass(frozen=True)
+class SiteCodeSpectrum:
+    """The elastic site spectrum of a pluggable seismic code (``code:`` ts1170.5, en1998-1) on the
+    grid and at the requested periods, with the code's steps (provisions.seismic)."""
+
+    log: codes.Log
+    spectrum: codes.ElasticSpectrum
+    rsa: np.ndarray  # on the grid, m/s²
+    rsa_at: np.ndarray  # at at_periods, m/s²
+
+    @property
+    def label(self) -> str:
+        return self.spectrum.label
+
+
+@dataclass(frozen=True)
 class SpectrumResult:
     """Everything a spectrum case computes (SI)."""
 
@@ -75,7 +91,7 @@ class SpectrumResult:
     spectrum: rs.ResponseSpectrum  # on the period grid
     at: rs.ResponseSpectrum | None  # at at_periods (None when none are asked for)
     fit: rs.TrilinearFit
-    code: CodeSpectrum | None
+    code: CodeSpectrum | SiteCodeSpectrum | None
     is_ground: bool
 
 
@@ -124,11 +140,21 @@ def _pulse(case: SpectrumCase):
     return pulse.acceleration, pulse.time_step, p.shape, {"amplitude": p.amplitude}
 
 
-def code_spectrum(case: SpectrumCase, periods, at_periods) -> CodeSpectrum | None:
-    """The AS 1170.4 Table 6.4 spectrum of the case's site (None without ``site``)."""
+def code_spectrum(case: SpectrumCase, periods, at_periods) -> CodeSpectrum | SiteCodeSpectrum | None:
+    """The code spectrum of the case's site (None without ``site``): AS 1170.4 Table 6.4, or
+    the elastic site spectrum of the case's code through the seismic-code interface."""
     site = case.site
     if site is None:
         return None
+    if case.code != codes.DEFAULT:
+        code, log = codes.code(case.code), codes.Log()
+        spec = code.spectrum(case, code.hazard(case, log), log)
+
+        def site_rsa(t):
+            t = np.asarray(t, dtype=float)
+            return np.atleast_1d(np.asarray(spec.rsa(t), dtype=float)) if t.size else np.zeros(0)
+
+        return SiteCodeSpectrum(log, spec, site_rsa(periods), site_rsa(at_periods))
     location = None
     if site.location is not None:
         location, z_table = as1170_4.hazard_factor_for(site.location)
