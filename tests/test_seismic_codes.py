@@ -391,3 +391,30 @@ def test_spectrum_overlay_refusals(cli, case_file, tmp_path):
     assert_rejected(
         cli("spectrum", path, "-o", tmp_path / "o"), path, tmp_path / "o", ["site.site_class", "unknown key"]
     )
+
+
+# ---------------------------------------------------------------------------------------
+# AS 1170.4 edition: 2007+A2 (default) or 2024 (nothing 2024-specific built in)
+# ---------------------------------------------------------------------------------------
+
+
+def test_edition_2024_refuses_a_built_in_location(cli, case_file, tmp_path):
+    text = _file("edition: 2024\n    site: {location: Sydney, subsoil_class: Be}\n    importance_level: 2")
+    path = case_file(text, "bad.yaml")
+    out = tmp_path / "o"
+    assert_rejected(
+        cli("seismic", path, "-o", out), path, out, ["cases[0].site", "could not be confirmed", "site.hazard_factor"]
+    )
+
+
+def test_edition_2024_states_what_it_applies(run):
+    case = run(_file("edition: 2024\n    site: {hazard_factor: 0.1, subsoil_class: Be}\n    importance_level: 2"))
+    assert any("AS 1170.4:2024 selected" in w for w in case["warnings"])
+    # the values are those of the 2007 edition with Amendment 2: kpZ·Ch plateau for Be, 0.1 × 2.94
+    assert case["results"]["max_acceleration"]["value"] == pytest.approx(0.294, rel=1e-9)
+
+
+def test_edition_belongs_to_as1170_4(cli, case_file, tmp_path):
+    path = case_file(_file(CASES["en1998-1"] + "\n    edition: 2024"), "bad.yaml")
+    out = tmp_path / "o"
+    assert_rejected(cli("seismic", path, "-o", out), path, out, ["edition: a field of code as1170.4"])

@@ -336,6 +336,12 @@ class SeismicCase(CaseBase):
 
     code: Literal[codes.NAMES] = codes.DEFAULT  # type: ignore[valid-type]
     """Seismic code: as1170.4 (default), ts1170.5 or en1998-1."""
+    edition: Annotated[
+        Literal[as1170_4.EDITIONS],  # type: ignore[valid-type]
+        BeforeValidator(lambda v: str(v) if isinstance(v, int) and not isinstance(v, bool) else v),
+    ] = as1170_4.DEFAULT_EDITION
+    """Edition of AS 1170.4 (code: as1170.4): 2007+A2 (default) or 2024 (no 2024 value is built in:
+    give site.hazard_factor)."""
     site: Site | TsSite | EnSite
     """The site: for as1170.4 location or hazard_factor and subsoil_class; for ts1170.5 location
     (Table 3.1) or pga, sas, tc, td, and site_class; for en1998-1 ground_type, reference_pga and
@@ -376,7 +382,10 @@ class SeismicCase(CaseBase):
     def _site_of_the_code(cls, v: Any, info: ValidationInfo) -> Any:
         code = info.data.get("code", codes.DEFAULT)
         model = SITE_MODELS.get(code, Site)
-        return model.model_validate(v) if isinstance(v, dict) else v
+        site = model.model_validate(v) if isinstance(v, dict) else v
+        if info.data.get("edition") == "2024" and isinstance(site, Site) and site.location is not None:
+            lookup(as1170_4.refuse_2024_location, site.location)
+        return site
 
     @field_validator("annual_probability")
     @classmethod
@@ -423,6 +432,8 @@ class SeismicCase(CaseBase):
 
     @model_validator(mode="after")
     def _fields_of_the_code(self):
+        if self.code != codes.DEFAULT and self.given("edition"):
+            raise ValueError(f"edition: a field of code as1170.4 (AS 1170.4 2007+A2 or 2024), not of {self.code}")
         if self.code == codes.DEFAULT:
             given = [n for n in ("importance_factor", "damping") if self.given(n)]
             if given:

@@ -36,6 +36,31 @@ AMENDMENT_2 = f"{STANDARD} Amdt 2 (2018)"
 #: The edition every seismic sheet applies, and the one it does not.
 EDITION = f"{STANDARD} including Amendment 2 (2018)"
 NOT_IMPLEMENTED_EDITION = "AS 1170.4:2024"
+#: The editions a case can choose (``edition:``): the 2007 edition with Amendment 2 (default),
+#: and the 2024 edition, of which no value could be confirmed (see :data:`EDITION_2024_NOTE`).
+EDITIONS: tuple[str, ...] = ("2007+A2", "2024")
+DEFAULT_EDITION = "2007+A2"
+EDITION_2024 = "AS 1170.4:2024"
+#: What an ``edition: 2024`` sheet states: nothing specific to 2024 is built in.
+EDITION_2024_NOTE = (
+    f"Edition selected: {EDITION_2024}. No value specific to the 2024 edition is built in, because none "
+    "could be confirmed from a published source: the hazard factor Z is given by the user, and every other "
+    f"table and clause (Tables 2.1, 3.1, 3.3, 6.4 and 6.5(A), Cl 6.2–6.3) is applied as in {STANDARD} "
+    "including Amendment 2 (2018), as public implementations of the 2024 edition do; the clause, table "
+    f"and equation numbers cited are those of that edition. Check every step against {EDITION_2024}."
+)
+
+
+def refuse_2024_location(location: str) -> None:
+    """AS 1170.4:2024: no Table 3.2 value is confirmed for the 2024 edition, so a built-in
+    location is refused (ProvisionLookupError naming the table to read)."""
+    raise ProvisionLookupError(
+        f"{EDITION_2024}: the Table 3.2 hazard factor of {location!r} could not be confirmed for the 2024 "
+        "edition (a public update changed several values without citing a source); read AS 1170.4:2024 "
+        "Table 3.2 and give site.hazard_factor"
+    )
+
+
 #: The 2007 hazard table (Amendment 2 amended it: some entries were removed).
 TABLE_3_2 = "Table 3.2 (2007)"
 #: The 2007 earthquake design category table (Amendment 2 amended it).

@@ -96,6 +96,11 @@ def _model_text(case: SeismicCase, edc: str | None) -> str:
             text += "; equivalent static analysis (Cl 6.2–6.3)"
     if case.impact is not None:
         text += "; unified view with an impact on the structure (Sec. 6, Table 2)"
+    if case.edition != as1170_4.DEFAULT_EDITION:
+        return (
+            f"{text}. Edition selected: {as1170_4.EDITION_2024}, with the hazard factor given and the "
+            f"other steps as in {as1170_4.EDITION} (no 2024 value could be confirmed)"
+        )
     return f"{text}. Edition: {as1170_4.EDITION}; {as1170_4.NOT_IMPLEMENTED_EDITION} is not implemented"
 
 
@@ -128,7 +133,15 @@ def record(sheet: CaseSheet, case: SeismicCase, result: SeismicResult | codes.Co
     if isinstance(result, codes.CodeResult):
         return codes.record(sheet, case, result)
     record_inputs(sheet, case)
-    sheet.notes.append(EDITION_NOTE)
+    if case.edition == as1170_4.DEFAULT_EDITION:
+        sheet.notes.append(EDITION_NOTE)
+    else:
+        sheet.notes.append(as1170_4.EDITION_2024_NOTE)
+        sheet.warn(
+            f"Edition {as1170_4.EDITION_2024} selected: no value specific to it is built in (none could be "
+            "confirmed); Z is as given and every other step applies AS 1170.4–2007 including Amendment 2: "
+            "check each against the 2024 edition."
+        )
     sheet.notes.append(
         f"Site sub-soil class {case.site.subsoil_class} as stated by the user (Cl 4.2 classification not encoded)."
     )

@@ -15,6 +15,8 @@ from actions_cli.sheet import CaseSheet
 
 def record_inputs(sheet: CaseSheet, case: SeismicCase) -> None:
     site = case.site
+    if case.given("edition"):
+        sheet.given_text(r"\text{edition}", "edition of AS 1170.4", case.edition)
     if site.location is not None:
         sheet.given_text(r"\text{site}", "site location for AS 1170.4 Table 3.2 (2007)", site.location)
     else:
