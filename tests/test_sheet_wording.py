@@ -126,7 +126,12 @@ def test_every_seismic_example_sheet_states_its_edition(path):
     for s in rn.compute(rn.load_file(path, "seismic")):
         (note,) = [n for n in s.notes if n.startswith(("Edition:", "Edition selected:"))]
         if note.startswith("Edition selected:"):  # edition: 2024, applied as the 2007 edition with Amdt 2
-            assert "AS 1170.4:2024" in s.model and "AS 1170.4:2024" in note and EDITION in s.model and "Amendment 2" in note
+            assert (
+                "AS 1170.4:2024" in s.model
+                and "AS 1170.4:2024" in note
+                and EDITION in s.model
+                and "Amendment 2" in note
+            )
             continue
         if s.scope:  # a case under another seismic code: that code and its edition
             title = s.solution.code.title

@@ -339,6 +339,7 @@ class SeismicCase(CaseBase):
     edition: Annotated[
         Literal[as1170_4.EDITIONS],  # type: ignore[valid-type]
         BeforeValidator(lambda v: str(v) if isinstance(v, int) and not isinstance(v, bool) else v),
+        WithJsonSchema({"anyOf": [{"enum": list(as1170_4.EDITIONS)}, {"const": 2024}], "default": "2007+A2"}),
     ] = as1170_4.DEFAULT_EDITION
     """Edition of AS 1170.4 (code: as1170.4): 2007+A2 (default) or 2024 (no 2024 value is built in:
     give site.hazard_factor)."""
