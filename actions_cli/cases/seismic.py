@@ -450,10 +450,8 @@ class SeismicCase(CaseBase):
             for n in ("probability_factor", "importance_level", "earthquake_design_category", "spectrum")
             if self.given(n)
         ] + (["design_working_life"] if self.given("design_working_life") else [])
-        if self.code != "en1998-1":
-            as_only += [n for n in ("importance_factor", "damping") if self.given(n)]
-        else:
-            as_only += ["annual_probability"] if self.annual_probability is not None else []
+        own = codes.code(self.code).case_fields
+        as_only += [n for n in ("importance_factor", "damping", "annual_probability") if self.given(n) and n not in own]
         if as_only:
             raise ValueError(f"{', '.join(as_only)}: not fields of code {self.code}")
         if self.code == "ts1170.5" and self.site.location is not None and self.annual_probability is None:

@@ -42,20 +42,6 @@ DOCUMENTS: tuple[Document, ...] = (
         ("AS 1170.4–2007", "AS 1170.4-2007", "AS 1170.4"),
     ),
     Document(
-        "ts1170.5",
-        "TS 1170.5:2025, Structural design actions — Part 5: Earthquake actions — New Zealand (Technical "
-        "Specification). Standards New Zealand, 2025. Table 3.1 site parameters as published by GNS Science "
-        "(GNS-Science/TS1170.5-SDP, deliverables/v2/TS1170-5_Table3-1_2025.csv).",
-        ("TS 1170.5:2025", "TS 1170.5"),
-    ),
-    Document(
-        "en1998-1",
-        "EN 1998-1:2004, Eurocode 8: Design of structures for earthquake resistance — Part 1: General rules, "
-        "seismic actions and rules for buildings. CEN, 2004. Nationally Determined Parameters at their "
-        "recommended values unless a sheet says otherwise.",
-        ("EN 1998-1:2004", "EN 1998-1"),
-    ),
-    Document(
         "as1170.0",
         "AS/NZS 1170.0:2002, Structural design actions — Part 0: General principles. "
         "Standards Australia / Standards New Zealand, 2002.",
@@ -103,6 +89,16 @@ DOCUMENTS: tuple[Document, ...] = (
         ("Biggs",),
     ),
 )
+
+
+def _seismic_codes() -> tuple[Document, ...]:
+    """The documents of the pluggable seismic codes (provisions.seismic), after the registry above."""
+    from actions_cli.provisions import seismic
+
+    return tuple(Document(key, citation, names) for key, citation, names in seismic.documents())
+
+
+DOCUMENTS = DOCUMENTS + _seismic_codes()
 BY_KEY = {d.key: d for d in DOCUMENTS}
 
 _PAPER_SECTION = re.compile(r"^(Section|Sec\.|Figures?) \d")

@@ -1,4 +1,4 @@
-"""A seismic case under a code other than AS 1170.4 (``code:`` ts1170.5, en1998-1): one path
+"""A seismic case under a code other than AS 1170.4 (``code:`` of provisions.seismic): one path
 for every code behind the interface of :mod:`actions_cli.provisions.seismic`.
 
 solve: the code's hazard, elastic site spectrum (A–V–D), period and equivalent static method,
@@ -86,9 +86,8 @@ def _inputs(sheet: CaseSheet, case: SeismicCase, result: CodeResult) -> None:
     if case.annual_probability is not None:
         p = case.annual_probability
         sheet.given_text("P", "annual probability of exceedance", f"1/{1 / p:.6g} ({p:.6g})")
-    for name in ("importance_factor", "damping"):
-        if case.code == "en1998-1":
-            _given_field(sheet, case, name, name, "given" if case.given(name) else "default")
+    for name in (n for n in result.code.case_fields if n != "annual_probability"):
+        _given_field(sheet, case, name, name, "given" if case.given(name) else "default")
     st = case.structure
     if st is not None and st.levels is not None:
         text = "; ".join(f"{i + 1}: {lv.height:g} m, {lv.weight / 1e3:g} kN" for i, lv in enumerate(st.levels))

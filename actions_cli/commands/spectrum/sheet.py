@@ -434,9 +434,9 @@ def _site_code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult, c:
 
     replay(sheet, c.log, report=False, prefix="Code overlay: ")
     spec = c.spectrum
-    if case.code != "en1998-1" and not math.isclose(case.damping, 0.05):
+    if not math.isclose(case.damping, spec.damping):
         sheet.warn(
-            f"The {spec.label} spectrum is 5 % damped; the record's spectra are computed at ζ = "
+            f"The {spec.label} spectrum is {spec.damping * 100:g} % damped; the record's spectra are computed at ζ = "
             f"{case.damping * 100:g} %: the ratios compare different dampings."
         )
     rows = []

@@ -69,7 +69,7 @@ class CodeSpectrum:
 
 @dataclass(frozen=True)
 class SiteCodeSpectrum:
-    """The elastic site spectrum of a pluggable seismic code (``code:`` ts1170.5, en1998-1) on the
+    """The elastic site spectrum of a pluggable seismic code (``code:`` other than as1170.4) on the
     grid and at the requested periods, with the code's steps (provisions.seismic)."""
 
     log: codes.Log

@@ -140,6 +140,8 @@ class ElasticSpectrum:
     t2: float
     pga: float | None
     construct: str
+    #: the damping ratio the spectrum is for (5 % unless the code corrects for the case's damping)
+    damping: float = 0.05
     #: the spectrum as a piecewise formula and its arguments at a period (for the step at T1)
     piecewise: Piecewise | None = None
     arguments: Callable[[float], dict[str, Any]] | None = None
@@ -176,6 +178,10 @@ class SeismicCode:
     equivalent_static: Callable[[Any, ElasticSpectrum, float, Log], StaticActions | None]
     scope: str = ""
     built_in: str = ""
+    #: the document the code's steps cite: (key, full citation, the names steps cite it by)
+    document: tuple[str, str, tuple[str, ...]] = ("", "", ())
+    #: the case's own fields the code reads besides site and structure (listed as inputs)
+    case_fields: tuple[str, ...] = ()
 
 
 # ---------------------------------------------------------------------------------------
@@ -246,3 +252,8 @@ NAMES: tuple[str, ...] = (DEFAULT, "ts1170.5", "en1998-1")
 def code(name: str) -> SeismicCode:
     """The seismic code of a ``code:`` value other than the default."""
     return _codes()[name]
+
+
+def documents() -> list[tuple[str, str, tuple[str, ...]]]:
+    """The documents the pluggable codes cite, in registry order (for the references list)."""
+    return [c.document for c in _codes().values()]

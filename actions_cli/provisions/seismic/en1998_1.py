@@ -494,6 +494,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
             "and the constant displacement range is Dmax = Vmax·TD/2π beyond; below TB the spectrum rises "
             "from ag·S to the plateau (Eq. 3.2). Eq. (3.5) is given to T = 4 s."
         ),
+        damping=case.damping,
         piecewise=ELASTIC_SPECTRUM,
         arguments=lambda t: _spectrum_arguments(h, t),
     )
@@ -581,4 +582,12 @@ CODE = SeismicCode(
     built_in=(
         "Tables 3.2 and 3.3 (recommended S, TB, TC, TD), η (Eq. 3.6), β = 0.2; agR, γI and q are given by the user"
     ),
+    document=(
+        "en1998-1",
+        "EN 1998-1:2004, Eurocode 8: Design of structures for earthquake resistance — Part 1: General rules, "
+        "seismic actions and rules for buildings. CEN, 2004. Nationally Determined Parameters at their "
+        "recommended values unless a sheet says otherwise.",
+        ("EN 1998-1:2004", "EN 1998-1"),
+    ),
+    case_fields=("importance_factor", "damping"),
 )

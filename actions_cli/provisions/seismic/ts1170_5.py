@@ -374,4 +374,12 @@ CODE = SeismicCode(
         "structural factors, near-fault and basin adjustments, the vertical spectrum, the period rule (give T1)."
     ),
     built_in=f"Table 3.1 ({DATA_SOURCE}): PGA, Sa,s, Tc, Td, M, D for its locations, 1/25 … 1/2500, classes I–VI",
+    document=(
+        "ts1170.5",
+        "TS 1170.5:2025, Structural design actions — Part 5: Earthquake actions — New Zealand (Technical "
+        "Specification). Standards New Zealand, 2025. Table 3.1 site parameters as published by GNS Science "
+        "(GNS-Science/TS1170.5-SDP, deliverables/v2/TS1170-5_Table3-1_2025.csv).",
+        ("TS 1170.5:2025", "TS 1170.5"),
+    ),
+    case_fields=("annual_probability",),
 )
