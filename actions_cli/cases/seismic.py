@@ -316,6 +316,10 @@ class Spectrum(Strict):
         return self
 
 
+#: The site of a seismic case (and of the spectrum command's overlay): the model of its code.
+SiteModel = Site | TsSite | EnSite
+
+
 class SeismicImpact(Strict):
     """An impact on the seismic structure (the unified view, paper Table 2)."""
 
@@ -343,7 +347,7 @@ class SeismicCase(CaseBase):
     ] = as1170_4.DEFAULT_EDITION
     """Edition of AS 1170.4 (code: as1170.4): 2007+A2 (default) or 2024 (no 2024 value is built in:
     give site.hazard_factor)."""
-    site: Site | TsSite | EnSite
+    site: SiteModel
     """The site: for as1170.4 location or hazard_factor and subsoil_class; for ts1170.5 location
     (Table 3.1) or pga, sas, tc, td, and site_class; for en1998-1 ground_type, reference_pga and
     spectrum_type."""

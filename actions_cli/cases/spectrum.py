@@ -33,7 +33,7 @@ from pydantic_core import PydanticCustomError
 from actions_cli import records, units
 from actions_cli.cases.base import DAMPING_USUAL, CaseBase, OneOf, Strict, Text, lookup, quantity
 from actions_cli.cases.impact import PeriodRange, Projectile, Target
-from actions_cli.cases.seismic import SITE_MODELS, AnnualProbability, EnSite, Ratio, Site, TsSite
+from actions_cli.cases.seismic import SITE_MODELS, AnnualProbability, Ratio, Site, SiteModel
 from actions_cli.errors import shown
 from actions_cli.provisions import as1170_4
 from actions_cli.provisions import seismic as codes
@@ -259,7 +259,7 @@ class SpectrumCase(CaseBase):
     baseline: Baseline = "none"
     code: Literal[codes.NAMES] = codes.DEFAULT  # type: ignore[valid-type]
     """Seismic code of the site overlay: as1170.4 (default), ts1170.5 or en1998-1 (as in `actions seismic`)."""
-    site: Site | TsSite | EnSite | None = None
+    site: SiteModel | None = None
     """The site of the code overlay, as in `actions seismic` for the code."""
     annual_probability: AnnualProbability = None
     importance_factor: Ratio = 1.0
@@ -314,10 +314,10 @@ class SpectrumCase(CaseBase):
         if self.annual_probability is not None and self.site is None:
             overlay = "AS 1170.4" if self.code == codes.DEFAULT else self.code
             raise ValueError(f"'annual_probability' belongs to the {overlay} overlay: give 'site' too")
-        if self.code != "en1998-1" and self.given("importance_factor"):
-            raise ValueError("'importance_factor' belongs to the en1998-1 overlay (code: en1998-1)")
-        if self.code == "en1998-1" and self.annual_probability is not None:
-            raise ValueError("'annual_probability' is not a field of the en1998-1 overlay (agR is given)")
+        own = codes.code(self.code).case_fields if self.code != codes.DEFAULT else ("annual_probability",)
+        foreign = [n for n in ("importance_factor", "annual_probability") if self.given(n) and n not in own]
+        if foreign:
+            raise ValueError(f"{', '.join(foreign)}: not a field of the {self.code} overlay")
         if self.code == "ts1170.5" and getattr(self.site, "location", None) is not None:
             if self.annual_probability is None:
                 raise ValueError(
