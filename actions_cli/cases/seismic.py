@@ -1,6 +1,7 @@
-"""The `actions seismic` case: earthquake actions to AS 1170.4–2007 (DESIGN.md, "seismic").
+"""The `actions seismic` case: earthquake actions to AS 1170.4–2007 (README, "seismic"), or
+under another seismic code (``code:``, README "Other seismic codes").
 
-Fields (SI floats after parsing; see DESIGN.md for the YAML form)::
+Fields of ``code: as1170.4`` (the default; SI floats after parsing; the README gives the YAML form)::
 
     site:            location (Table 3.2) or hazard_factor; subsoil_class Ae..Ee;
                      minimum_hazard_factor (default true: the Amendment 2 floor Z ≥ 0.08)
@@ -12,6 +13,11 @@ Fields (SI floats after parsing; see DESIGN.md for the YAML form)::
                      performance_factor Sp (default 1); seismic_weight; levels
     spectrum:        model as1170.4 (default) or trilinear with fa and fv; periods
     impact:          projectile (as in `actions impact`), target_mass (default Wt/g)
+    edition:         2007+A2 (default) or 2024 (no 2024 value built in: give site.hazard_factor)
+
+Under ``code: ts1170.5`` the site is a :class:`TsSite`, under ``code: en1998-1`` an
+:class:`EnSite` (with importance_factor, damping and structure.behaviour_factor); the code's
+fields are checked here and every AS 1170.4 field is refused.
 
 Look-ups that can fail on bad input (unknown location, class, system; a probability not in
 Table 3.1; importance level 4 without a probability) are made here, so that the error is

@@ -1,4 +1,4 @@
-"""The seismic command's results: key, label and reporting unit, declared once (DESIGN.md)."""
+"""The seismic command's results: key, label and reporting unit, declared once (README, "seismic")."""
 
 from __future__ import annotations
 

@@ -1,8 +1,8 @@
 """Seismic codes behind one interface, chosen by a case's ``code:``.
 
-A seismic code is one module here (``as1170_4``, ``en1998_1``, ``ts1170_5``, ``nzs1170_5``)
-holding a :class:`SeismicCode`: its name (the ``code:`` value), its title with edition, the
-documents it cites, and four functions —
+A seismic code is one module here (``en1998_1``, ``ts1170_5``) holding a :class:`SeismicCode`:
+its name (the ``code:`` value), its title with edition, the document it cites, its own case
+fields, and four functions —
 
 * ``hazard(case, log)``: the site parameters and the probability (a :class:`Hazard`);
 * ``spectrum(case, hazard, log)``: the elastic site spectrum with its A–V–D parameters
@@ -16,7 +16,11 @@ evaluated, or a table look-up, a given value or a rule), which the seismic comma
 its sheet without computing anything again; this layer knows no sheet. ``case`` is the
 validated case model, read by attribute only (provisions import no case model).
 
-A fourth code is one more module and one line in :data:`CODES`.
+A further code is one more module here, its name in :data:`NAMES` and its module in
+``_codes``, and its site model in :mod:`actions_cli.cases.seismic` (``SITE_MODELS``,
+``SiteModel``). The default code, AS 1170.4 (:mod:`actions_cli.provisions.as1170_4`), keeps the
+seismic command's own path, whose sheet records that standard's steps one by one (earthquake
+design category, Table 2.1, the trilinear comparison), as before codes were pluggable.
 """
 
 from __future__ import annotations
