@@ -121,6 +121,16 @@ DOCUMENTS: tuple[Document, ...] = (
         ("AS 3600:2018", "AS 3600"),
     ),
 )
+
+
+def _seismic_codes() -> tuple[Document, ...]:
+    """The documents of the pluggable seismic codes (provisions.seismic), after the registry above."""
+    from actions_cli.provisions import seismic
+
+    return tuple(Document(key, citation, names) for key, citation, names in seismic.documents())
+
+
+DOCUMENTS = DOCUMENTS + _seismic_codes()
 BY_KEY = {d.key: d for d in DOCUMENTS}
 
 _PAPER_SECTION = re.compile(r"^(Section|Sec\.|Figures?) \d")

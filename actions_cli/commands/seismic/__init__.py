@@ -44,7 +44,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands.seismic import hazard, spectrum
+from actions_cli.commands.seismic import codes, hazard, spectrum
 from actions_cli.commands.seismic._common import CORNER_NOTE, EDITION_NOTE
 from actions_cli.commands.seismic.figures import add_figures
 from actions_cli.commands.seismic.inputs import record_inputs
@@ -52,6 +52,7 @@ from actions_cli.commands.seismic.results import RESULTS
 from actions_cli.commands.seismic.structure import Structure, il1_exempt, record_structure, solve_structure
 from actions_cli.commands.seismic.unified import UnifiedView, record_unified, solve_unified
 from actions_cli.provisions import as1170_4
+from actions_cli.provisions import seismic as seismic_codes
 from actions_cli.results import reporting_units
 from actions_cli.sheet import CaseSheet
 
@@ -94,6 +95,11 @@ def _model_text(case: SeismicCase, edc: str | None) -> str:
             text += "; equivalent static analysis (Cl 6.2–6.3)"
     if case.impact is not None:
         text += "; unified view with an impact on the structure (Sec. 6, Table 2)"
+    if case.edition != as1170_4.DEFAULT_EDITION:
+        return (
+            f"{text}. Edition selected: {as1170_4.EDITION_2024}, with the hazard factor given and the "
+            f"other steps as in {as1170_4.EDITION} (no 2024 value could be confirmed)"
+        )
     return f"{text}. Edition: {as1170_4.EDITION}; {as1170_4.NOT_IMPLEMENTED_EDITION} is not implemented"
 
 
@@ -107,8 +113,11 @@ class SeismicResult:
     unified: UnifiedView | None  # the impact on the same structure (a case with `impact:`)
 
 
-def solve(case: SeismicCase) -> SeismicResult:
-    """The seismic case's values (pure: no sheet)."""
+def solve(case: SeismicCase) -> SeismicResult | codes.CodeResult:
+    """The seismic case's values (pure: no sheet); a case under another code than AS 1170.4
+    is solved through the seismic-code interface (:mod:`.codes`)."""
+    if case.code != seismic_codes.DEFAULT:
+        return codes.solve(case)
     h = hazard.solve_hazard(case)
     site = spectrum.solve_spectrum(case, h.kpz)
     structure = solve_structure(case, site.spec, h.kpz) if case.structure is not None else None
@@ -118,10 +127,20 @@ def solve(case: SeismicCase) -> SeismicResult:
     return SeismicResult(h, site, structure, unified)
 
 
-def record(sheet: CaseSheet, case: SeismicCase, result: SeismicResult) -> CaseSheet:
+def record(sheet: CaseSheet, case: SeismicCase, result: SeismicResult | codes.CodeResult) -> CaseSheet:
     """Lay the solved seismic case out on ``sheet``."""
+    if isinstance(result, codes.CodeResult):
+        return codes.record(sheet, case, result)
     record_inputs(sheet, case)
-    sheet.notes.append(EDITION_NOTE)
+    if case.edition == as1170_4.DEFAULT_EDITION:
+        sheet.notes.append(EDITION_NOTE)
+    else:
+        sheet.notes.append(as1170_4.EDITION_2024_NOTE)
+        sheet.warn(
+            f"Edition {as1170_4.EDITION_2024} selected: no value specific to it is built in (none could be "
+            "confirmed); Z is as given and every other step applies AS 1170.4–2007 including Amendment 2: "
+            "check each against the 2024 edition."
+        )
     sheet.notes.append(
         f"Site sub-soil class {case.site.subsoil_class} as stated by the user (Cl 4.2 classification not encoded)."
     )

@@ -1,4 +1,4 @@
-"""The seismic command's results: key, label and reporting unit, declared once (the README lists them)."""
+"""The seismic command's results: key, label and reporting unit, declared once (README, "seismic")."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ RESULTS = declare(
     ResultSpec("hazard_factor", "Hazard design factor Z", ""),
     ResultSpec("probability_factor", "Probability factor kp", ""),
     ResultSpec("kpz", "kpZ", "", design_action=True),
+    ResultSpec("peak_ground_acceleration", "Peak ground acceleration PGA", "g0", "m/s**2", design_action=True),
     ResultSpec("max_acceleration", "Maximum spectral acceleration Amax", "g0", "m/s**2"),
     ResultSpec("max_velocity", "Maximum spectral velocity Vmax", "mm/s", "m/s"),
     ResultSpec("max_displacement", "Maximum spectral displacement Dmax", "mm", "m"),
@@ -40,6 +41,7 @@ RESULTS = declare(
 
 SUMMARY_KEYS = (
     "kpz",
+    "peak_ground_acceleration",  # codes other than as1170.4
     "period",
     "spectral_acceleration",
     "earthquake_design_category",
@@ -47,4 +49,16 @@ SUMMARY_KEYS = (
     "base_shear",
     "impact_reaction_force",  # the unified view (cases with impact:) only
     "governing_action",
+)
+
+#: What page 1 lists as the design actions of a seismic case, in this order (where the sheet
+#: gives them): the earthquake design category, kpZ, the design coefficient Cd, the base shear
+#: and the storey (level) forces, which act at the level heights of structure.levels.
+DESIGN_ACTIONS = (
+    "earthquake_design_category",
+    "kpz",
+    "peak_ground_acceleration",
+    "design_coefficient",
+    "base_shear",
+    "level_forces",
 )
