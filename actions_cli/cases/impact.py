@@ -177,3 +177,15 @@ class ImpactCase(CaseBase):
                 "'sweep.projectile_period' or a soft projectile (stiffness or period)"
             )
         return self
+
+    @model_validator(mode="after")
+    def _multi_mode_needs_softness(self):
+        member = self.target.member
+        if member is not None and member.analysis == "multi-mode" and not self.projectile.is_soft:
+            raise ValueError(
+                "target.member.analysis: a multi-mode analysis needs a soft projectile: with rigid contact a "
+                "projectile on a continuous member has no finite answer (the contact force is an impulse and "
+                "the member's response does not converge as modes are added); give the projectile's contact "
+                "'stiffness' or 'period', or use 'analysis: single-mode'"
+            )
+        return self

@@ -14,6 +14,10 @@ Fields (SI after parsing)::
     added_mass:     superimposed mass per length moving with the member (default 0)
     lumped_masses:  [{at, mass}] point masses on the member (0 <= at <= L)
     effective_mass: rayleigh (default) | modal | both
+    analysis:       single-mode (default: the member as one mass on a spring) | multi-mode
+                    (`actions impact` only: the member's modes in a time history with the
+                    projectile, actions_cli.mechanics.multimode)
+    modes:          auto (default) | N, the modes of a multi-mode analysis
 
 Every problem is reported with the key it concerns (``member.impact_at``,
 ``member.section.thickness``, ``member.material``).
@@ -23,7 +27,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
@@ -44,6 +48,7 @@ NEAR_SUPPORT = 1e-6
 
 MATERIALS = ("steel", "concrete", "timber")
 EFFECTIVE_MASS = ("rayleigh", "modal", "both")
+ANALYSES = ("single-mode", "multi-mode")
 
 Length = quantity("length", gt=0)
 Position = quantity("length", ge=0)
@@ -251,6 +256,14 @@ class Member(Strict):
     added_mass: AddedMass = 0.0
     lumped_masses: list[LumpedMass] = Field(default_factory=list, max_length=50)
     effective_mass: Literal[EFFECTIVE_MASS] = "rayleigh"  # type: ignore[valid-type]
+    analysis: Literal[ANALYSES] = "single-mode"  # type: ignore[valid-type]
+    modes: Literal["auto"] | Annotated[int, Field(ge=1, le=200, strict=True)] = "auto"
+
+    @model_validator(mode="after")
+    def _modes_for_multi_mode(self):
+        if self.given("modes") and self.analysis != "multi-mode":
+            raise ValueError("'modes' is for a multi-mode analysis: give 'analysis: multi-mode' or drop 'modes'")
+        return self
 
     @field_validator("impact_at")
     @classmethod

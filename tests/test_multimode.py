@@ -1,0 +1,202 @@
+"""The multi-mode member impact (actions_cli.mechanics.multimode) against independent solutions:
+a scipy solve_ivp time integration of the full finite-element model written here, the
+single-mode engine (one mode), the static solution (a very soft projectile), the energy balance
+(ζ = 0) and the dynamic equilibrium of the member at every instant."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.linalg as sl
+from scipy.integrate import simpson, solve_ivp
+
+from actions_cli.mechanics import beams, contact, modes, multimode
+
+EI = 200e9 * 86.4e-6  # N·m², I = 86.4×10⁶ mm⁴, E = 200 GPa
+MU = 7850.0 * 5210e-6  # kg/m, A = 5210 mm², ρ = 7850 kg/m³
+L = 6.0
+
+
+def _hermite(h):
+    k = (
+        np.array(
+            [
+                [12, 6 * h, -12, 6 * h],
+                [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                [-12, -6 * h, 12, -6 * h],
+                [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+            ]
+        )
+        / h**3
+    )
+    m = (
+        h
+        / 420
+        * np.array(
+            [
+                [156, 22 * h, 54, -13 * h],
+                [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                [54, 13 * h, 156, -22 * h],
+                [-13 * h, -3 * h * h, -22 * h, 4 * h * h],
+            ]
+        )
+    )
+    return EI * k, MU * m
+
+
+def full_fe_reference(support, a, m, k, zeta, v0, elements=12, after=0.15, samples=30000):
+    """The full finite-element model (every degree of freedom, modal damping ζ in all its modes)
+    with an elastic contact spring, integrated by solve_ivp (DOP853) to separation and on through
+    the free vibration; forces by equilibrium of the member under the contact and inertia forces."""
+    x = np.linspace(0.0, L, elements + 1)
+    nd = 2 * x.size
+    K, M, els = np.zeros((nd, nd)), np.zeros((nd, nd)), []
+    for e in range(elements):
+        ke, me = _hermite(x[e + 1] - x[e])
+        s = slice(2 * e, 2 * e + 4)
+        K[s, s] += ke
+        M[s, s] += me
+        els.append((ke, me))
+    held = {"pinned-pinned": [0, nd - 2], "cantilever": [0, 1]}[support]
+    free = np.array([d for d in range(nd) if d not in held])
+    Kf, Mf = K[np.ix_(free, free)], M[np.ix_(free, free)]
+    w2, Phi = sl.eigh(Kf, Mf)
+    C = Mf @ Phi @ np.diag(2 * zeta * np.sqrt(w2)) @ Phi.T @ Mf
+    ia = int(np.flatnonzero(free == 2 * round(a / L * elements))[0])
+    nf, Minv = free.size, np.linalg.inv(Mf)
+
+    def system(in_contact):
+        A = np.zeros((2 * nf + 2, 2 * nf + 2))
+        A[: nf + 1, nf + 1 :] = np.eye(nf + 1)
+        A[nf + 1 : 2 * nf + 1, :nf] = -Minv @ Kf
+        A[nf + 1 : 2 * nf + 1, nf + 1 : 2 * nf + 1] = -Minv @ C
+        if in_contact:  # N = k (x_p − u_a): +N on the member at a, −N on the projectile
+            A[nf + 1 : 2 * nf + 1, nf] += Minv[:, ia] * k
+            A[nf + 1 : 2 * nf + 1, ia] -= Minv[:, ia] * k
+            A[2 * nf + 1, nf] -= k / m
+            A[2 * nf + 1, ia] += k / m
+        return A
+
+    A1, A0 = system(True), system(False)
+    y0 = np.zeros(2 * nf + 2)
+    y0[2 * nf + 1] = v0
+
+    def separation(t, y):
+        return y[nf] - y[ia]
+
+    separation.terminal, separation.direction = True, -1
+    opts = {"method": "DOP853", "rtol": 1e-8, "atol": 1e-12, "dense_output": True}
+    s1 = solve_ivp(lambda t, y: A1 @ y, (0.0, 1.0), y0, events=separation, **opts)
+    ts = s1.t_events[0][0]
+    s2 = solve_ivp(lambda t, y: A0 @ y, (ts, ts + after), s1.y_events[0][0], **opts)
+    t = np.linspace(0.0, ts + after, samples)
+    Y = np.where(t <= ts, s1.sol(np.minimum(t, ts)), s2.sol(np.maximum(t, ts)))
+    u, xp, ud = Y[:nf], Y[nf], Y[nf + 1 : 2 * nf + 1]
+    N = np.where(t <= ts, k * (xp - u[ia]), 0.0)
+    F = np.zeros((nf, t.size))
+    F[ia] = N
+    udd = Minv @ (F - C @ ud - Kf @ u)
+    us = np.linalg.solve(Kf, F - Mf @ udd)  # the member's state under the contact and inertia forces
+    U, Acc = np.zeros((nd, t.size)), np.zeros((nd, t.size))
+    U[free], Acc[free] = us, udd
+    trans = [d for d in held if d % 2 == 0]
+    R = -(K[trans] @ U + M[trans] @ Acc)
+    moment = []
+    for e, (ke, me) in enumerate(els):
+        f = ke @ U[2 * e : 2 * e + 4] + me @ Acc[2 * e : 2 * e + 4]
+        if e == 0:
+            moment.append(-f[1])
+        moment.append(f[3])
+    return {"N": N.max(), "R": np.abs(R).max(axis=1), "M": np.abs(np.array(moment)).max(axis=1), "x": x}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("support, a", [("pinned-pinned", 3.0), ("pinned-pinned", 1.5), ("cantilever", 6.0)])
+def test_against_full_finite_element_time_integration(support, a):
+    ref = full_fe_reference(support, a, 20.0, 5e5, 0.02, 10.0)
+    fe = multimode.member_fe(support, EI, MU, L, a)
+    run = multimode.select_modes(fe, "auto", 20.0, 5e5, 1.0, 0.02, 10.0).used
+    assert run.contact_force == pytest.approx(ref["N"], rel=0.01)
+    np.testing.assert_allclose(run.reactions, ref["R"], rtol=0.01)
+    assert run.max_moment == pytest.approx(ref["M"].max(), rel=0.01)
+    envelope = np.maximum(run.moment_max, -run.moment_min)
+    np.testing.assert_allclose(np.interp(ref["x"], fe.x, envelope), ref["M"], atol=0.01 * ref["M"].max())
+
+
+def test_reference_beam_of_the_brief():
+    """20 kg at 10 m/s, k = 500 kN/m, ν = 1 at midspan, ζ = 2 %: the independent fine-mesh values
+    29.6 kN (contact), 59.4 kN·m (moment); reactions 29.0 kN (this solve_ivp reference, 12 elements:
+    29.03 kN)."""
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 3.0)
+    run = multimode.select_modes(fe, "auto", 20.0, 5e5, 1.0, 0.02, 10.0).used
+    assert run.contact_force == pytest.approx(29.6e3, rel=0.005)
+    assert run.max_moment == pytest.approx(59.4e3, rel=0.005)
+    assert run.max_moment_at == pytest.approx(3.0)
+    np.testing.assert_allclose(run.reactions, 29.03e3, rtol=0.002)
+
+
+@pytest.mark.parametrize("nu", [1.0, 0.6])
+def test_one_mode_is_the_single_mode_engine(nu):
+    """Without the static correction one mode is the modal idealisation (M₁, K₁) of the single-mode engine."""
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 2.0)
+    mode = modes.fundamental_mode("pinned-pinned", EI, MU, L, 2.0)
+    run = multimode.multimode_impact(fe, 1, 20.0, 5e5, nu, 0.03, 10.0, static_correction=False)
+    sdof = contact.hysteretic_contact(20.0, 5e5, mode.mass, mode.stiffness, 0.03, 10.0, nu)
+    assert run.contact_force == pytest.approx(sdof.contact_force, rel=1e-7)
+    assert run.displacement == pytest.approx(sdof.displacement, rel=1e-7)
+
+
+def test_one_mode_with_static_correction_is_a_series_contact_spring():
+    """With the static correction (ν = 1) the modes left out are a spring in series with the contact."""
+    fe = multimode.member_fe("cantilever", EI, MU, L, 4.0)
+    r_a = fe.flexibility - fe.phi_a[0] ** 2 / fe.omega[0] ** 2
+    M1, K1 = 1.0 / fe.phi_a[0] ** 2, fe.omega[0] ** 2 / fe.phi_a[0] ** 2
+    run = multimode.multimode_impact(fe, 1, 20.0, 5e5, 1.0, 0.02, 10.0)
+    sdof = contact.hysteretic_contact(20.0, 5e5 / (1.0 + 5e5 * r_a), M1, K1, 0.02, 10.0, 1.0)
+    assert run.contact_force == pytest.approx(sdof.contact_force, rel=1e-7)
+
+
+@pytest.mark.parametrize("support, a", [("pinned-pinned", 2.0), ("fixed-fixed", 1.5), ("propped", 4.0)])
+def test_very_soft_projectile_tends_to_the_static_solution(support, a):
+    """Tm ≫ T1: the member responds statically to the contact force (Roark's point-load cases)."""
+    fe = multimode.member_fe(support, EI, MU, L, a)
+    m = 200.0
+    k = m * (2 * np.pi / (60 * 2 * np.pi / fe.omega[0])) ** 2  # Tm = 60 T1
+    run = multimode.multimode_impact(fe, 4, m, k, 1.0, 0.05, 0.5)
+    static = beams.point_load_effects(support, run.contact_force, L, a)
+    np.testing.assert_allclose(run.reactions, np.abs(static.reactions), rtol=0.01)
+    assert run.max_moment == pytest.approx(abs(static.max_moment), rel=0.01)
+
+
+def test_energy_balance_undamped():
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 2.5)
+    m, k, v0 = 20.0, 5e5, 10.0
+    run = multimode.multimode_impact(fe, 6, m, k, 1.0, 0.0, v0, duration=0.08)
+    t = np.linspace(0.0, 0.08, 2001)
+    th = run.time_history(t)
+    w = fe.omega[:6][:, None]
+    modal = 0.5 * (th["q_dot"] ** 2 + w**2 * th["q"] ** 2).sum(axis=0)
+    vp = np.gradient(th["x_projectile"], t)
+    r_a = fe.flexibility - np.sum(fe.phi_a[:6] ** 2 / fe.omega[:6] ** 2)
+    spring = 0.5 * th["contact_force"] ** 2 * (1.0 / k + r_a)  # contact spring and the modes left out
+    total = 0.5 * m * vp**2 + modal + spring
+    np.testing.assert_allclose(total[5:-5], 0.5 * m * v0**2, rtol=2e-4)
+
+
+def test_reactions_and_inertia_balance_the_contact_force():
+    """At every instant ΣR + ∫μẅ dx = N (the inertia integrated here from the nodal accelerations)."""
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 1.5)
+    run = multimode.multimode_impact(fe, 5, 20.0, 5e5, 0.7, 0.02, 10.0)
+    t = np.linspace(0.0, run.end_time, 400)
+    th = run.time_history(t)
+    w_dd = fe.node_shapes[:5].T @ th["q_ddot"]  # node × time
+    inertia = MU * simpson(w_dd, x=fe.x, axis=0)
+    np.testing.assert_allclose(
+        th["reactions"].sum(axis=0) + inertia, th["contact_force"], atol=2e-3 * run.contact_force
+    )
+
+
+def test_undamped_free_vibration_fails_loudly():
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 3.0)
+    with pytest.raises(contact.IncompleteRunError, match="undamped"):
+        multimode.multimode_impact(fe, 3, 20.0, 5e5, 1.0, 0.0, 10.0)
