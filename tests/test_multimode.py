@@ -17,7 +17,7 @@ MU = 7850.0 * 5210e-6  # kg/m, A = 5210 mm², ρ = 7850 kg/m³
 L = 6.0
 
 
-def _hermite(h):
+def _hermite(h, EI=EI, mu=MU):
     k = (
         np.array(
             [
@@ -41,23 +41,27 @@ def _hermite(h):
             ]
         )
     )
-    return EI * k, MU * m
+    return EI * k, mu * m
 
 
-def full_fe_reference(support, a, m, k, zeta, v0, elements=12, after=0.15, samples=30000):
+HELD = {"pinned-pinned": (0, -2), "cantilever": (0, 1), "propped": (0, 1, -2), "fixed-fixed": (0, 1, -2, -1)}
+
+
+def full_fe_reference(support, a, m, k, zeta, v0, nu=1.0, EI=EI, mu=MU, L=L, elements=12, duration=0.2, samples=30000):
     """The full finite-element model (every degree of freedom, modal damping ζ in all its modes)
-    with an elastic contact spring, integrated by solve_ivp (DOP853) to separation and on through
-    the free vibration; forces by equilibrium of the member under the contact and inertia forces."""
+    with the bilinear hysteretic contact (loading k, unloading k/ν² from δmax(1 − ν²)), integrated
+    by solve_ivp (DOP853) phase by phase to separation and on through the free vibration; forces
+    by equilibrium of the member under the contact and inertia forces."""
     x = np.linspace(0.0, L, elements + 1)
     nd = 2 * x.size
     K, M, els = np.zeros((nd, nd)), np.zeros((nd, nd)), []
     for e in range(elements):
-        ke, me = _hermite(x[e + 1] - x[e])
+        ke, me = _hermite(x[e + 1] - x[e], EI, mu)
         s = slice(2 * e, 2 * e + 4)
         K[s, s] += ke
         M[s, s] += me
         els.append((ke, me))
-    held = {"pinned-pinned": [0, nd - 2], "cantilever": [0, 1]}[support]
+    held = sorted(d % nd for d in HELD[support])
     free = np.array([d for d in range(nd) if d not in held])
     Kf, Mf = K[np.ix_(free, free)], M[np.ix_(free, free)]
     w2, Phi = sl.eigh(Kf, Mf)
@@ -65,34 +69,66 @@ def full_fe_reference(support, a, m, k, zeta, v0, elements=12, after=0.15, sampl
     ia = int(np.flatnonzero(free == 2 * round(a / L * elements))[0])
     nf, Minv = free.size, np.linalg.inv(Mf)
 
-    def system(in_contact):
+    def system(kc):  # N = kc (δ − δ0), δ = x_p − u_a: +N on the member at a, −N on the projectile
         A = np.zeros((2 * nf + 2, 2 * nf + 2))
         A[: nf + 1, nf + 1 :] = np.eye(nf + 1)
         A[nf + 1 : 2 * nf + 1, :nf] = -Minv @ Kf
         A[nf + 1 : 2 * nf + 1, nf + 1 : 2 * nf + 1] = -Minv @ C
-        if in_contact:  # N = k (x_p − u_a): +N on the member at a, −N on the projectile
-            A[nf + 1 : 2 * nf + 1, nf] += Minv[:, ia] * k
-            A[nf + 1 : 2 * nf + 1, ia] -= Minv[:, ia] * k
-            A[2 * nf + 1, nf] -= k / m
-            A[2 * nf + 1, ia] += k / m
-        return A
+        A[nf + 1 : 2 * nf + 1, nf] += Minv[:, ia] * kc
+        A[nf + 1 : 2 * nf + 1, ia] -= Minv[:, ia] * kc
+        A[2 * nf + 1, nf] -= kc / m
+        A[2 * nf + 1, ia] += kc / m
+        b = np.zeros(2 * nf + 2)
+        b[nf + 1 : 2 * nf + 1] = -Minv[:, ia] * kc
+        b[2 * nf + 1] = kc / m
+        return A, b  # y' = A y + b·δ0
 
-    A1, A0 = system(True), system(False)
-    y0 = np.zeros(2 * nf + 2)
-    y0[2 * nf + 1] = v0
+    def crossing(row, offset, sense):
+        def fun(t, y):
+            return row @ y + offset
 
-    def separation(t, y):
-        return y[nf] - y[ia]
+        fun.terminal, fun.direction = True, sense
+        return fun
 
-    separation.terminal, separation.direction = True, -1
+    delta, rate = np.zeros(2 * nf + 2), np.zeros(2 * nf + 2)
+    delta[nf], delta[ia], rate[2 * nf + 1], rate[nf + 1 + ia] = 1.0, -1.0, 1.0, -1.0
     opts = {"method": "DOP853", "rtol": 1e-8, "atol": 1e-12, "dense_output": True}
-    s1 = solve_ivp(lambda t, y: A1 @ y, (0.0, 1.0), y0, events=separation, **opts)
-    ts = s1.t_events[0][0]
-    s2 = solve_ivp(lambda t, y: A0 @ y, (ts, ts + after), s1.y_events[0][0], **opts)
-    t = np.linspace(0.0, ts + after, samples)
-    Y = np.where(t <= ts, s1.sol(np.minimum(t, ts)), s2.sol(np.maximum(t, ts)))
-    u, xp, ud = Y[:nf], Y[nf], Y[nf + 1 : 2 * nf + 1]
-    N = np.where(t <= ts, k * (xp - u[ia]), 0.0)
+    y = np.zeros(2 * nf + 2)
+    y[2 * nf + 1] = v0
+    pieces, t0, state, d_max = [], 0.0, "load", 0.0  # pieces: (t0, t1, solution, kc, δ0)
+    while t0 < duration:
+        dp = d_max * (1 - nu**2)
+        if state == "load":
+            kc, d0 = k, 0.0
+            events = {"apart": crossing(delta, -dp, -1)}
+            if nu < 1:
+                events["unload"] = crossing(rate, 0.0, -1)
+        elif state == "unload":
+            kc, d0 = k / nu**2, dp
+            events = {"apart": crossing(delta, -dp, -1), "load": crossing(delta, -d_max, 1)}
+        else:
+            kc, d0 = 0.0, 0.0
+            events = {"contact": crossing(delta, -dp, 1)}
+        A, b = system(kc)
+        sol = solve_ivp(
+            lambda t, y, A=A, b=b, d0=d0: A @ y + b * d0, (t0, duration), y, events=list(events.values()), **opts
+        )
+        pieces.append((t0, sol.t[-1], sol.sol, kc, d0))
+        t0, y = sol.t[-1], sol.y[:, -1]
+        if sol.status == 1:
+            fired = [name for name, te in zip(events, sol.t_events, strict=True) if te.size]
+            state = fired[0]
+            if state == "unload":
+                d_max = float(delta @ y)
+            if state == "contact":
+                state = "load" if d_max == 0.0 or nu == 1 else "unload"
+    t = np.linspace(0.0, duration, samples)
+    Y, N = np.zeros((2 * nf + 2, t.size)), np.zeros(t.size)
+    for t0, t1, sol, kc, d0 in pieces:
+        sel = (t >= t0) & (t <= t1)
+        Y[:, sel] = sol(t[sel])
+        N[sel] = kc * (Y[nf, sel] - Y[ia, sel] - d0)
+    u, ud = Y[:nf], Y[nf + 1 : 2 * nf + 1]
     F = np.zeros((nf, t.size))
     F[ia] = N
     udd = Minv @ (F - C @ ud - Kf @ u)
@@ -107,7 +143,13 @@ def full_fe_reference(support, a, m, k, zeta, v0, elements=12, after=0.15, sampl
         if e == 0:
             moment.append(-f[1])
         moment.append(f[3])
-    return {"N": N.max(), "R": np.abs(R).max(axis=1), "M": np.abs(np.array(moment)).max(axis=1), "x": x}
+    return {
+        "N": N.max(),
+        "R": np.abs(R).max(axis=1),
+        "M": np.abs(np.array(moment)).max(axis=1),
+        "x": x,
+        "w": np.abs(u[ia]).max(),
+    }
 
 
 @pytest.mark.slow

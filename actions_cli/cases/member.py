@@ -257,7 +257,10 @@ class Member(Strict):
     lumped_masses: list[LumpedMass] = Field(default_factory=list, max_length=50)
     effective_mass: Literal[EFFECTIVE_MASS] = "rayleigh"  # type: ignore[valid-type]
     analysis: Literal[ANALYSES] = "single-mode"  # type: ignore[valid-type]
+    """single-mode (default): the member as one mass on a spring; multi-mode (`actions impact`, a soft
+    projectile): its modes in a time history with the projectile."""
     modes: Literal["auto"] | Annotated[int, Field(ge=1, le=200, strict=True)] = "auto"
+    """Modes of a multi-mode analysis: auto (default: added until the peaks change by less than 1 %) or a number."""
 
     @model_validator(mode="after")
     def _modes_for_multi_mode(self):

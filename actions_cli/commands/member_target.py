@@ -99,7 +99,12 @@ def record_member(sheet: CaseSheet, member: Member, solution: MemberSolution, bo
             lambda: _shapes_figure(member, solution),
         )
     )
-    if solution.higher_modes:
+    if solution.higher_modes and member.analysis == "multi-mode":
+        sheet.warn(
+            f"Higher modes matter for this impact (Unified model, Section 6): {'; '.join(solution.higher_modes)}. "
+            "The multi-mode analysis below includes them; its reactions and moments enter the design values."
+        )
+    elif solution.higher_modes:
         sheet.warn(
             f"Higher modes matter for this impact (Unified model, Section 6): {'; '.join(solution.higher_modes)}. "
             "Both idealisations are shown; a single-mode model of the member is crude here — check the member "

@@ -84,6 +84,17 @@ DOCUMENTS: tuple[Document, ...] = (
         ("Nigam & Jennings (1969), Bull. Seism. Soc. Am. 59(2), 909–922", "Nigam & Jennings"),
     ),
     Document(
+        "clough-penzien",
+        "R. W. Clough and J. Penzien, Dynamics of Structures, 2nd ed. McGraw-Hill, New York, 1993.",
+        ("Clough & Penzien",),
+    ),
+    Document(
+        "chopra",
+        "A. K. Chopra, Dynamics of Structures: Theory and Applications to Earthquake Engineering, 5th ed. "
+        "Pearson, 2017.",
+        ("Chopra",),
+    ),
+    Document(
         "biggs",
         "J. M. Biggs, Introduction to Structural Dynamics. McGraw-Hill, New York, 1964.",
         ("Biggs",),

@@ -15,6 +15,7 @@ from actions_cli.commands import member_target
 from actions_cli.mechanics.member_target import Idealisation, MemberSolution
 from actions_cli.sheet import CaseSheet, Quantity
 
+from . import multimode as multimode_impact
 from . import record as impact_record
 from . import solve as impact_solve
 from .results import RESULTS
@@ -31,6 +32,7 @@ class MemberImpactResult:
     D: float  # envelope design displacement [m]
     F: float  # envelope design reaction [N]
     effects: member_target.Effects
+    multimode: multimode_impact.MultiModeResult | None = None  # member.analysis: multi-mode
 
     @property
     def governing_run(self) -> tuple[Idealisation, impact_solve.ImpactResult]:
@@ -56,7 +58,11 @@ def solve(case: ImpactCase) -> MemberImpactResult:
     F = runs[governing][1].design.F
     m = solution.model
     effects = member_target.solve_effects(m.support, F, m.L, m.a)
-    return MemberImpactResult(solution, runs, governing, A, D, F, effects)
+    multi = None
+    if member.analysis == "multi-mode":
+        v0 = runs[governing][1].momentum.v0
+        multi = multimode_impact.solve(case, solution, effects, v0)
+    return MemberImpactResult(solution, runs, governing, A, D, F, effects, multi)
 
 
 def record(sheet: CaseSheet, case: ImpactCase, result: MemberImpactResult) -> CaseSheet:
@@ -71,6 +77,8 @@ def record(sheet: CaseSheet, case: ImpactCase, result: MemberImpactResult) -> Ca
         _envelope(sheet, result)
     sheet.report(member_target.RESULTS["target_mass"], ideal.M)
     member_target.record_effects(sheet, result.effects)
+    if result.multimode is not None:
+        multimode_impact.record(sheet, result.multimode)
     sheet.solution = result
     return sheet
 

@@ -1,0 +1,276 @@
+"""``member.analysis: multi-mode``: the member's modes in a time history with the projectile
+(:mod:`actions_cli.mechanics.multimode`), and the design support reactions and moment as the
+envelope of the equivalent static values and the multi-mode ones.
+
+:func:`solve` → :class:`MultiModeResult` (SI, no sheet) → :func:`record`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from actions_cli.cases.impact import ImpactCase
+from actions_cli.commands import member_target
+from actions_cli.errors import CalculationError
+from actions_cli.mechanics import multimode
+from actions_cli.mechanics.contact import IncompleteRunError
+from actions_cli.mechanics.member_target import MemberSolution
+from actions_cli.sheet import CaseSheet, FigureSpec, Quantity, Table
+
+from . import solve as impact_solve
+from .results import RESULTS
+
+METHOD = (
+    "Modal superposition of the member's finite-element modes with modal damping, the projectile on the "
+    "contact law, solved exactly phase by phase (Clough & Penzien, Dynamics of Structures, 2nd ed., 1993; "
+    "Chopra, Dynamics of Structures, 5th ed., 2017)"
+)
+FORCES = (
+    "Mode-acceleration method: the member in equilibrium under the contact force and its inertia forces at "
+    "every instant (Clough & Penzien, Dynamics of Structures, 2nd ed., 1993)"
+)
+MULTI = "multi-mode"
+STATIC = "equivalent static"
+
+
+@dataclass(frozen=True)
+class MultiModeResult:
+    """The multi-mode analysis and the design envelope (SI).
+
+    ``reactions`` / ``reactions_governing`` the design reaction at each support and which model
+    gives it; ``max_moment``, ``max_moment_at``, ``moment_governing`` likewise for the moment.
+    """
+
+    fe: multimode.MemberFE
+    selection: multimode.ModeSelection
+    zeta: float
+    residual_flexibility: float
+    static: member_target.Effects
+    reactions: tuple[float, ...]
+    reactions_governing: tuple[str, ...]
+    max_moment: float
+    max_moment_at: float
+    moment_governing: str
+
+    @property
+    def run(self) -> multimode.ModalRun:
+        return self.selection.used
+
+
+def solve(case: ImpactCase, solution: MemberSolution, static: member_target.Effects, v0: float) -> MultiModeResult:
+    """The multi-mode analysis of the member and the envelope with the equivalent static effects (pure)."""
+    member = case.target.member
+    assert member is not None
+    p, m = case.projectile, solution.model
+    _, k = impact_solve.projectile_period(p)
+    assert k is not None  # the case refuses a hard projectile with a multi-mode analysis
+    zeta = case.target.damping
+    fe = multimode.member_fe(m.support, m.EI, m.mu, m.L, m.a, m.lumped)
+    try:
+        selection = multimode.select_modes(
+            fe, member.modes, p.mass, k, p.restitution, zeta, v0, case.time_history.duration
+        )
+    except (IncompleteRunError, ValueError) as exc:
+        raise CalculationError(f"multi-mode analysis of the member: {exc}; no peak is reported") from None
+    run = selection.used
+    n = run.modes
+    r_a = fe.flexibility - float(np.sum(fe.phi_a[:n] ** 2 / fe.omega[:n] ** 2))
+    static_r = [abs(r) for r in static.loads.reactions]
+    reactions = tuple(max(s, d) for s, d in zip(static_r, run.reactions, strict=True))
+    governing = tuple(MULTI if d > s else STATIC for s, d in zip(static_r, run.reactions, strict=True))
+    static_m = abs(static.loads.max_moment)
+    if run.max_moment > static_m:
+        moment, at, moment_governing = run.max_moment, run.max_moment_at, MULTI
+    else:
+        moment, at, moment_governing = static_m, static.loads.max_moment_at, STATIC
+    return MultiModeResult(
+        fe, selection, zeta, max(r_a, 0.0), static, reactions, governing, moment, at, moment_governing
+    )
+
+
+def record(sheet: CaseSheet, result: MultiModeResult) -> None:
+    """The modes, the convergence, the multi-mode peaks and the design envelope, each a step."""
+    run, fe, sel = result.run, result.fe, result.selection
+    n = run.modes
+    sheet.given_text(r"\text{analysis}", "member analysis", "multi-mode")
+    sheet.given_text(r"n_{modes}", "modes of the multi-mode analysis", "auto" if sel.auto else str(n))
+    sheet.given(r"\zeta", "modal damping ratio, the same in every mode (the target's damping)", result.zeta, "")
+    sheet.tables.append(
+        Table(
+            f"Modes of the member used (the {n} lowest that move at the impact point)",
+            "Hermite finite-element modes (Przemieniecki, Theory of Matrix Structural Analysis, 1968); effective "
+            "mass 1/φᵢ(a)² and share φᵢ(a)²/(ωᵢ² · 1/K) of the static flexibility at a (Chopra, Dynamics of "
+            "Structures, 5th ed., 2017: modal contribution factors)",
+            ["mode", "period T (s)", "ω (rad/s)", "share of the static flexibility at a", "effective mass at a (kg)"],
+            [
+                [
+                    str(i + 1),
+                    f"{fe.periods[i]:.4g}",
+                    f"{fe.omega[i]:.4g}",
+                    f"{fe.share[i]:.4f}",
+                    f"{fe.effective_mass[i]:.4g}",
+                ]
+                for i in range(n)
+            ],
+        )
+    )
+    sheet.record(  # the eigen solution and the static flexibility of the finite-element model
+        "Static flexibility at the impact point of the modes left out (static correction)",
+        "Mode-acceleration method (Clough & Penzien, Dynamics of Structures, 2nd ed., 1993); the modes above "
+        "act as a spring in series with the contact",
+        r"r_a = \frac{1}{K} - \sum_{i=1}^{n} \frac{\phi_i(a)^2}{\omega_i^2}",
+        Quantity.from_si(result.residual_flexibility, "m/N", "mm/kN"),
+    )
+    labels = [f"R_{j + 1} (kN)" for j in range(run.reactions.size)]
+    sheet.tables.append(
+        Table(
+            "Convergence of the multi-mode peaks with the number of modes",
+            "This sheet's rule (modes: auto): modes added until the contact force, every reaction and the largest "
+            f"moment change by less than {multimode.CONVERGENCE:.0%}",
+            ["modes", "contact force (kN)", *labels, "largest moment (kN·m)", "largest change"],
+            [
+                [
+                    str(r.modes),
+                    f"{r.contact_force / 1e3:.4g}",
+                    *[f"{v / 1e3:.4g}" for v in r.reactions],
+                    f"{r.max_moment / 1e3:.4g}",
+                    "—" if i == 0 else f"{sel.change(i):.2%}",
+                ]
+                for i, r in enumerate(sel.runs)
+            ],
+        )
+    )
+    what = "converged" if sel.auto else "as given"
+    sheet.record(  # the count of the run used
+        "Number of modes used",
+        "This sheet's rule (modes: auto): the fewest modes whose peaks changed by less than "
+        f"{multimode.CONVERGENCE:.0%} from one mode fewer",
+        "n",
+        Quantity(float(n), ""),
+        note=f"{what}; modes with a node at the impact point are not excited and are not counted",
+    )
+    sheet.report(RESULTS["modal_modes"], float(n))
+    note = (
+        f"modal damping ζ = {result.zeta:.3g} in every mode; the run ends {run.end_time:.4g} s after first contact, "
+        "once the projectile cannot return and the free vibration's energy bound is below every peak"
+    )
+    sheet.record(  # the exact time history's peak
+        "Peak contact force, multi-mode",
+        METHOD,
+        r"N_{max}",
+        Quantity.from_si(run.contact_force, "N", "kN"),
+        note=note,
+    )
+    sheet.report(RESULTS["modal_contact_force"], run.contact_force)
+    sheet.record(  # the same run
+        "Largest displacement at the impact point, multi-mode",
+        METHOD,
+        r"w_{max}(a)",
+        Quantity.from_si(run.displacement, "m", "mm"),
+    )
+    sheet.report(RESULTS["modal_displacement"], run.displacement)
+    sheet.record(  # the same run, by the mode-acceleration method
+        "Largest support reactions (from the first support), multi-mode",
+        FORCES,
+        r"R_{j,max}",
+        [Quantity.from_si(float(r), "N", "kN") for r in run.reactions],
+        note="each the largest magnitude at that support over the whole time history",
+    )
+    sheet.report(RESULTS["modal_support_reactions"], [float(r) for r in run.reactions])
+    sheet.record(  # the same run
+        "Largest bending moment along the member, multi-mode",
+        FORCES,
+        r"\max_{x,t}|M(x,t)|",
+        Quantity.from_si(run.max_moment, "N*m", "kN*m"),
+        note=f"at x = {run.max_moment_at:.4g} m",
+    )
+    sheet.report(RESULTS["modal_max_moment"], run.max_moment)
+    sheet.report(RESULTS["modal_max_moment_at"], run.max_moment_at)
+    sheet.record(  # the same run
+        "Largest shear along the member, multi-mode",
+        FORCES,
+        r"\max_{x,t}|V(x,t)|",
+        Quantity.from_si(run.max_shear, "N", "kN"),
+        note=f"at x = {run.max_shear_at:.4g} m",
+    )
+    sheet.report(RESULTS["modal_shear"], run.max_shear)
+    _envelope(sheet, result)
+    sheet.figures.append(
+        FigureSpec(
+            "target-member-envelopes",
+            "Multi-mode envelopes of the bending moment and shear along the member (largest and smallest over "
+            "the time history), with the equivalent static diagrams of the design force",
+            lambda: _envelopes_figure(result),
+        )
+    )
+    sheet.figures.append(
+        FigureSpec(
+            "target-member-histories",
+            "Multi-mode time histories of the contact force and the support reactions",
+            lambda: _histories_figure(result),
+        )
+    )
+
+
+def _envelope(sheet: CaseSheet, result: MultiModeResult) -> None:
+    """The design reactions and moment: the envelope of the equivalent static and multi-mode values."""
+    run, static = result.run, result.static.loads
+    sheet.record(  # a rule: the larger of two values
+        "Design support reactions: the envelope of the equivalent static and multi-mode reactions",
+        "Design rule of this sheet: the envelope of the models it runs",
+        r"R_j = \max(|R_{j,static}|,\ R_{j,max})",
+        [Quantity.from_si(r, "N", "kN") for r in result.reactions],
+        note="; ".join(f"R_{j + 1}: {g}" for j, g in enumerate(result.reactions_governing)),
+    )
+    sheet.record(  # a rule: the larger of two values
+        "Design bending moment: the envelope of the equivalent static and multi-mode moments",
+        "Design rule of this sheet: the envelope of the models it runs",
+        r"M = \max(|M_{static}|,\ \max_{x,t}|M(x,t)|)",
+        Quantity.from_si(result.max_moment, "N*m", "kN*m"),
+        note=f"{result.moment_governing} governs, at x = {result.max_moment_at:.4g} m",
+    )
+    for j, (s, d) in enumerate(zip(static.reactions, run.reactions, strict=True)):
+        if abs(s) < d:
+            sheet.warn(
+                f"The equivalent static reaction at support {j + 1} ({abs(s) / 1e3:.4g} kN) is below the multi-mode "
+                f"one ({d / 1e3:.4g} kN): the design uses the multi-mode value."
+            )
+    if abs(static.max_moment) < run.max_moment:
+        sheet.warn(
+            f"The equivalent static moment ({abs(static.max_moment) / 1e3:.4g} kN·m) is below the multi-mode one "
+            f"({run.max_moment / 1e3:.4g} kN·m at x = {run.max_moment_at:.4g} m): the design uses the multi-mode value."
+        )
+    sheet.report(member_target.EFFECT_RESULTS["support_reactions"], list(result.reactions))
+    sheet.report(member_target.EFFECT_RESULTS["max_moment"], result.max_moment)
+    sheet.report(member_target.EFFECT_RESULTS["max_moment_at"], result.max_moment_at)
+
+
+def _envelopes_figure(result: MultiModeResult) -> str:
+    from actions_cli.report.figures import multimode as figure
+
+    run, fe, st = result.run, result.fe, result.static
+    x = fe.x
+    return figure.envelopes_figure(
+        figure.EnvelopesData(
+            x=x,
+            moment_max=run.moment_max,
+            moment_min=run.moment_min,
+            shear_x=fe.shear_x,
+            shear_max=run.shear_max,
+            shear_min=run.shear_min,
+            static_moment=st.F * fe.moment_N,
+            static_shear=st.F * fe.shear_N,
+            a=fe.a,
+        )
+    )
+
+
+def _histories_figure(result: MultiModeResult) -> str:
+    from actions_cli.report.figures import multimode as figure
+
+    run = result.run
+    t = np.linspace(0.0, run.end_time, 1201)
+    th = run.time_history(t)
+    return figure.histories_figure(figure.HistoriesData(t, th["contact_force"], th["reactions"]))
