@@ -242,3 +242,73 @@ def test_undamped_free_vibration_fails_loudly():
     fe = multimode.member_fe("pinned-pinned", EI, MU, L, 3.0)
     with pytest.raises(contact.IncompleteRunError, match="undamped"):
         multimode.multimode_impact(fe, 3, 20.0, 5e5, 1.0, 0.0, 10.0)
+
+
+MEMBER = (
+    "{support: simply-supported, length: 6 m, impact_at: 3 m, material: steel, "
+    "section: {shape: properties, second_moment: 86.4e6 mm^4, area: 5210 mm^2}%s}"
+)
+
+
+@pytest.mark.parametrize(
+    "projectile, member, fragments",
+    [
+        (
+            "{mass: 20 kg, velocity: 10 m/s, restitution: 1}",
+            MEMBER % ", analysis: multi-mode",
+            ["target.member.analysis", "needs a soft projectile", "no finite answer", "'stiffness' or 'period'"],
+        ),
+        (
+            "{mass: 20 kg, velocity: 10 m/s, restitution: 1, stiffness: 500 kN/m}",
+            MEMBER % ", modes: 4",
+            ["cases[0].target.member", "'modes' is for a multi-mode analysis"],
+        ),
+        (
+            "{mass: 20 kg, velocity: 10 m/s, restitution: 1, stiffness: 500 kN/m}",
+            MEMBER % ", analysis: multi-mode, modes: 0",
+            ["cases[0].target.member.modes"],
+        ),
+    ],
+    ids=["hard-projectile", "modes-without-multi-mode", "zero-modes"],
+)
+def test_bad_multi_mode_input_exits_2(tmp_path, cli, projectile, member, fragments):
+    from conftest import assert_rejected
+
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        f"command: impact\ncases:\n  - name: c\n    projectile: {projectile}\n    target: {{member: {member}}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "reports"
+    assert_rejected(cli("impact", path, "-o", out), path, out, fragments)
+
+
+def test_pier_collision_member_refuses_multi_mode(tmp_path, cli):
+    from conftest import assert_rejected
+
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        "command: pier-collision\ncases:\n  - name: c\n"
+        "    vehicle: {mass: 30 t, speed: 90 km/h, stiffness: 300 kN/m}\n"
+        "    pier: {member: {support: cantilever, length: 6 m, impact_at: 1.2 m, material: steel, "
+        "section: {shape: circular, diameter: 900 mm}, analysis: multi-mode}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "reports"
+    assert_rejected(cli("pier-collision", path, "-o", out), path, out, ["multi-mode analysis is for `actions impact`"])
+
+
+def test_multi_mode_sheet_design_values_are_the_envelope(cli, tmp_path):
+    """The beam example: static reactions F/2 below the multi-mode ones (warned), static moment above."""
+    import json
+
+    from conftest import EXAMPLES
+
+    result = cli("impact", EXAMPLES / "impact" / "multi-mode-soft-projectile-on-beam.yaml", "--json", "-o", tmp_path)
+    data = json.JSONDecoder().raw_decode(result.stdout)[0]
+    case = data["cases"][0] if "cases" in data else data
+    res = case["results"]
+    modal = [r["value"] for r in res["modal_support_reactions"]]
+    assert [r["value"] for r in res["support_reactions"]] == modal
+    assert res["max_moment"]["value"] > res["modal_max_moment"]["value"]
+    assert sum("below the multi-mode one" in w for w in case["warnings"]) == 2

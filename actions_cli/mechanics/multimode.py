@@ -95,7 +95,8 @@ class MemberFE:
     Influence rows (one column per quantity): ``*_N`` the static effect of a unit force at a,
     ``*_modes`` (mode × quantity) the effect of a unit modal acceleration q̈ᵢ (its inertia forces).
     Quantities: ``moment`` at the nodes (N·m, sagging under the load positive), ``shear`` at the
-    element ends (N, at ``shear_x``), ``reactions`` at the translational supports, from the first.
+    element ends (N, at ``shear_x``; at the first support the static shear is the reaction),
+    ``reactions`` (the force of the member on each translational support, from the first).
     """
 
     support: str
@@ -196,6 +197,7 @@ def member_fe(support: str, EI: float, mu: float, L: float, a: float, lumped=(),
     reactions = -(K[translational] @ u + M[translational] @ acc)  # force of the member on each support
     inertia = M[0::2].sum(axis=0) @ acc[:, 1:]  # the translational rigid-body vector's work: ∫μẅ + Σmᵢẅᵢ
     sign = 1.0 if moments[i_a, 0] >= 0 or support == "cantilever" else -1.0
+    shear_sign = 1.0 if shears[0, 0] >= 0 else -1.0  # the static shear at the first support is its reaction
     full = np.zeros((ndof, Phi.shape[1]))
     full[free] = Phi
     return MemberFE(
@@ -209,8 +211,8 @@ def member_fe(support: str, EI: float, mu: float, L: float, a: float, lumped=(),
         moment_N=sign * moments[:, 0],
         moment_modes=sign * moments[:, 1:].T,
         shear_x=np.repeat(x, 2)[1:-1],
-        shear_N=shears[:, 0],
-        shear_modes=shears[:, 1:].T,
+        shear_N=shear_sign * shears[:, 0],
+        shear_modes=shear_sign * shears[:, 1:].T,
         reactions_N=reactions[:, 0],
         reactions_modes=reactions[:, 1:].T,
         inertia_modes=inertia,
