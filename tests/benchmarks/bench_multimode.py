@@ -54,22 +54,23 @@ def ivp_same_model(fe, n, m, k, zeta, v0, t_end):
     return float(np.max(np.maximum(ke * (xp - pa @ q), 0.0)))
 
 
+def auto(support, EI, mu, L, a, m, k, zeta, v0):
+    """A multi-mode case with auto modes, from the member's geometry: the modes and every run."""
+    fe = multimode.member_fe(support, EI, mu, L, a)
+    return multimode.select_modes(fe, "auto", m, k, 1.0, zeta, v0)
+
+
 def main():
-    for name, (support, EI, mu, L, a, m, k, zeta, v0) in CASES.items():
-
-        def auto():
-            fe = multimode.member_fe(support, EI, mu, L, a)
-            return multimode.select_modes(fe, "auto", m, k, 1.0, zeta, v0)
-
-        t_auto = best_time(auto)
-        selection = auto()
-        run = selection.used
-        fe = run.fe
-        t_run = best_time(lambda: multimode.multimode_impact(fe, run.modes, m, k, 1.0, zeta, v0))
-        t_ivp = best_time(lambda: ivp_same_model(fe, run.modes, m, k, zeta, v0, run.end_time), repeat=2)
-        N_ivp = ivp_same_model(fe, run.modes, m, k, zeta, v0, run.end_time)
+    for name, case in CASES.items():
+        m, k, zeta, v0 = case[5:]
+        t_auto = best_time(lambda case=case: auto(*case))
+        run = auto(*case).used
+        fe, n = run.fe, run.modes
+        t_run = best_time(lambda: multimode.multimode_impact(fe, n, m, k, 1.0, zeta, v0))  # noqa: B023
+        t_ivp = best_time(lambda: ivp_same_model(fe, n, m, k, zeta, v0, run.end_time), repeat=2)  # noqa: B023
+        N_ivp = ivp_same_model(fe, n, m, k, zeta, v0, run.end_time)
         print(
-            f"{name}: auto modes ({run.modes}) case / {TARGET} s target = {t_auto / TARGET:.2f}; "
+            f"{name}: auto modes ({n}) case / {TARGET} s target = {t_auto / TARGET:.2f}; "
             f"solve_ivp / engine (same modal model) = {t_ivp / t_run:.1f}; "
             f"contact force engine / solve_ivp = {run.contact_force / N_ivp:.6f}"
         )
