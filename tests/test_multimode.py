@@ -153,11 +153,14 @@ def full_fe_reference(support, a, m, k, zeta, v0, nu=1.0, EI=EI, mu=MU, L=L, ele
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("support, a", [("pinned-pinned", 3.0), ("pinned-pinned", 1.5), ("cantilever", 6.0)])
-def test_against_full_finite_element_time_integration(support, a):
-    ref = full_fe_reference(support, a, 20.0, 5e5, 0.02, 10.0)
+@pytest.mark.parametrize(
+    "support, a, nu",
+    [("pinned-pinned", 3.0, 1.0), ("pinned-pinned", 1.5, 1.0), ("cantilever", 6.0, 1.0), ("pinned-pinned", 2.0, 0.6)],
+)
+def test_against_full_finite_element_time_integration(support, a, nu):
+    ref = full_fe_reference(support, a, 20.0, 5e5, 0.02, 10.0, nu=nu)
     fe = multimode.member_fe(support, EI, MU, L, a)
-    run = multimode.select_modes(fe, "auto", 20.0, 5e5, 1.0, 0.02, 10.0).used
+    run = multimode.select_modes(fe, "auto", 20.0, 5e5, nu, 0.02, 10.0).used
     assert run.contact_force == pytest.approx(ref["N"], rel=0.01)
     np.testing.assert_allclose(run.reactions, ref["R"], rtol=0.01)
     assert run.max_moment == pytest.approx(ref["M"].max(), rel=0.01)

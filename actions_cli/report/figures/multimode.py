@@ -73,6 +73,7 @@ def histories_figure(data: HistoriesData) -> str:
                 r / 1e3,
                 color=CURVE_COLORS[j % len(CURVE_COLORS)],
                 lw=1.3,
+                ls="-" if j == 0 else "--",  # equal reactions (a symmetric case) stay both visible
                 label=f"reaction R{j + 1} (support {j + 1})",
             )
         ax.axhline(0.0, color=GREY, lw=0.8)
