@@ -1,0 +1,317 @@
+"""The multi-mode member impact (actions_cli.mechanics.multimode) against independent solutions:
+a scipy solve_ivp time integration of the full finite-element model written here, the
+single-mode engine (one mode), the static solution (a very soft projectile), the energy balance
+(ζ = 0) and the dynamic equilibrium of the member at every instant."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.linalg as sl
+from scipy.integrate import simpson, solve_ivp
+
+from actions_cli.mechanics import beams, contact, modes, multimode
+
+EI = 200e9 * 86.4e-6  # N·m², I = 86.4×10⁶ mm⁴, E = 200 GPa
+MU = 7850.0 * 5210e-6  # kg/m, A = 5210 mm², ρ = 7850 kg/m³
+L = 6.0
+
+
+def _hermite(h, EI=EI, mu=MU):
+    k = (
+        np.array(
+            [
+                [12, 6 * h, -12, 6 * h],
+                [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                [-12, -6 * h, 12, -6 * h],
+                [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+            ]
+        )
+        / h**3
+    )
+    m = (
+        h
+        / 420
+        * np.array(
+            [
+                [156, 22 * h, 54, -13 * h],
+                [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                [54, 13 * h, 156, -22 * h],
+                [-13 * h, -3 * h * h, -22 * h, 4 * h * h],
+            ]
+        )
+    )
+    return EI * k, mu * m
+
+
+HELD = {"pinned-pinned": (0, -2), "cantilever": (0, 1), "propped": (0, 1, -2), "fixed-fixed": (0, 1, -2, -1)}
+
+
+def full_fe_reference(support, a, m, k, zeta, v0, nu=1.0, EI=EI, mu=MU, L=L, elements=12, duration=0.2, samples=30000):
+    """The full finite-element model (every degree of freedom, modal damping ζ in all its modes)
+    with the bilinear hysteretic contact (loading k, unloading k/ν² from δmax(1 − ν²)), integrated
+    by solve_ivp (DOP853) phase by phase to separation and on through the free vibration; forces
+    by equilibrium of the member under the contact and inertia forces."""
+    x = np.linspace(0.0, L, elements + 1)
+    nd = 2 * x.size
+    K, M, els = np.zeros((nd, nd)), np.zeros((nd, nd)), []
+    for e in range(elements):
+        ke, me = _hermite(x[e + 1] - x[e], EI, mu)
+        s = slice(2 * e, 2 * e + 4)
+        K[s, s] += ke
+        M[s, s] += me
+        els.append((ke, me))
+    held = sorted(d % nd for d in HELD[support])
+    free = np.array([d for d in range(nd) if d not in held])
+    Kf, Mf = K[np.ix_(free, free)], M[np.ix_(free, free)]
+    w2, Phi = sl.eigh(Kf, Mf)
+    C = Mf @ Phi @ np.diag(2 * zeta * np.sqrt(w2)) @ Phi.T @ Mf
+    ia = int(np.flatnonzero(free == 2 * round(a / L * elements))[0])
+    nf, Minv = free.size, np.linalg.inv(Mf)
+
+    def system(kc):  # N = kc (δ − δ0), δ = x_p − u_a: +N on the member at a, −N on the projectile
+        A = np.zeros((2 * nf + 2, 2 * nf + 2))
+        A[: nf + 1, nf + 1 :] = np.eye(nf + 1)
+        A[nf + 1 : 2 * nf + 1, :nf] = -Minv @ Kf
+        A[nf + 1 : 2 * nf + 1, nf + 1 : 2 * nf + 1] = -Minv @ C
+        A[nf + 1 : 2 * nf + 1, nf] += Minv[:, ia] * kc
+        A[nf + 1 : 2 * nf + 1, ia] -= Minv[:, ia] * kc
+        A[2 * nf + 1, nf] -= kc / m
+        A[2 * nf + 1, ia] += kc / m
+        b = np.zeros(2 * nf + 2)
+        b[nf + 1 : 2 * nf + 1] = -Minv[:, ia] * kc
+        b[2 * nf + 1] = kc / m
+        return A, b  # y' = A y + b·δ0
+
+    def crossing(row, offset, sense):
+        def fun(t, y):
+            return row @ y + offset
+
+        fun.terminal, fun.direction = True, sense
+        return fun
+
+    delta, rate = np.zeros(2 * nf + 2), np.zeros(2 * nf + 2)
+    delta[nf], delta[ia], rate[2 * nf + 1], rate[nf + 1 + ia] = 1.0, -1.0, 1.0, -1.0
+    opts = {"method": "DOP853", "rtol": 1e-8, "atol": 1e-12, "dense_output": True}
+    y = np.zeros(2 * nf + 2)
+    y[2 * nf + 1] = v0
+    pieces, t0, state, d_max = [], 0.0, "load", 0.0  # pieces: (t0, t1, solution, kc, δ0)
+    while t0 < duration:
+        dp = d_max * (1 - nu**2)
+        if state == "load":
+            kc, d0 = k, 0.0
+            events = {"apart": crossing(delta, -dp, -1)}
+            if nu < 1:
+                events["unload"] = crossing(rate, 0.0, -1)
+        elif state == "unload":
+            kc, d0 = k / nu**2, dp
+            events = {"apart": crossing(delta, -dp, -1), "load": crossing(delta, -d_max, 1)}
+        else:
+            kc, d0 = 0.0, 0.0
+            events = {"contact": crossing(delta, -dp, 1)}
+        A, b = system(kc)
+        sol = solve_ivp(
+            lambda t, y, A=A, b=b, d0=d0: A @ y + b * d0, (t0, duration), y, events=list(events.values()), **opts
+        )
+        pieces.append((t0, sol.t[-1], sol.sol, kc, d0))
+        t0, y = sol.t[-1], sol.y[:, -1]
+        if sol.status == 1:
+            fired = [name for name, te in zip(events, sol.t_events, strict=True) if te.size]
+            state = fired[0]
+            if state == "unload":
+                d_max = float(delta @ y)
+            if state == "contact":
+                state = "load" if d_max == 0.0 or nu == 1 else "unload"
+    t = np.linspace(0.0, duration, samples)
+    Y, N = np.zeros((2 * nf + 2, t.size)), np.zeros(t.size)
+    for t0, t1, sol, kc, d0 in pieces:
+        sel = (t >= t0) & (t <= t1)
+        Y[:, sel] = sol(t[sel])
+        N[sel] = kc * (Y[nf, sel] - Y[ia, sel] - d0)
+    u, ud = Y[:nf], Y[nf + 1 : 2 * nf + 1]
+    F = np.zeros((nf, t.size))
+    F[ia] = N
+    udd = Minv @ (F - C @ ud - Kf @ u)
+    us = np.linalg.solve(Kf, F - Mf @ udd)  # the member's state under the contact and inertia forces
+    U, Acc = np.zeros((nd, t.size)), np.zeros((nd, t.size))
+    U[free], Acc[free] = us, udd
+    trans = [d for d in held if d % 2 == 0]
+    R = -(K[trans] @ U + M[trans] @ Acc)
+    moment = []
+    for e, (ke, me) in enumerate(els):
+        f = ke @ U[2 * e : 2 * e + 4] + me @ Acc[2 * e : 2 * e + 4]
+        if e == 0:
+            moment.append(-f[1])
+        moment.append(f[3])
+    return {
+        "N": N.max(),
+        "R": np.abs(R).max(axis=1),
+        "M": np.abs(np.array(moment)).max(axis=1),
+        "x": x,
+        "w": np.abs(u[ia]).max(),
+    }
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "support, a, nu",
+    [("pinned-pinned", 3.0, 1.0), ("pinned-pinned", 1.5, 1.0), ("cantilever", 6.0, 1.0), ("pinned-pinned", 2.0, 0.6)],
+)
+def test_against_full_finite_element_time_integration(support, a, nu):
+    ref = full_fe_reference(support, a, 20.0, 5e5, 0.02, 10.0, nu=nu)
+    fe = multimode.member_fe(support, EI, MU, L, a)
+    run = multimode.select_modes(fe, "auto", 20.0, 5e5, nu, 0.02, 10.0).used
+    assert run.contact_force == pytest.approx(ref["N"], rel=0.01)
+    np.testing.assert_allclose(run.reactions, ref["R"], rtol=0.01)
+    assert run.max_moment == pytest.approx(ref["M"].max(), rel=0.01)
+    envelope = np.maximum(run.moment_max, -run.moment_min)
+    np.testing.assert_allclose(np.interp(ref["x"], fe.x, envelope), ref["M"], atol=0.01 * ref["M"].max())
+
+
+def test_reference_beam_of_the_brief():
+    """20 kg at 10 m/s, k = 500 kN/m, ν = 1 at midspan, ζ = 2 %: the independent fine-mesh values
+    29.6 kN (contact), 59.4 kN·m (moment); reactions 29.0 kN (this solve_ivp reference, 12 elements:
+    29.03 kN)."""
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 3.0)
+    run = multimode.select_modes(fe, "auto", 20.0, 5e5, 1.0, 0.02, 10.0).used
+    assert run.contact_force == pytest.approx(29.6e3, rel=0.005)
+    assert run.max_moment == pytest.approx(59.4e3, rel=0.005)
+    assert run.max_moment_at == pytest.approx(3.0)
+    np.testing.assert_allclose(run.reactions, 29.03e3, rtol=0.002)
+
+
+@pytest.mark.parametrize("nu", [1.0, 0.6])
+def test_one_mode_is_the_single_mode_engine(nu):
+    """Without the static correction one mode is the modal idealisation (M₁, K₁) of the single-mode engine."""
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 2.0)
+    mode = modes.fundamental_mode("pinned-pinned", EI, MU, L, 2.0)
+    run = multimode.multimode_impact(fe, 1, 20.0, 5e5, nu, 0.03, 10.0, static_correction=False)
+    sdof = contact.hysteretic_contact(20.0, 5e5, mode.mass, mode.stiffness, 0.03, 10.0, nu)
+    assert run.contact_force == pytest.approx(sdof.contact_force, rel=1e-7)
+    assert run.displacement == pytest.approx(sdof.displacement, rel=1e-7)
+
+
+def test_one_mode_with_static_correction_is_a_series_contact_spring():
+    """With the static correction (ν = 1) the modes left out are a spring in series with the contact."""
+    fe = multimode.member_fe("cantilever", EI, MU, L, 4.0)
+    r_a = fe.flexibility - fe.phi_a[0] ** 2 / fe.omega[0] ** 2
+    M1, K1 = 1.0 / fe.phi_a[0] ** 2, fe.omega[0] ** 2 / fe.phi_a[0] ** 2
+    run = multimode.multimode_impact(fe, 1, 20.0, 5e5, 1.0, 0.02, 10.0)
+    sdof = contact.hysteretic_contact(20.0, 5e5 / (1.0 + 5e5 * r_a), M1, K1, 0.02, 10.0, 1.0)
+    assert run.contact_force == pytest.approx(sdof.contact_force, rel=1e-7)
+
+
+@pytest.mark.parametrize("support, a", [("pinned-pinned", 2.0), ("fixed-fixed", 1.5), ("propped", 4.0)])
+def test_very_soft_projectile_tends_to_the_static_solution(support, a):
+    """Tm ≫ T1: the member responds statically to the contact force (Roark's point-load cases)."""
+    fe = multimode.member_fe(support, EI, MU, L, a)
+    m = 200.0
+    k = m * (2 * np.pi / (60 * 2 * np.pi / fe.omega[0])) ** 2  # Tm = 60 T1
+    run = multimode.multimode_impact(fe, 4, m, k, 1.0, 0.05, 0.5)
+    static = beams.point_load_effects(support, run.contact_force, L, a)
+    np.testing.assert_allclose(run.reactions, np.abs(static.reactions), rtol=0.01)
+    assert run.max_moment == pytest.approx(abs(static.max_moment), rel=0.01)
+
+
+def test_energy_balance_undamped():
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 2.5)
+    m, k, v0 = 20.0, 5e5, 10.0
+    run = multimode.multimode_impact(fe, 6, m, k, 1.0, 0.0, v0, duration=0.08)
+    t = np.linspace(0.0, 0.08, 2001)
+    th = run.time_history(t)
+    w = fe.omega[:6][:, None]
+    modal = 0.5 * (th["q_dot"] ** 2 + w**2 * th["q"] ** 2).sum(axis=0)
+    vp = np.gradient(th["x_projectile"], t)
+    r_a = fe.flexibility - np.sum(fe.phi_a[:6] ** 2 / fe.omega[:6] ** 2)
+    spring = 0.5 * th["contact_force"] ** 2 * (1.0 / k + r_a)  # contact spring and the modes left out
+    total = 0.5 * m * vp**2 + modal + spring
+    np.testing.assert_allclose(total[5:-5], 0.5 * m * v0**2, rtol=2e-4)
+
+
+def test_reactions_and_inertia_balance_the_contact_force():
+    """At every instant ΣR + ∫μẅ dx = N (the inertia integrated here from the nodal accelerations)."""
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 1.5)
+    run = multimode.multimode_impact(fe, 5, 20.0, 5e5, 0.7, 0.02, 10.0)
+    t = np.linspace(0.0, run.end_time, 400)
+    th = run.time_history(t)
+    w_dd = fe.node_shapes[:5].T @ th["q_ddot"]  # node × time
+    inertia = MU * simpson(w_dd, x=fe.x, axis=0)
+    np.testing.assert_allclose(
+        th["reactions"].sum(axis=0) + inertia, th["contact_force"], atol=2e-3 * run.contact_force
+    )
+
+
+def test_undamped_free_vibration_fails_loudly():
+    fe = multimode.member_fe("pinned-pinned", EI, MU, L, 3.0)
+    with pytest.raises(contact.IncompleteRunError, match="undamped"):
+        multimode.multimode_impact(fe, 3, 20.0, 5e5, 1.0, 0.0, 10.0)
+
+
+MEMBER = (
+    "{support: simply-supported, length: 6 m, impact_at: 3 m, material: steel, "
+    "section: {shape: properties, second_moment: 86.4e6 mm^4, area: 5210 mm^2}%s}"
+)
+
+
+@pytest.mark.parametrize(
+    "projectile, member, fragments",
+    [
+        (
+            "{mass: 20 kg, velocity: 10 m/s, restitution: 1}",
+            MEMBER % ", analysis: multi-mode",
+            ["target.member.analysis", "needs a soft projectile", "no finite answer", "'stiffness' or 'period'"],
+        ),
+        (
+            "{mass: 20 kg, velocity: 10 m/s, restitution: 1, stiffness: 500 kN/m}",
+            MEMBER % ", modes: 4",
+            ["cases[0].target.member", "'modes' is for a multi-mode analysis"],
+        ),
+        (
+            "{mass: 20 kg, velocity: 10 m/s, restitution: 1, stiffness: 500 kN/m}",
+            MEMBER % ", analysis: multi-mode, modes: 0",
+            ["cases[0].target.member.modes"],
+        ),
+    ],
+    ids=["hard-projectile", "modes-without-multi-mode", "zero-modes"],
+)
+def test_bad_multi_mode_input_exits_2(tmp_path, cli, projectile, member, fragments):
+    from conftest import assert_rejected
+
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        f"command: impact\ncases:\n  - name: c\n    projectile: {projectile}\n    target: {{member: {member}}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "reports"
+    assert_rejected(cli("impact", path, "-o", out), path, out, fragments)
+
+
+def test_pier_collision_member_refuses_multi_mode(tmp_path, cli):
+    from conftest import assert_rejected
+
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        "command: pier-collision\ncases:\n  - name: c\n"
+        "    vehicle: {mass: 30 t, speed: 90 km/h, stiffness: 300 kN/m}\n"
+        "    pier: {member: {support: cantilever, length: 6 m, impact_at: 1.2 m, material: steel, "
+        "section: {shape: circular, diameter: 900 mm}, analysis: multi-mode}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "reports"
+    assert_rejected(cli("pier-collision", path, "-o", out), path, out, ["multi-mode analysis is for `actions impact`"])
+
+
+def test_multi_mode_sheet_design_values_are_the_envelope(cli, tmp_path):
+    """The beam example: static reactions F/2 below the multi-mode ones (warned), static moment above."""
+    import json
+
+    from conftest import EXAMPLES
+
+    result = cli("impact", EXAMPLES / "impact" / "multi-mode-soft-projectile-on-beam.yaml", "--json", "-o", tmp_path)
+    data = json.JSONDecoder().raw_decode(result.stdout)[0]
+    case = data["cases"][0] if "cases" in data else data
+    res = case["results"]
+    modal = [r["value"] for r in res["modal_support_reactions"]]
+    assert [r["value"] for r in res["support_reactions"]] == modal
+    assert res["max_moment"]["value"] > res["modal_max_moment"]["value"]
+    assert sum("below the multi-mode one" in w for w in case["warnings"]) == 2
