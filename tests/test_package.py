@@ -96,7 +96,7 @@ def test_cover_from_package_yaml_and_summary_of_every_case(examples_pdf):
     summary = "\n".join(pages[2:4])
     for name in ("Car on a bollard", "Yielding bracket", "Section 4 example", "Sandbag on a stiff bracket"):
         assert name in summary
-    assert "2382 kN" in summary  # heavy-lorry-stiff-pier: design force
+    assert "2383 kN" in summary  # heavy-lorry-stiff-pier: design force (2DOF reaction K·x + c·ẋ)
 
 
 def test_appendix_a_has_every_input_verbatim_with_its_hash(examples_pdf):
