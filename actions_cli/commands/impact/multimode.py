@@ -142,14 +142,18 @@ def record(sheet: CaseSheet, result: MultiModeResult) -> None:
             ],
         )
     )
-    what = "converged" if sel.auto else "as given"
+    rule = (
+        f"This sheet's rule (modes: auto): the fewest modes whose peaks changed by less than "
+        f"{multimode.CONVERGENCE:.0%} from one mode fewer"
+        if sel.auto
+        else "Given (modes: N)"
+    )
     sheet.record(  # the count of the run used
         "Number of modes used",
-        "This sheet's rule (modes: auto): the fewest modes whose peaks changed by less than "
-        f"{multimode.CONVERGENCE:.0%} from one mode fewer",
+        rule,
         "n",
         Quantity(float(n), ""),
-        note=f"{what}; modes with a node at the impact point are not excited and are not counted",
+        note="modes with a node at the impact point are not excited and are not counted",
     )
     sheet.report(RESULTS["modal_modes"], float(n))
     note = (
