@@ -315,3 +315,15 @@ def test_multi_mode_sheet_design_values_are_the_envelope(cli, tmp_path):
     assert [r["value"] for r in res["support_reactions"]] == modal
     assert res["max_moment"]["value"] > res["modal_max_moment"]["value"]
     assert sum("below the multi-mode one" in w for w in case["warnings"]) == 2
+
+
+def test_a_downward_projectile_s_weight_left_out_of_the_multi_mode_run_is_warned():
+    """The multi-mode phases carry no projectile weight: a dropped projectile's sheet says so, with m·g."""
+    from conftest import EXAMPLES
+
+    from actions_cli import runner
+
+    loaded = runner.load_file(EXAMPLES / "impact" / "multi-mode-canopy-cantilever.yaml", None)
+    (sheet,) = runner.compute(loaded)
+    weight = [w for w in sheet.warnings if "leaves out the downward projectile's weight" in w]
+    assert len(weight) == 1 and "m·g = 0.1471 kN" in weight[0]  # 15 kg × 9.80665 m/s²

@@ -13,6 +13,7 @@ import numpy as np
 
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands import member_target
+from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import CalculationError
 from actions_cli.mechanics import multimode
 from actions_cli.mechanics.contact import IncompleteRunError
@@ -53,6 +54,7 @@ class MultiModeResult:
     max_moment: float
     max_moment_at: float
     moment_governing: str
+    weight_left_out: float = 0.0  # a downward projectile's weight m·g, which the multi-mode phases do not carry (N)
 
     @property
     def run(self) -> multimode.ModalRun:
@@ -85,8 +87,9 @@ def solve(case: ImpactCase, solution: MemberSolution, static: member_target.Effe
         moment, at, moment_governing = run.max_moment, run.max_moment_at, MULTI
     else:
         moment, at, moment_governing = static_m, static.loads.max_moment_at, STATIC
+    weight = p.mass * STANDARD_GRAVITY if p.is_downward else 0.0
     return MultiModeResult(
-        fe, selection, zeta, max(r_a, 0.0), static, reactions, governing, moment, at, moment_governing
+        fe, selection, zeta, max(r_a, 0.0), static, reactions, governing, moment, at, moment_governing, weight
     )
 
 
@@ -97,6 +100,13 @@ def record(sheet: CaseSheet, result: MultiModeResult) -> None:
     sheet.given_text(r"\text{analysis}", "member analysis", "multi-mode")
     sheet.given_text(r"n_{modes}", "modes of the multi-mode analysis", "auto" if sel.auto else str(n))
     sheet.given(r"\zeta", "modal damping ratio, the same in every mode (the target's damping)", result.zeta, "")
+    if result.weight_left_out > 0.0:
+        sheet.warn(
+            f"The multi-mode time history leaves out the downward projectile's weight (m·g = "
+            f"{result.weight_left_out / 1e3:.4g} kN, {100 * result.weight_left_out / run.contact_force:.2g} % of "
+            "its peak contact force); the single-mode time history, which carries the weight in every phase, is "
+            "part of the design envelope. Where the weight matters, check the member for it separately."
+        )
     sheet.tables.append(
         Table(
             f"Modes of the member used (the {n} lowest that move at the impact point)",
