@@ -59,6 +59,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
 
 ALLOWED: dict[tuple[str, str], str] = {
     # (importer, imported): why
+    ("actions_cli", "actions_cli.api"): "the lazy attributes (from actions_cli import impact), loaded on first use",
     (
         "actions_cli.__main__",
         "actions_cli.cli",
