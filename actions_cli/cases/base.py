@@ -120,13 +120,12 @@ def describe(model: type[BaseModel]) -> None:
     for cls in reversed(model.__mro__):
         if isinstance(cls, type) and issubclass(cls, BaseModel) and cls is not BaseModel:
             docs.update(_attribute_docstrings(cls))
-    changed = False
     for name, field in model.model_fields.items():
         if field.description is None and name in docs:
             field.description = docs[name]
-            changed = True
-    if changed:
-        model.model_rebuild(force=True)
+    # always rebuilt, after the models inside it: a model whose own fields were described
+    # before still holds the schemas its sub-models had when it was first built
+    model.model_rebuild(force=True)
 
 
 def _limit_text(kind: str, x: float) -> str:
