@@ -16,6 +16,7 @@ from conftest import EXAMPLES
 from actions_cli import commands, runner
 from actions_cli.report import document
 from actions_cli.report.render import markdown
+from actions_cli.commands.impact.results import MEMBER_FORCE_LABEL
 from actions_cli.results import ResultSpec
 from actions_cli.sheet import CaseSheet
 
@@ -25,7 +26,7 @@ COMMANDS = list(commands.MODULES)
 def _specs(command: str) -> list[ResultSpec]:
     import importlib
 
-    module = importlib.import_module(commands.MODULES[command] + ".results")
+    module = importlib.import_module(commands.MODULES[command].rsplit(".", 1)[0] + ".results")
     return list(module.RESULTS.values())
 
 
@@ -53,7 +54,7 @@ def test_a_member_targets_page_1_gives_force_reactions_and_moment_with_their_pos
     at x = 3 m, each with its step."""
     doc = _summary(EXAMPLES / "impact" / "toolbox-on-310ub-canopy-beam.yaml")
     rows = {r.label: r for r in doc.summary}
-    force = rows["Design reaction force F"]
+    force = rows[MEMBER_FORCE_LABEL]  # on a member: the equivalent static force at the impact point
     assert force.at == "the point struck" and force.basis.startswith("Step 1.")
     F = float(force.value.split()[0])
     reactions = rows["Support reactions (from the first support)"]

@@ -94,13 +94,13 @@ DOCUMENTS: tuple[Document, ...] = (
     Document(
         "clough-penzien",
         "R. W. Clough and J. Penzien, Dynamics of Structures, 2nd ed. McGraw-Hill, New York, 1993.",
-        ("Clough & Penzien",),
+        ("Clough & Penzien, Dynamics of Structures, 2nd ed., 1993", "Clough & Penzien"),
     ),
     Document(
         "chopra",
         "A. K. Chopra, Dynamics of Structures: Theory and Applications to Earthquake Engineering, 5th ed. "
         "Pearson, 2017.",
-        ("Chopra",),
+        ("Chopra, Dynamics of Structures, 5th ed., 2017", "Chopra"),
     ),
     Document(
         "biggs",

@@ -35,7 +35,7 @@ SCOPE = Scope(
     "governing_model",
 )
 
-REFS = ("paper", "biggs")
+REFS = ("paper", "biggs", "roark", "przemieniecki", "as4100", "as3600", "clough-penzien", "chopra")
 """The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
 
 

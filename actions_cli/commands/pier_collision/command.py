@@ -32,7 +32,19 @@ SCOPE = Scope(
     "governing_model",
 )
 
-REFS = ("paper", "en1991-1-7", "aashto", "as5100.2", "as1170.1", "jcss", "biggs")
+REFS = (
+    "paper",
+    "en1991-1-7",
+    "aashto",
+    "as5100.2",
+    "as1170.1",
+    "jcss",
+    "biggs",
+    "roark",
+    "przemieniecki",
+    "as4100",
+    "as3600",
+)
 """The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
 
 COMMAND = Command(

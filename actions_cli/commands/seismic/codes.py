@@ -1,5 +1,5 @@
-"""A seismic case under a code other than AS 1170.4 (``code:`` of provisions.seismic): one path
-for every code behind the interface of :mod:`actions_cli.provisions.seismic`.
+"""A seismic case under a code other than AS 1170.4 (``code:``): one path for every code behind
+the interface of :mod:`actions_cli.provisions.seismic`.
 
 solve: the code's hazard, elastic site spectrum (A–V–D), period and equivalent static method,
 each writing its steps to a :class:`~actions_cli.provisions.seismic.Log`; the spectrum at T1

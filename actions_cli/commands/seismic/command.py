@@ -31,7 +31,7 @@ SCOPE = Scope(
     "governing_action",
 )
 
-REFS = ("paper", "as1170.4", "as1170.0")
+REFS = ("paper", "as1170.4", "as1170.0", "en1998-1", "ts1170.5", "biggs")
 """The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
 
 COMMAND = Command(

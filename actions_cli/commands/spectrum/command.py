@@ -34,7 +34,7 @@ SCOPE = Scope(
     None,
 )
 
-REFS = ("paper", "as1170.4", "as1170.0", "nigam-jennings")
+REFS = ("paper", "as1170.4", "as1170.0", "nigam-jennings", "en1998-1", "ts1170.5")
 """The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
 
 COMMAND = Command(

@@ -160,14 +160,14 @@ _SHOW = {"pga": "g0", "sas": "g0"}
     ref=EQS,
     latex=r"S_a = PGA + (S_{a,s} - PGA)\,\frac{T}{0.1\,\mathrm{s}}",
     subst=r"<pga> + (<sas> - <pga>) \times \frac{<period>}{0.1\,\mathrm{s}}",
-    units={**_ARGS, "t0": "s"},
+    units=_ARGS,
     result_unit="m/s**2",
     display="g0",
     show=_SHOW,
 )
-def rise(period, pga, sas, tc, td, t0=RAMP_END_PERIOD):
-    """The short-period rise from PGA at T = 0 to Sa,s at T = t0 = 0.1 s."""
-    return pga + (sas - pga) * period / t0
+def rise(period, pga, sas, tc, td):
+    """The short-period rise from PGA at T = 0 to Sa,s at T = 0.1 s (TS 1170.5 Eq. 3.2)."""
+    return pga + (sas - pga) * period / RAMP_END_PERIOD
 
 
 @formula(
@@ -260,8 +260,8 @@ def hazard(case, log: Log) -> Hazard:
             f"M = {row.magnitude:g}; D = {row.distance} km",
         )
         log.note(
-            f"Site parameters of {row.location} from {DATA_SOURCE} (the publisher's data file, "
-            "deliverables/v2/TS1170-5_Table3-1_2025.csv); site class as stated by the user (the Vs30 "
+            f"Site parameters of {row.location} from {DATA_SOURCE} (the publisher's data file of the table); "
+            "site class as stated by the user (the Vs30 "
             "classification is not encoded)."
         )
         probability = 1.0 / row.return_period
