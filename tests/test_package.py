@@ -75,7 +75,7 @@ def test_examples_package_page_count_and_contents(examples_pdf):
         assert title in pages[page - 1], (title, page)
     # page count: each file starts on a new page after the summary, appendices at the end
     assert len(pages) == top[-1][1]  # appendix B is the last page
-    assert 100 <= len(pages) <= 200  # the three member-target examples add about 19 pages
+    assert 100 <= len(pages) <= 400  # 30 example files; the multi-mode, seismic-code and drop examples add about 70 pages
 
 
 def test_every_page_is_numbered_continuously(examples_pdf):
@@ -93,7 +93,7 @@ def test_cover_from_package_yaml_and_summary_of_every_case(examples_pdf):
     assert "EX-PKG-001" in cover and "Designed" in cover and "Checked" in cover and "Approved" in cover
     assert "The worked examples of the README, bound as one package" in cover  # revision table
     assert reader.metadata.subject == "EX-PKG-001"
-    summary = "\n".join(pages[2:4])
+    summary = "\n".join(pages[2:8])  # the summary of every case runs over several pages
     for name in ("Car on a bollard", "Yielding bracket", "Section 4 example", "Sandbag on a stiff bracket"):
         assert name in summary
     assert "2383 kN" in summary  # heavy-lorry-stiff-pier: design force (2DOF reaction K·x + c·ẋ)
