@@ -75,7 +75,7 @@ def test_examples_package_page_count_and_contents(examples_pdf):
         assert title in pages[page - 1], (title, page)
     # page count: each file starts on a new page after the summary, appendices at the end
     assert len(pages) == top[-1][1]  # appendix B is the last page
-    assert 100 <= len(pages) <= 400  # 30 example files; the multi-mode, seismic-code and drop examples add about 70 pages
+    assert 100 <= len(pages) <= 400  # 30 example files
 
 
 def test_every_page_is_numbered_continuously(examples_pdf):

@@ -14,10 +14,9 @@ from pathlib import Path
 
 import pypdf
 import pytest
-import typst
 from conftest import EXAMPLES, SECTION4, assert_rejected
 
-from actions_cli import discovery, runner
+from actions_cli import discovery, interrupts, runner
 from actions_cli.formula import Formula, Piecewise
 from actions_cli.report import pdf
 from actions_cli.report.render import step_latex
@@ -158,7 +157,9 @@ def test_every_formula_converts_and_compiles():
     bad = [f for f in FORMULAS if pdf.typst_math(f) is None]
     assert not bad
     body = "\n\n".join(f"$ {pdf.typst_math(f)} $" for f in FORMULAS)
-    out = typst.compile(body.encode(), format="pdf", ignore_system_fonts=True)  # raises on any error
+    # in a process of its own, as the tool compiles: the compiler leaves threads in the process it
+    # runs in, and a later fork of this process (the next test's compile) would wait on their locks
+    out = interrupts.isolated(pdf._compile, body.encode(), {})  # raises on any error
     assert out.startswith(b"%PDF-")
 
 

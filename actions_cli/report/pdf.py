@@ -48,9 +48,7 @@ def typst_math(latex: str) -> str | None:
         return None
 
 
-@lru_cache(maxsize=4096)
-def compiles(math: str) -> bool:
-    """Whether a Typst equation compiles on its own (checked only when a document did not)."""
+def _compiles(math: str) -> bool:
     import typst
 
     try:
@@ -58,6 +56,18 @@ def compiles(math: str) -> bool:
     except Exception:  # noqa: BLE001 - typst raises TypstError (and others) on bad source
         return False
     return True
+
+
+@lru_cache(maxsize=4096)
+def compiles(math: str) -> bool:
+    """Whether a Typst equation compiles on its own (checked only when a document did not).
+
+    Compiled in a process of its own, as the document is: the compiler starts threads in the
+    process it runs in, and a process forked after that (the document's own compile) would
+    wait for ever on a lock one of them held."""
+    from actions_cli import interrupts
+
+    return interrupts.isolated(_compiles, math)
 
 
 def _math(latex: str, display: bool, checked: bool) -> str:
