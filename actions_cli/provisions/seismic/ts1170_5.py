@@ -160,14 +160,14 @@ _SHOW = {"pga": "g0", "sas": "g0"}
     ref=EQS,
     latex=r"S_a = PGA + (S_{a,s} - PGA)\,\frac{T}{0.1\,\mathrm{s}}",
     subst=r"<pga> + (<sas> - <pga>) \times \frac{<period>}{0.1\,\mathrm{s}}",
-    units=_ARGS,
+    units={**_ARGS, "t0": "s"},
     result_unit="m/s**2",
     display="g0",
     show=_SHOW,
 )
-def rise(period, pga, sas, tc, td):
-    """The short-period rise from PGA at T = 0 to Sa,s at T = 0.1 s (TS 1170.5 Eq. 3.2)."""
-    return pga + (sas - pga) * period / RAMP_END_PERIOD
+def rise(period, pga, sas, tc, td, t0=RAMP_END_PERIOD):
+    """The short-period rise from PGA at T = 0 to Sa,s at T = t0 = 0.1 s (TS 1170.5 Eq. 3.2)."""
+    return pga + (sas - pga) * period / t0
 
 
 @formula(
