@@ -236,6 +236,13 @@ def elastic_force(wt, rsa, g=STANDARD_GRAVITY):
     return wt / g * rsa
 
 
+def given_period(case, log: Log) -> float:
+    """T1 as the case gives it (for a code whose period formulas are not built in)."""
+    t = case.structure.period
+    log.rule("Fundamental period: value given by user", "Value given by user", "T_1", t, "s", key="period")
+    return t
+
+
 # ---------------------------------------------------------------------------------------
 # the registry
 # ---------------------------------------------------------------------------------------

@@ -38,6 +38,7 @@ from actions_cli.provisions.seismic import (
     Log,
     SeismicCode,
     StaticActions,
+    given_period,
     plateau_displacement,
     plateau_velocity,
 )
@@ -500,13 +501,6 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     )
 
 
-def period(case, log: Log) -> float:
-    """T1 as given (the period formulas of Cl 4.3.3.2.2 are not built in)."""
-    t = case.structure.period
-    log.rule("Fundamental period: value given by user", "Value given by user", "T_1", t, "s", key="period")
-    return t
-
-
 def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> StaticActions | None:
     """The lateral force method (Cl 4.3.3.2) with the design spectrum Sd (Cl 3.2.2.5), where
     the case gives the behaviour factor q; None without q."""
@@ -570,7 +564,7 @@ CODE = SeismicCode(
     title=STANDARD,
     hazard=hazard,
     spectrum=spectrum,
-    period=period,
+    period=given_period,  # the period formulas are not built in
     equivalent_static=equivalent_static,
     scope=(
         f"{STANDARD}: the horizontal elastic response spectrum (Cl 3.2.2.2) and, with a behaviour factor, "

@@ -35,7 +35,15 @@ import numpy as np
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import Branch, Piecewise, formula
-from actions_cli.provisions.seismic import ElasticSpectrum, Hazard, Log, SeismicCode, StaticActions, plateau_velocity
+from actions_cli.provisions.seismic import (
+    ElasticSpectrum,
+    Hazard,
+    Log,
+    SeismicCode,
+    StaticActions,
+    given_period,
+    plateau_velocity,
+)
 
 STANDARD = "TS 1170.5:2025"
 NAME = "ts1170.5"
@@ -345,12 +353,6 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     )
 
 
-def period(case, log: Log) -> float:
-    t = case.structure.period
-    log.rule("Fundamental period: value given by user", "Value given by user", "T_1", t, "s", key="period")
-    return t
-
-
 def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> StaticActions | None:
     """None: no equivalent static method is built in for TS 1170.5 (the scope says so)."""
     log.note(
@@ -366,7 +368,7 @@ CODE = SeismicCode(
     title=STANDARD,
     hazard=hazard,
     spectrum=spectrum,
-    period=period,
+    period=given_period,  # the period formulas are not built in
     equivalent_static=equivalent_static,
     scope=(
         f"{STANDARD}: the site parameters of Table 3.1 (or given) and the elastic site spectrum, with the "
