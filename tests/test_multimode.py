@@ -1,5 +1,6 @@
 """The multi-mode member impact (actions_cli.mechanics.multimode) against independent solutions:
-a scipy solve_ivp time integration of the full finite-element model written here, the
+an exact time history of the full finite-element model written here (each phase's
+equations are linear: scipy's matrix exponential), the
 single-mode engine (one mode), the static solution (a very soft projectile), the energy balance
 (ζ = 0) and the dynamic equilibrium of the member at every instant."""
 
@@ -9,6 +10,7 @@ import numpy as np
 import pytest
 import scipy.linalg as sl
 from scipy.integrate import simpson, solve_ivp
+from scipy.optimize import brentq
 
 from actions_cli.mechanics import beams, contact, modes, multimode
 
@@ -47,14 +49,59 @@ def _hermite(h, EI=EI, mu=MU):
 HELD = {"pinned-pinned": (0, -2), "cantilever": (0, 1), "propped": (0, 1, -2), "fixed-fixed": (0, 1, -2, -1)}
 
 
+def _affine_phase(A, b0, t, i, t0, y0, events, Y):
+    """One phase of y' = A y + b0 (affine: solved exactly by the matrix exponential of the
+    augmented system, scipy.linalg.expm) from (t0, y0), written into Y at the samples t[i:] until
+    the first event (row, offset, sense): row·y + offset crosses zero rising (sense +1) or falling
+    (−1), located by brentq on the exact solution. Returns (the first sample not written, the
+    event's time and state, the index of the event that ended it or None at the end of t)."""
+    n = y0.size
+    Z = np.zeros((n + 1, n + 1))
+    Z[:n, :n], Z[:n, n] = A, b0
+
+    def advance(y, tau):
+        E = sl.expm(Z * tau)
+        return E[:n, :n] @ y + E[:n, n]
+
+    E = sl.expm(Z * (t[1] - t[0]))
+    step, shift = E[:n, :n], E[:n, n]
+    events = list(events)
+    before_t, before = t0, y0
+    while i < t.size:
+        after = (
+            before
+            if t[i] == before_t
+            else (advance(before, t[i] - before_t) if before_t == t0 else step @ before + shift)
+        )
+        hits = []
+        for e, (row, offset, sense) in enumerate(events):
+            g0, g1 = row @ before + offset, row @ after + offset
+            if (sense < 0 and g0 > 0 >= g1) or (sense > 0 and g0 < 0 <= g1):
+                tau = brentq(
+                    lambda s, row=row, offset=offset, y=before: row @ advance(y, s) + offset,
+                    0.0,
+                    t[i] - before_t,
+                    xtol=1e-15,
+                )
+                hits.append((tau, e))
+        if hits:
+            tau, e = min(hits)
+            return i, before_t + tau, advance(before, tau), e
+        Y[:, i] = after
+        before_t, before, i = t[i], after, i + 1
+    return i, before_t, before, None
+
+
 def full_fe_reference(
     support, a, m, k, zeta, v0, nu=1.0, EI=EI, mu=MU, L=L, elements=12, duration=0.2, samples=30000, g=0.0
 ):
     """The full finite-element model (every degree of freedom, modal damping ζ in all its modes)
     with the bilinear hysteretic contact (loading k, unloading k/ν² from δmax(1 − ν²)), integrated
-    by solve_ivp (DOP853) phase by phase to separation and on through the free vibration; forces
-    by equilibrium of the member under the contact and inertia forces. ``g``: the gravity on a
-    downward projectile (its weight m·g in every phase; the member's own weight in equilibrium)."""
+    exactly phase by phase (each phase is a linear system with a constant load: the matrix
+    exponential of scipy.linalg.expm on the sampling step; events by brentq) to separation and on
+    through the free vibration; forces by equilibrium of the member under the contact and inertia
+    forces. ``g``: the gravity on a downward projectile (its weight m·g in every phase; the
+    member's own weight in equilibrium)."""
     x = np.linspace(0.0, L, elements + 1)
     nd = 2 * x.size
     K, M, els = np.zeros((nd, nd)), np.zeros((nd, nd)), []
@@ -86,51 +133,38 @@ def full_fe_reference(
         b[2 * nf + 1] = kc / m
         return A, b  # y' = A y + b·δ0 + gravity
 
-    def crossing(row, offset, sense):
-        def fun(t, y):
-            return row @ y + offset
-
-        fun.terminal, fun.direction = True, sense
-        return fun
-
     delta, rate = np.zeros(2 * nf + 2), np.zeros(2 * nf + 2)
     delta[nf], delta[ia], rate[2 * nf + 1], rate[nf + 1 + ia] = 1.0, -1.0, 1.0, -1.0
-    opts = {"method": "DOP853", "rtol": 1e-8, "atol": 1e-12, "dense_output": True}
+    t = np.linspace(0.0, duration, samples)
+    Y, N = np.zeros((2 * nf + 2, t.size)), np.zeros(t.size)
     y = np.zeros(2 * nf + 2)
     y[2 * nf + 1] = v0
-    pieces, t0, state, d_max = [], 0.0, "load", 0.0  # pieces: (t0, t1, solution, kc, δ0)
-    while t0 < duration:
+    t0, i, state, d_max = 0.0, 0, "load", 0.0  # i: the first sample at or after t0
+    while i < t.size:
         dp = d_max * (1 - nu**2)
         if state == "load":
             kc, d0 = k, 0.0
-            events = {"apart": crossing(delta, -dp, -1)}
+            events = {"apart": (delta, -dp, -1)}
             if nu < 1:
-                events["unload"] = crossing(rate, 0.0, -1)
+                events["unload"] = (rate, 0.0, -1)
         elif state == "unload":
             kc, d0 = k / nu**2, dp
-            events = {"apart": crossing(delta, -dp, -1), "load": crossing(delta, -d_max, 1)}
+            events = {"apart": (delta, -dp, -1), "load": (delta, -d_max, 1)}
         else:
             kc, d0 = 0.0, 0.0
-            events = {"contact": crossing(delta, -dp, 1)}
+            events = {"contact": (delta, -dp, 1)}
         A, b = system(kc)
         b0 = b * d0
         b0[2 * nf + 1] += g
-        sol = solve_ivp(lambda t, y, A=A, b0=b0: A @ y + b0, (t0, duration), y, events=list(events.values()), **opts)
-        pieces.append((t0, sol.t[-1], sol.sol, kc, d0))
-        t0, y = sol.t[-1], sol.y[:, -1]
-        if sol.status == 1:
-            fired = [name for name, te in zip(events, sol.t_events, strict=True) if te.size]
-            state = fired[0]
+        end = _affine_phase(A, b0, t, i, t0, y, events.values(), Y)
+        N[i : end[0]] = kc * (Y[nf, i : end[0]] - Y[ia, i : end[0]] - d0)
+        i, t0, y, fired = end
+        if fired is not None:
+            state = list(events)[fired]
             if state == "unload":
                 d_max = float(delta @ y)
             if state == "contact":
                 state = "load" if d_max == 0.0 or nu == 1 else "unload"
-    t = np.linspace(0.0, duration, samples)
-    Y, N = np.zeros((2 * nf + 2, t.size)), np.zeros(t.size)
-    for t0, t1, sol, kc, d0 in pieces:
-        sel = (t >= t0) & (t <= t1)
-        Y[:, sel] = sol(t[sel])
-        N[sel] = kc * (Y[nf, sel] - Y[ia, sel] - d0)
     u, ud = Y[:nf], Y[nf + 1 : 2 * nf + 1]
     F = np.zeros((nf, t.size))
     F[ia] = N
@@ -171,9 +205,49 @@ def test_against_full_finite_element_time_integration(support, a, nu):
     np.testing.assert_allclose(np.interp(ref["x"], fe.x, envelope), ref["M"], atol=0.01 * ref["M"].max())
 
 
+def test_the_exact_phase_of_the_reference_is_solve_ivps():
+    """The reference's exact phase (matrix exponential, brentq events) against solve_ivp (DOP853) on
+    a damped two-mass chain under a constant load, to the first fall of the first mass's speed
+    through zero, the event the reference's unloading uses."""
+    k1, k2, m1, m2, c, f = 4.0e5, 2.0e5, 30.0, 10.0, 40.0, 1.0e3
+    A = np.array(
+        [
+            [0, 0, 1, 0],
+            [0, 0, 0, 1],
+            [-(k1 + k2) / m1, k2 / m1, -c / m1, c / m1],
+            [k2 / m2, -k2 / m2, c / m2, -c / m2],
+        ]
+    )
+    b0 = np.array([0.0, 0.0, 0.0, f / m2])
+    y0 = np.array([0.0, 0.0, 2.0, -1.0])
+    t = np.linspace(0.0, 0.05, 2001)
+    Y = np.zeros((4, t.size))
+    speed = np.array([0.0, 0.0, 1.0, 0.0])
+    end, t_event, y_event, fired = _affine_phase(A, b0, t, 0, 0.0, y0, [(speed, 0.0, -1)], Y)
+
+    def falls(t, y):
+        return y[2]
+
+    falls.terminal, falls.direction = True, -1
+    sol = solve_ivp(
+        lambda t, y: A @ y + b0,
+        (0.0, 0.05),
+        y0,
+        method="DOP853",
+        rtol=1e-11,
+        atol=1e-13,
+        events=falls,
+        dense_output=True,
+    )
+    assert fired == 0 and t_event == pytest.approx(sol.t_events[0][0], rel=1e-9)
+    np.testing.assert_allclose(y_event, sol.y_events[0][0], rtol=1e-8, atol=1e-11)
+    assert t[end - 1] <= t_event < t[end]
+    np.testing.assert_allclose(Y[:, :end], sol.sol(t[:end]), rtol=1e-8, atol=1e-11)
+
+
 def test_reference_beam_of_the_brief():
     """20 kg at 10 m/s, k = 500 kN/m, ν = 1 at midspan, ζ = 2 %: the independent fine-mesh values
-    29.6 kN (contact), 59.4 kN·m (moment); reactions 29.0 kN (this solve_ivp reference, 12 elements:
+    29.6 kN (contact), 59.4 kN·m (moment); reactions 29.0 kN (this finite-element reference, 12 elements:
     29.03 kN)."""
     fe = multimode.member_fe("pinned-pinned", EI, MU, L, 3.0)
     run = multimode.select_modes(fe, "auto", 20.0, 5e5, 1.0, 0.02, 10.0).used
@@ -345,7 +419,7 @@ def test_a_projectile_at_rest_on_the_member_is_its_static_state():
 
 @pytest.mark.slow
 def test_weight_against_full_finite_element_time_integration():
-    """The canopy example's dropped bundle (weight in every phase) against solve_ivp of the full model."""
+    """The canopy example's dropped bundle (weight in every phase) against the exact time history of the full model."""
     EI_c, mu_c, v0 = 200e9 * 23.6e-6, 7850 * 3230e-6 + 25.0, (2 * G * 4.0) ** 0.5
     ref = full_fe_reference("cantilever", 3.0, 15.0, 1.5e5, 0.02, v0, 0.5, EI_c, mu_c, 3.0, duration=0.5, g=G)
     fe = multimode.member_fe("cantilever", EI_c, mu_c, 3.0, 3.0)

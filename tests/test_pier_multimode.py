@@ -1,9 +1,9 @@
 """`actions pier-collision` with a member pier and `analysis: multi-mode`: the vehicle as the soft
-projectile on the member at the impact height, the modal peaks against an independent scipy
-solve_ivp integration of the full finite-element model (tests/test_multimode.py), and the design
+projectile on the member at the impact height, the modal peaks against the independent exact
+time history of the full finite-element model (tests/test_multimode.py), and the design
 base shear and moment as the envelope of the equivalent static and multi-mode values.
 
-Independent values: the full finite-element time history (solve_ivp, DOP853), the 2DOF peak of
+Independent values: the full finite-element time history (every phase linear: its matrix exponential), the 2DOF peak of
 the pier's Rayleigh idealisation by a separate solve_ivp of the bilinear contact law (its mass
 from a hand-derived propped-cantilever shape integrated by scipy.integrate.quad, its stiffness
 the closed form), and the propped column's reaction and base-moment factors by hand.
