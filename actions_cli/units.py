@@ -469,8 +469,22 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
     """Convert a float between two pint unit strings (identity when they are equal)."""
     if from_unit == to_unit:
         return value
+    factor = _factor(from_unit, to_unit)
+    if factor is None:
+        return float(registry().Quantity(value, from_unit).to(to_unit).magnitude)
+    return float(value * factor)
+
+
+@lru_cache(maxsize=1024)
+def _factor(from_unit: str, to_unit: str) -> float | None:
+    """The factor pint multiplies a magnitude by to convert between two multiplicative units
+    (its conversion is ``value * factor``, so the product is the same float), parsed once;
+    None for an offset unit (°C), which pint converts otherwise."""
     ureg = registry()
-    return float(ureg.Quantity(value, from_unit).to(to_unit).magnitude)
+    one = ureg.Quantity(1.0, from_unit)
+    if not (one._is_multiplicative and ureg.Quantity(1.0, to_unit)._is_multiplicative):
+        return None
+    return float(one.to(to_unit).magnitude)
 
 
 def display_unit(si_unit: str) -> str:

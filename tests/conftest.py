@@ -61,6 +61,30 @@ def case_json(cli, case_file):
     return run
 
 
+EXAMPLE_FILES = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")  # package.yaml: a cover
+"""Every example case file (the package's cover, examples/package.yaml, is not one)."""
+
+_COMPUTED: dict[Path, tuple] = {}
+
+
+def computed(path: Path) -> tuple:
+    """(the loaded file, its computed sheets) of a case file, computed once in this test process and
+    shared by every test that reads them (they must not change them)."""
+    path = Path(path).resolve()
+    if path not in _COMPUTED:
+        from actions_cli import runner
+
+        loaded = runner.load_file(path, None)
+        _COMPUTED[path] = (loaded, runner.compute(loaded))
+    return _COMPUTED[path]
+
+
+@pytest.fixture(scope="session")
+def examples_check():
+    """`actions check examples --jobs 1`, run once in this test process: click's Result."""
+    return CliRunner().invoke(app, ["check", str(EXAMPLES), "--jobs", "1"], catch_exceptions=False)
+
+
 SECTION4 = """\
 command: impact
 project: {title: Section 4}

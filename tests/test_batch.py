@@ -72,8 +72,8 @@ def test_jobs_give_the_serial_output_byte_for_byte(tmp_path, cli, command):
     assert f"{len(files)} files, {len(files)} cases" in serial[2]
 
 
-def test_check_with_jobs_prints_what_a_serial_check_prints(cli):
-    serial = cli("check", EXAMPLES, "--jobs", "1")
+def test_check_with_jobs_prints_what_a_serial_check_prints(cli, examples_check):
+    serial = examples_check
     parallel = cli("check", EXAMPLES, "--jobs", "2")
     assert serial.exit_code == parallel.exit_code == 0
     assert serial.stdout == parallel.stdout and serial.stderr == parallel.stderr

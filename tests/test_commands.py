@@ -35,15 +35,16 @@ def test_the_registries_are_generated_from_the_list():
 
 @pytest.mark.slow
 def test_every_document_an_example_cites_is_declared_by_its_command():
-    from actions_cli import runner
+    from conftest import computed
+
     from actions_cli.discovery import discover
     from actions_cli.report.document import _texts
     from actions_cli.report.references import mentioned
 
     files, _ = discover([EXAMPLES])
     for path in files:
-        loaded = runner.load_file(path, None)
+        loaded, sheets = computed(path)
         declared = set(loaded.definition.references)
-        for sheet in runner.compute(loaded):
+        for sheet in sheets:
             cited = {d.key for text in _texts(sheet) for d in mentioned(text)}
             assert cited <= declared, f"{path.name}: {sorted(cited - declared)} not in its command's references"

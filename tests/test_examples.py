@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from conftest import EXAMPLES
+from conftest import EXAMPLE_FILES
 
 import actions_cli
 from actions_cli.report import render
 
 
-def test_all_examples_meet_their_expectations(cli):
-    result = cli("check", EXAMPLES)
+def test_all_examples_meet_their_expectations(examples_check):
+    result = examples_check
     assert result.exit_code == 0, result.stdout + result.stderr
     assert " 0 not met" in result.stdout
 
@@ -19,7 +19,7 @@ def test_all_examples_meet_their_expectations(cli):
 def test_every_example_has_expectations():
     from actions_cli import yamlio
 
-    files = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")  # the package's cover
+    files = EXAMPLE_FILES
     assert files
     for path in files:
         data, _ = yamlio.load(path)

@@ -631,16 +631,15 @@ def test_hangs_are_refused_quickly_in_a_fresh_process(tmp_path):
 def test_every_example_result_has_its_declared_unit(module):
     """RESULT_KEYS is the one declaration of each result's unit: every result of every
     example is declared, with the same dimension (and text/list form) as computed."""
-    from conftest import EXAMPLES
+    from conftest import EXAMPLES, computed
 
-    from actions_cli import commands, runner
+    from actions_cli import commands
 
     ureg = units.registry()
     declared = commands.result_units(commands.load(module.COMMAND))
     seen = set()
     for path in sorted((EXAMPLES / module.COMMAND).glob("*.yaml")):
-        loaded = runner.load_file(path, None)
-        for sheet in runner.compute(loaded):
+        for sheet in computed(path)[1]:
             for key, result in sheet.results.items():
                 unit = declared.unit(key)
                 value = result.value

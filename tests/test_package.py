@@ -14,7 +14,7 @@ import pytest
 from conftest import EXAMPLES, SECTION4
 from typer.testing import CliRunner
 
-from actions_cli import check, discovery
+from actions_cli import discovery
 from actions_cli.cli import app
 
 
@@ -26,7 +26,7 @@ def _invoke(*args):
 def examples_pdf(tmp_path_factory):
     """`actions package examples -o …/examples.pdf`, built once for the module."""
     out = tmp_path_factory.mktemp("pkg") / "reports" / "examples.pdf"
-    result = _invoke("package", EXAMPLES, "-o", out)
+    result = _invoke("package", EXAMPLES, "-o", out, "--jobs", "1")  # two jobs: tests/test_package_jobs.py
     assert result.exit_code == 0, result.output
     data = out.read_bytes()
     return pypdf.PdfReader(io.BytesIO(data)), page_texts(data), result  # text extracted once
@@ -123,11 +123,12 @@ def test_appendix_a_has_every_input_verbatim_with_its_hash(examples_pdf):
         assert first in appendix
 
 
-def test_appendix_b_states_the_expectations_met(examples_pdf):
+def test_appendix_b_states_the_expectations_met(examples_pdf, examples_check):
     _, pages, result = examples_pdf
-    report = check.run([EXAMPLES])
-    met, total = sum(o.ok for o in report.outcomes), len(report.outcomes)
-    assert met == total and total > 100
+    counts = re.search(r"checked \d+ files: (\d+) expectations met, (\d+) not met", examples_check.stdout)
+    met, unmet = int(counts[1]), int(counts[2])
+    total = met + unmet
+    assert unmet == 0 and total > 100
     last = pages[-1]
     assert f"{met} of {total} expectations met" in last
     assert "actions-cli 0.1.0" in last

@@ -11,11 +11,11 @@ document's name.
 from __future__ import annotations
 
 import re
-from functools import cache
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLES
+from conftest import EXAMPLE_FILES as FILES
+from conftest import EXAMPLES, computed
 
 from actions_cli import runner
 from actions_cli.report import document
@@ -28,13 +28,9 @@ STANDARD_OR_EDITION = re.compile(
 YEAR = re.compile(r"[(,]\s*(?:18|19|20)\d\d(?=[),;]| and| form| edition)")
 """A year as a citation gives it: "(…, 1968)", "(2007 form)"."""
 
-FILES = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")
 
-
-@cache
 def _sheet_document(path: Path) -> document.Document:
-    loaded = runner.load_file(path, None)
-    sheets = runner.compute(loaded)
+    loaded, sheets = computed(path)
     part = document.part(loaded, sheets, {})
     return document.build(runner.part_project(loaded), [part])
 

@@ -12,13 +12,12 @@ import sys
 
 import jsonschema
 import pytest
-from conftest import EXAMPLES, ROOT
+from conftest import EXAMPLE_FILES, EXAMPLES, ROOT
 
 from actions_cli import commands, schema, yamlio
 
 SCHEMAS = ROOT / "schemas"
 HEADER = "# yaml-language-server: $schema="
-EXAMPLE_FILES = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")  # package.yaml: a cover
 
 
 def _plain(value):

@@ -193,52 +193,40 @@ def test_record_source_is_stated(cli):
 # ---------------------------------------------------------------------------------------
 
 
-def sdof_peak(acc, td: float, period: float, zeta: float) -> float:
-    """max|u| of ü + 2ζωu̇ + ω²u = −a(t) from rest: solve_ivp over the pulse, then the
-    closed-form free vibration evaluated densely over three periods."""
-    w = 2 * math.pi / period
+def sdof_peaks(acc, td: float, periods, zeta: float) -> np.ndarray:
+    """max|u| of ü + 2ζωu̇ + ω²u = −a(t) from rest at each period: solve_ivp (DOP853) of the
+    uncoupled oscillators together over the pulse, then the closed-form free vibration of each
+    evaluated densely over three of its periods."""
+    periods = np.atleast_1d(np.asarray(periods, dtype=float))
+    n, w = periods.size, 2 * math.pi / periods
 
     def f(t, y):
-        return [y[1], -acc(t) - 2 * zeta * w * y[1] - w * w * y[0]]
+        return np.concatenate([y[n:], -acc(t) - 2 * zeta * w * y[n:] - w * w * y[:n]])
 
     sol = solve_ivp(
         f,
         (0, td),
-        [0.0, 0.0],
+        np.zeros(2 * n),
         method="DOP853",
         rtol=1e-10,
         atol=1e-14,
         dense_output=True,
-        max_step=min(period, td) / 40,
+        max_step=min(periods.min(), td) / 40,
     )
-    peak = np.abs(sol.sol(np.linspace(0, td, 8001))[0]).max()
-    u0, v0 = sol.y[0, -1], sol.y[1, -1]
+    peaks = np.abs(sol.sol(np.linspace(0, td, 8001))[:n]).max(axis=1)
     wd, a = w * math.sqrt(1 - zeta * zeta), zeta * w
-    s = np.linspace(0, 3 * period, 30001)
-    free = np.exp(-a * s) * (u0 * np.cos(wd * s) + (v0 + a * u0) / wd * np.sin(wd * s))
-    return max(peak, np.abs(free).max())
+    for i in range(n):
+        u0, v0 = sol.y[i, -1], sol.y[n + i, -1]
+        s = np.linspace(0, 3 * periods[i], 30001)
+        free = np.exp(-a[i] * s) * (u0 * np.cos(wd[i] * s) + (v0 + a[i] * u0) / wd[i] * np.sin(wd[i] * s))
+        peaks[i] = max(peaks[i], np.abs(free).max())
+    return peaks
 
 
 def independent_spectrum(acc, td, periods, zeta=0.05):
-    """SD, PSV, PSA at the periods, with the grid maxima found on every third period and then
-    on the neighbours of each coarse maximum (the spectra are smooth)."""
-    periods = np.asarray(periods)
-    sd = np.full(periods.size, np.nan)
-
-    def at(i):
-        if np.isnan(sd[i]):
-            sd[i] = sdof_peak(acc, td, periods[i], zeta)
-        return sd[i]
-
-    coarse = list(range(0, periods.size, 3)) + [periods.size - 1]
-    for i in coarse:
-        at(i)
-    w = 2 * math.pi / periods
-    for scale in (1.0, w, w * w):
-        values = np.where(np.isnan(sd), -np.inf, sd * scale)
-        j = int(np.argmax(values))
-        for i in range(max(0, j - 3), min(periods.size, j + 4)):
-            at(i)
+    """SD, PSV, PSA at the periods."""
+    sd = sdof_peaks(acc, td, periods, zeta)
+    w = 2 * math.pi / np.asarray(periods)
     return sd, w * sd, w * w * sd
 
 
@@ -260,7 +248,7 @@ def test_pulse_examples_against_solve_ivp():
         if case == 0:
             checks |= {"max_displacement": np.nanmax(sd), "corner_period_2": 2 * math.pi * np.nanmax(sd) / vmax}
         for t in (0.2, 1.0):
-            d = sdof_peak(acc, duration, t, 0.05)
+            d = float(sdof_peaks(acc, duration, t, 0.05)[0])
             w = 2 * math.pi / t
             checks |= {
                 f"spectral_displacement@{t:g}s": d,

@@ -8,26 +8,15 @@ import re
 import shutil
 
 import pytest
-from conftest import EXAMPLES, SECTION4
+from conftest import EXAMPLE_FILES, EXAMPLES, SECTION4, computed
 from rich.console import Console
 
-from actions_cli import runner
 from actions_cli.report import terminal
 from actions_cli.sheet import value_text
 
-EXAMPLE_FILES = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")  # package.yaml: a cover
-COMPUTED: dict = {}
-
-
-def _computed(path):
-    if path not in COMPUTED:
-        loaded = runner.load_file(path, None)
-        COMPUTED[path] = (loaded, runner.compute(loaded))
-    return COMPUTED[path]
-
 
 def _render(path, width: int) -> str:
-    loaded, sheets = _computed(path)
+    loaded, sheets = computed(path)
     buffer = io.StringIO()
     console = Console(file=buffer, width=width, highlight=False, color_system=None)
     terminal.results_table(loaded, sheets, console)
@@ -37,13 +26,13 @@ def _render(path, width: int) -> str:
 @pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.name)
 def test_results_at_80_columns_cut_no_header_and_no_value(path):
     text = _render(path, 80)
-    _, sheets = _computed(path)
+    _, sheets = computed(path)
     assert "…" not in text  # rich's mark of a cut header or cell
     assert all(len(line) <= 80 for line in text.splitlines()), text
     words = set(re.findall(r"\S+", text.replace("│", " ").replace("┃", " ")))
     for sheet in sheets:
         for key, result in sheet.results.items():
-            if key not in _computed(path)[0].definition.summary_keys:
+            if key not in computed(path)[0].definition.summary_keys:
                 continue
             for word in result.label.split():
                 assert word in words, f"{word!r} of {result.label!r} cut at 80 columns"
@@ -60,7 +49,7 @@ def test_results_at_80_columns_cut_no_header_and_no_value(path):
 def test_wide_terminals_get_the_full_table(path):
     text = _render(path, 250)
     header = next(line for line in text.splitlines() if "case" in line)
-    _, sheets = _computed(path)
+    _, sheets = computed(path)
     assert "┃" in header  # a header row: the table, not the compact blocks
     assert sum(1 for line in text.splitlines() if line.startswith("│ ") and line.split("│")[1].strip()) >= len(sheets)
 
@@ -73,8 +62,8 @@ def test_unified_cases_show_impact_reaction_and_governing_action():
 
 
 def test_edc_one_and_two_rows_share_a_neutral_header():
-    _, sheets = _computed(EXAMPLES / "seismic" / "melbourne-office.yaml")
-    sheets = sheets + _computed(EXAMPLES / "seismic" / "unified-earthquake-and-impact.yaml")[1][:1]  # EDC II, I
+    _, sheets = computed(EXAMPLES / "seismic" / "melbourne-office.yaml")
+    sheets = sheets + computed(EXAMPLES / "seismic" / "unified-earthquake-and-impact.yaml")[1][:1]  # EDC II, I
     assert terminal._header([s.results["design_coefficient"].label for s in sheets]) == "Design coefficient"
 
 
@@ -90,8 +79,8 @@ def test_warnings_on_stderr_under_the_table_each_once(tmp_path, cli, case_file):
     assert "warning:" not in as_json.stderr  # in --json they are in the JSON
 
 
-def test_check_prints_one_line_per_file(cli):
-    result = cli("check", EXAMPLES)
+def test_check_prints_one_line_per_file(cli, examples_check):
+    result = examples_check
     assert result.exit_code == 0
     lines = result.stdout.splitlines()
     assert len(lines) == len(EXAMPLE_FILES) + 1  # one per file and the summary
