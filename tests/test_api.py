@@ -96,8 +96,11 @@ SWEEP_CASE = {
 
 
 def _two_dof_peak_reaction(m, v0, k, M, K, c, t_end):
-    """An independent integration (scipy solve_ivp) of the projectile on its contact spring
-    (compression only, ν = 1) against the damped target: the largest |K·x + c·ẋ|."""
+    """An independent integration (scipy solve_ivp, DOP853) of the projectile on its contact spring
+    (compression only, ν = 1) against the damped target: the largest |K·x + c·ẋ| of its dense
+    output sampled every 2 µs."""
+    import math
+
     import numpy as np
     from scipy.integrate import solve_ivp
 
@@ -106,8 +109,19 @@ def _two_dof_peak_reaction(m, v0, k, M, K, c, t_end):
         f = max(0.0, k * (x1 - x2))
         return [v1, -f / m, v2, (f - K * x2 - c * v2) / M]
 
-    sol = solve_ivp(rhs, (0.0, t_end), [0.0, v0, 0.0, 0.0], max_step=2e-5, rtol=1e-10, atol=1e-13)
-    return float(np.max(np.abs(K * sol.y[2] + c * sol.y[3])))
+    fastest = 2 * math.pi / math.sqrt(k / m + k / M + K / M)  # shorter than either period of the pair
+    sol = solve_ivp(
+        rhs,
+        (0.0, t_end),
+        [0.0, v0, 0.0, 0.0],
+        method="DOP853",
+        max_step=fastest / 50,
+        rtol=1e-10,
+        atol=1e-13,
+        dense_output=True,
+    )
+    y = sol.sol(np.linspace(0.0, t_end, int(t_end / 2e-6) + 1))
+    return float(np.max(np.abs(K * y[2] + c * y[3])))
 
 
 def test_a_sweep_from_arrays_gives_the_peaks_of_an_independent_integration():
