@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import textwrap
 from pathlib import Path
@@ -24,41 +25,90 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
 
 
+# --------------------------------------------------------------------------- case builders
+# One set of helpers for every test file: a case file's text, written, run by the CLI or built in
+# process, or its validation problems. The fixtures below wrap them.
+
+
+def invoke(*args):
+    """`actions ARGS...` in-process (exceptions are not caught): click's Result (stdout,
+    stderr, exit_code)."""
+    return CliRunner().invoke(app, [str(a) for a in args], catch_exceptions=False)
+
+
+def one_case(command: str, body: str, name: str = "c", head: str = "") -> str:
+    """The text of a one-case file for ``command``: ``body`` holds the case's fields (YAML at
+    case level, dedented here), ``head`` the file-level lines after ``command:`` (project:, ...)."""
+    lines = "\n".join("    " + line for line in textwrap.dedent(body).strip().splitlines())
+    return f"command: {command}\n{head}cases:\n  - name: {name}\n{lines}\n"
+
+
+def write_case(folder: Path, text: str, name: str = "case.yaml") -> Path:
+    """YAML text (dedented) written to ``folder/name``; its path."""
+    path = folder / name
+    path.write_text(textwrap.dedent(text), encoding="utf-8")
+    return path
+
+
+def json_of(command: str, path: Path, *args: str) -> dict:
+    """The first case's JSON of `actions COMMAND PATH --json --format none` (which must succeed)."""
+    import json
+
+    result = invoke(command, path, "--json", "--format", "none", *args)
+    assert result.exit_code == 0, result.output
+    return json.loads(result.stdout)["cases"][0]
+
+
+def loaded_text(text: str, command: str | None = None, name: str = "case.yaml"):
+    """A case file's text (dedented) read and validated in process, as from a file ``name``."""
+    from actions_cli import runner
+
+    return runner.load_file(Path(name), command, source=textwrap.dedent(text).encode("utf-8"))
+
+
+def sheets_of(case: str | Path, command: str | None = None) -> list:
+    """The computed sheets of a case file (a path) or of a case file's text, built in process."""
+    from actions_cli import runner
+
+    loaded = runner.load_file(case, command) if isinstance(case, Path) else loaded_text(case, command)
+    return runner.compute(loaded)
+
+
+def problems_of(text: str, command: str | None = None) -> list[str]:
+    """The validation problems of a case file's text (it must be refused), one string each."""
+    from actions_cli.errors import InputError
+
+    with pytest.raises(InputError) as caught:
+        loaded_text(text, command)
+    return [str(p) for p in caught.value.problems]
+
+
 @pytest.fixture
 def cli():
-    """Invoke `actions ...` in-process; returns click's Result (stdout, stderr, exit_code)."""
-    runner = CliRunner()
-
-    def invoke(*args: str):
-        return runner.invoke(app, [str(a) for a in args], catch_exceptions=False)
-
+    """Invoke `actions ...` in-process (:func:`invoke`)."""
     return invoke
 
 
 @pytest.fixture
 def case_file(tmp_path):
-    """Write YAML text (dedented) to a file in tmp_path and return its path."""
-
-    def write(text: str, name: str = "case.yaml") -> Path:
-        path = tmp_path / name
-        path.write_text(textwrap.dedent(text), encoding="utf-8")
-        return path
-
-    return write
+    """Write YAML text (dedented) to a file in tmp_path and return its path (:func:`write_case`)."""
+    return functools.partial(write_case, tmp_path)
 
 
 @pytest.fixture
-def case_json(cli, case_file):
+def case_json(case_file):
     """Run ``actions COMMAND`` on YAML text (``--json --format none``); return the first case's JSON."""
-    import json
 
     def run(command: str, text: str) -> dict:
-        path = case_file(text, "case.yaml")
-        result = cli(command, path, "--json", "--format", "none")
-        assert result.exit_code == 0, result.stderr
-        return json.loads(result.stdout)["cases"][0]
+        return json_of(command, case_file(text, "case.yaml"))
 
     return run
+
+
+@pytest.fixture
+def seismic_json(case_json):
+    """:func:`case_json` for `actions seismic`."""
+    return functools.partial(case_json, "seismic")
 
 
 EXAMPLE_FILES = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")  # package.yaml: a cover

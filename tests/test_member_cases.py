@@ -12,6 +12,7 @@ import re
 import textwrap
 
 import pytest
+from conftest import problems_of, sheets_of
 
 from actions_cli import yamlio
 from actions_cli.cases.base import CaseBase, validate_file
@@ -231,12 +232,7 @@ def _impact(target_extra: str = "", member: bool = True) -> bytes:
 
 
 def _impact_problems(text: bytes) -> list[str]:
-    from actions_cli.cases.impact import ImpactCase
-
-    data, lines = yamlio.load("case.yaml", text)
-    with pytest.raises(InputError) as info:
-        validate_file(data, lines, "case.yaml", ImpactCase)
-    return [str(p) for p in info.value.problems]
+    return problems_of(text.decode(), "impact")
 
 
 def test_an_impact_target_can_be_a_member():
@@ -340,18 +336,7 @@ def test_an_impact_point_at_a_support_is_refused():
 
 def _sheet_of(command: str, text: str):
     """The sheet (and typed result) of the first case of a case-file text, built in process."""
-    import importlib
-
-    from actions_cli.cases.impact import ImpactCase
-    from actions_cli.cases.pier_collision import PierCollisionCase
-
-    model = ImpactCase if command == "impact" else PierCollisionCase
-    data, lines = yamlio.load("case.yaml", textwrap.dedent(text).encode())
-    validated, _ = validate_file(data, lines, "case.yaml", model)
-    module = importlib.import_module(
-        "actions_cli.commands.impact" if command == "impact" else "actions_cli.commands.pier_collision"
-    )
-    return module.build(validated.cases[0])
+    return sheets_of(text, command)[0]
 
 
 TOOLBOX = """\

@@ -10,7 +10,6 @@ starter's site blocks.
 
 from __future__ import annotations
 
-import functools
 import dataclasses
 import json
 import math
@@ -260,13 +259,8 @@ def _file(site: str, extra: str = "    annual_probability: 1/500\n", structure: 
     )
 
 
-@pytest.fixture
-def run(case_json):
-    return functools.partial(case_json, "seismic")
-
-
-def test_given_hazard_factor_and_return_period_factor(run):
-    case = run(
+def test_given_hazard_factor_and_return_period_factor(seismic_json):
+    case = seismic_json(
         _file(
             "{hazard_factor: 0.22, subsoil_class: B, return_period_factor: 0.9, fault_distance: 40 km}",
             "    annual_probability: 1/400\n",
@@ -298,8 +292,10 @@ def test_sheet_states_edition_confidence_and_scope(cli, case_file, tmp_path):
         assert text in md, text
 
 
-def test_equivalent_static_form_above_the_modal_form_is_a_warning(run):
-    case = run(_file("{location: Auckland, subsoil_class: A}", "    annual_probability: 1/100\n", "{period: 0.02 s}"))
+def test_equivalent_static_form_above_the_modal_form_is_a_warning(seismic_json):
+    case = seismic_json(
+        _file("{location: Auckland, subsoil_class: A}", "    annual_probability: 1/100\n", "{period: 0.02 s}")
+    )
     assert any("exceeds the modal form" in w for w in case["warnings"])
 
 
@@ -319,9 +315,9 @@ def test_ductility_scaling_every_branch(t1, mu, cls, kmu):
     assert nz.ductility_scaling(t1, mu, cls)[0] == pytest.approx(kmu, rel=1e-12)
 
 
-def test_design_coefficient_through_the_command(run):
+def test_design_coefficient_through_the_command(seismic_json):
     # Christchurch (Z 0.30) class B, 1/1000 (R 1.3), D 30 km: C(T1) at 0.6 s = 1.6·(0.5/0.6)^0.75·0.39
-    case = run(
+    case = seismic_json(
         _file(
             "{location: Christchurch, subsoil_class: B, fault_distance: 30 km}",
             "    annual_probability: 1/1000\n",
@@ -335,10 +331,10 @@ def test_design_coefficient_through_the_command(run):
     assert r["base_shear"]["value"] == pytest.approx(c * 0.7 / kmu * 12000, rel=1e-9)
 
 
-def test_minimum_design_coefficient_governs(run):
+def test_minimum_design_coefficient_governs(seismic_json):
     # Auckland (Z 0.13) class A, 1/2500 (R 1.8), D 30 km, T1 3 s, μ 6: C·Sp/kμ = 0.35·0.234/6 = 0.01365;
     # minimum max((0.13/20 + 0.02)·1.8, 0.03·1.8) = max(0.0477, 0.054) = 0.054
-    case = run(
+    case = seismic_json(
         _file(
             "{location: Auckland, subsoil_class: A, fault_distance: 30 km}",
             "    annual_probability: 1/2500\n",
@@ -351,8 +347,10 @@ def test_minimum_design_coefficient_governs(run):
     assert raw["result"]["value"] == pytest.approx(0.35 * 0.234 / 6, rel=1e-9)
 
 
-def test_performance_factor_defaults_to_one(run):
-    case = run(_file("{location: Auckland, subsoil_class: C, fault_distance: 30 km}", structure="{period: 1 s}"))
+def test_performance_factor_defaults_to_one(seismic_json):
+    case = seismic_json(
+        _file("{location: Auckland, subsoil_class: C, fault_distance: 30 km}", structure="{period: 1 s}")
+    )
     titles = [s["title"] for s in case["steps"]]
     assert "Structural performance factor (default 1.0: not reduced)" in titles
     c = 2.0 * 0.5**0.75 * 0.13  # kμ = μ = 1

@@ -12,14 +12,9 @@ import shutil
 import pypdf
 import pytest
 from conftest import EXAMPLES, SECTION4
-from typer.testing import CliRunner
+from conftest import invoke as _invoke
 
 from actions_cli import discovery
-from actions_cli.cli import app
-
-
-def _invoke(*args):
-    return CliRunner().invoke(app, [str(a) for a in args], catch_exceptions=False)
 
 
 @pytest.fixture(scope="module")

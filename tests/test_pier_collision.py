@@ -16,12 +16,10 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from typer.testing import CliRunner
 
-from conftest import assert_rejected
+from conftest import assert_rejected, invoke, sheets_of
+from conftest import write_case as write
 
-from actions_cli import runner as rn
-from actions_cli.cli import app
 from actions_cli.commands import pier_collision as pc
 from actions_cli.sheet import Quantity
 
@@ -41,14 +39,8 @@ cases:
 """
 
 
-def write(tmp_path: Path, text: str, name: str = "case.yaml") -> Path:
-    path = tmp_path / name
-    path.write_text(textwrap.dedent(text), encoding="utf-8")
-    return path
-
-
 def sheets(path: Path):
-    return rn.compute(rn.load_file(path, "pier-collision"))
+    return sheets_of(path, "pier-collision")
 
 
 def value(sheet, key: str, unit: str) -> float:
@@ -58,10 +50,6 @@ def value(sheet, key: str, unit: str) -> float:
     q = sheet.results[key].value
     assert isinstance(q, Quantity), key
     return units.convert(q.value, q.unit, unit)
-
-
-def invoke(*args):
-    return CliRunner().invoke(app, [str(a) for a in args])
 
 
 # --------------------------------------------------------------------------- EN Annex C

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import EXAMPLES, assert_rejected
+from conftest import EXAMPLES, assert_rejected, json_of
 from scipy.integrate import quad, solve_ivp
 from test_multimode import full_fe_reference
 
@@ -30,12 +30,6 @@ m, k, nu, zeta, v0 = 1500.0, 1.5e6, 0.2, 0.02, 4.0  # 14.4 km/h
 # R2 = F a²(3L − a)/(2L³), the base shear F − R2 and the base moment F a − R2 L.
 R2 = A**2 * (3 * L - A) / (2 * L**3)
 BASE_SHEAR, BASE_MOMENT = 1.0 - R2, A - R2 * L
-
-
-def _case(cli, path):
-    result = cli("pier-collision", path, "--json", "--format", "none")
-    assert result.exit_code == 0, result.output
-    return json.loads(result.stdout)["cases"][0]
 
 
 def _value(res, key):
@@ -78,8 +72,8 @@ def _two_dof_reaction(M, K, t_end=0.5):
     return float((K * sol.y[1] + c * sol.y[3]).max())
 
 
-def test_column_example_modal_peaks_against_the_full_finite_element_model(cli, fe_reference):
-    case = _case(cli, EXAMPLE)
+def test_column_example_modal_peaks_against_the_full_finite_element_model(fe_reference):
+    case = json_of("pier-collision", EXAMPLE)
     res = case["results"]
     ref = fe_reference
     assert _value(res, "modal_contact_force") == pytest.approx(ref["N"] / 1e3, rel=0.005)
@@ -91,10 +85,10 @@ def test_column_example_modal_peaks_against_the_full_finite_element_model(cli, f
     assert _value(res, "modal_displacement") == pytest.approx(ref["w"] * 1e3, rel=0.005)
 
 
-def test_column_example_design_values_are_the_envelope(cli):
+def test_column_example_design_values_are_the_envelope():
     """F_d the 2DOF reaction of the Rayleigh idealisation; base shear and moment the larger of the
     static F_d·(factor) and the multi-mode base reaction and base moment; code loads compared with them."""
-    case = _case(cli, EXAMPLE)
+    case = json_of("pier-collision", EXAMPLE)
     res = case["results"]
     K, M = _rayleigh_pier()
     assert _value(res, "pier_stiffness") == pytest.approx(K / 1e6, rel=1e-9)
@@ -122,7 +116,7 @@ def test_column_example_design_values_are_the_envelope(cli):
     assert sum("below the multi-mode one" in w for w in case["warnings"]) == 1
 
 
-def test_multi_mode_governs_the_base_when_the_design_force_is_lower(cli, tmp_path):
+def test_multi_mode_governs_the_base_when_the_design_force_is_lower(tmp_path):
     """With design_model: simplified (the generalised model, far below the contact force of a heavy
     car on a stiff column) the multi-mode base reaction and moment govern, each warned."""
     text = EXAMPLE.read_text(encoding="utf-8").replace(
@@ -130,7 +124,7 @@ def test_multi_mode_governs_the_base_when_the_design_force_is_lower(cli, tmp_pat
     )
     path = tmp_path / "simplified.yaml"
     path.write_text(text, encoding="utf-8")
-    case = _case(cli, path)
+    case = json_of("pier-collision", path)
     res = case["results"]
     modal_V = res["modal_support_reactions"][0]["value"]
     assert _value(res, "base_shear") == modal_V > _value(res, "design_force")
@@ -151,7 +145,7 @@ def test_multi_mode_governs_the_base_when_the_design_force_is_lower(cli, tmp_pat
 
 def test_pier_and_impact_multi_mode_runs_agree(cli, tmp_path):
     """The same column and car as an `actions impact` member target: the same modal peaks."""
-    pier = _case(cli, EXAMPLE)["results"]
+    pier = json_of("pier-collision", EXAMPLE)["results"]
     result = cli("impact", EXAMPLES / "impact" / "multi-mode-car-on-column.yaml", "--json", "--format", "none")
     impact = json.loads(result.stdout)["cases"][0]["results"]
     for key in ("modal_contact_force", "modal_max_moment", "modal_shear", "modal_displacement", "modal_modes"):

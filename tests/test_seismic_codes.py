@@ -7,7 +7,6 @@ diagram) for every code, bad input, and the schema.
 
 from __future__ import annotations
 
-import functools
 import json
 import math
 
@@ -199,11 +198,6 @@ def _file(body: str, structure: str = "{period: 0.9 s, seismic_weight: 10000 kN}
     return text + "".join(f"    {line}\n" for line in extra.splitlines() if line)
 
 
-@pytest.fixture
-def run(case_json):
-    return functools.partial(case_json, "seismic")
-
-
 @pytest.mark.parametrize("code", sorted(CASES))
 def test_unified_view_for_every_code(code, cli, case_file, tmp_path):
     """An impact on the structure, on the same action diagram, under each code."""
@@ -222,8 +216,8 @@ def test_unified_view_for_every_code(code, cli, case_file, tmp_path):
     assert any(n.endswith("unified-action-diagram.svg") for n in svgs), svgs
 
 
-def test_ts_results_have_no_max_displacement(run):
-    res = run(_file(CASES["ts1170.5"]))["results"]
+def test_ts_results_have_no_max_displacement(seismic_json):
+    res = seismic_json(_file(CASES["ts1170.5"]))["results"]
     assert "max_displacement" not in res
     assert res["peak_ground_acceleration"]["value"] == pytest.approx(0.77)
     assert res["max_velocity"]["value"] == pytest.approx(1.71 * G * 0.66 / TWO_PI * 1e3, rel=1e-9)
@@ -231,8 +225,10 @@ def test_ts_results_have_no_max_displacement(run):
     assert "base_shear" not in res  # no equivalent static method built in
 
 
-def test_en_avd_parameters_through_the_command(run):
-    res = run(_file(CASES["en1998-1"], structure="{period: 0.9 s, behaviour_factor: 1.5, seismic_weight: 10000 kN}"))
+def test_en_avd_parameters_through_the_command(seismic_json):
+    res = seismic_json(
+        _file(CASES["en1998-1"], structure="{period: 0.9 s, behaviour_factor: 1.5, seismic_weight: 10000 kN}")
+    )
     r = res["results"]
     amax = 2.5 * 0.25 * 1.15 * G
     assert r["max_acceleration"]["value"] == pytest.approx(amax / G, rel=1e-9)
@@ -414,8 +410,10 @@ def test_edition_2024_refuses_a_built_in_location(cli, case_file, tmp_path):
     )
 
 
-def test_edition_2024_states_what_it_applies(run):
-    case = run(_file("edition: 2024\n    site: {hazard_factor: 0.1, subsoil_class: Be}\n    importance_level: 2"))
+def test_edition_2024_states_what_it_applies(seismic_json):
+    case = seismic_json(
+        _file("edition: 2024\n    site: {hazard_factor: 0.1, subsoil_class: Be}\n    importance_level: 2")
+    )
     assert any("AS 1170.4:2024 selected" in w for w in case["warnings"])
     # the values are those of the 2007 edition with Amendment 2: kpZ·Ch plateau for Be, 0.1 × 2.94
     assert case["results"]["max_acceleration"]["value"] == pytest.approx(0.294, rel=1e-9)

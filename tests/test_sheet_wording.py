@@ -14,7 +14,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLES, ROOT, assert_rejected
+from conftest import EXAMPLES, ROOT, assert_rejected, one_case
 
 from actions_cli import runner as rn
 from actions_cli.commands.pier_collision import code_loads as pier_code_loads
@@ -34,8 +34,7 @@ def _sheets(tmp_path: Path, text: str, command: str = "seismic"):
 
 def _case(body: str, name: str = "c") -> str:
     """A one-case seismic file; ``body`` holds the case's fields (YAML at case level)."""
-    lines = "\n".join("    " + line for line in textwrap.dedent(body).strip().splitlines())
-    return f"command: seismic\ncases:\n  - name: {name}\n{lines}\n"
+    return one_case("seismic", body, name)
 
 
 MELBOURNE = "site: {location: Melbourne, subsoil_class: Be}"

@@ -2,22 +2,16 @@
 
 from __future__ import annotations
 
-import json
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from conftest import json_of
 from hypothesis import strategies as st
 
 LB = 0.45359237  # kg
 FT = 0.3048  # m
 MPH = 0.44704  # m/s
 LBF_PER_FT = 4.4482216152605 / 0.3048  # N/m
-
-
-def _json(cli, path):
-    result = cli("impact", path, "--json", "--format", "none")
-    assert result.exit_code == 0, result.output
-    return json.loads(result.stdout)["cases"][0]["results"]
 
 
 def _case(m, v, k, M, T, h=None):
@@ -30,14 +24,14 @@ def _case(m, v, k, M, T, h=None):
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(m=st.floats(1, 1000), v=st.floats(1, 40), k=st.floats(1e3, 1e7), M=st.floats(10, 1e5), T=st.floats(0.02, 3))
-def test_customary_units_give_the_same_si_answer(tmp_path, cli, m, v, k, M, T):
+def test_customary_units_give_the_same_si_answer(tmp_path, m, v, k, M, T):
     si = tmp_path / "si.yaml"
     us = tmp_path / "us.yaml"
     si.write_text(_case(f"{m!r} kg", f"{v!r} m/s", f"{k!r} N/m", f"{M!r} kg", f"{T!r} s"))
     us.write_text(
         _case(f"{m / LB!r} lb", f"{v / MPH!r} mph", f"{k / LBF_PER_FT!r} lbf/ft", f"{M / LB!r} lb", f"{T * 1000!r} ms")
     )
-    a, b = _json(cli, si), _json(cli, us)
+    a, b = json_of("impact", si)["results"], json_of("impact", us)["results"]
     assert a.keys() == b.keys()
     for key in a:
         if isinstance(a[key], str):  # a text result (the governing model)
@@ -50,11 +44,11 @@ def test_customary_units_give_the_same_si_answer(tmp_path, cli, m, v, k, M, T):
         assert b[key]["value"] == pytest.approx(a[key]["value"], rel=rel), key
 
 
-def test_drop_height_in_feet(tmp_path, cli):
+def test_drop_height_in_feet(tmp_path):
     si = tmp_path / "si.yaml"
     us = tmp_path / "us.yaml"
     si.write_text(_case("10 kg", None, "25 kN/m", "100 kg", "0.28 s", h="3.048 m"))
     us.write_text(_case("22.0462262185 lb", None, "1713.0 lbf/ft", "220.462262185 lb", "0.28 s", h="10 ft"))
-    a, b = _json(cli, si), _json(cli, us)
+    a, b = json_of("impact", si)["results"], json_of("impact", us)["results"]
     assert b["impact_velocity"]["value"] == pytest.approx(a["impact_velocity"]["value"], rel=1e-9)
     assert b["reaction_force"]["value"] == pytest.approx(a["reaction_force"]["value"], rel=1e-3)
