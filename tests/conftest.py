@@ -145,6 +145,19 @@ cases:
 """
 
 
+def pdf_page_texts(data: bytes) -> list[str]:
+    """Every page's text, by PDFium (pypdfium2; pypdf took 17 s for the 300 pages, PDFium under 1 s):
+    lines end in "\n", and a word hyphenated at a line break is joined."""
+    import pypdfium2
+
+    doc = pypdfium2.PdfDocument(data)
+    try:
+        texts = [doc[i].get_textpage().get_text_bounded() for i in range(len(doc))]
+    finally:
+        doc.close()
+    return [t.replace("\r\n", "\n").replace("\x02", "") for t in texts]
+
+
 def assert_rejected(result, path: Path, out: Path, fragments: list[str]) -> None:
     """Bad input: exit 2, a message naming the file and every fragment, no traceback, no files."""
     assert result.exit_code == 2, result.output

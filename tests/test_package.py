@@ -13,6 +13,7 @@ import pypdf
 import pytest
 from conftest import EXAMPLES, SECTION4
 from conftest import invoke as _invoke
+from conftest import pdf_page_texts as page_texts
 
 from actions_cli import discovery
 
@@ -25,19 +26,6 @@ def examples_pdf(tmp_path_factory):
     assert result.exit_code == 0, result.output
     data = out.read_bytes()
     return pypdf.PdfReader(io.BytesIO(data)), page_texts(data), result  # text extracted once
-
-
-def page_texts(data: bytes) -> list[str]:
-    """Every page's text, by PDFium (pypdfium2; pypdf took 17 s for the 300 pages, PDFium under 1 s):
-    lines end in "\n", and a word hyphenated at a line break is joined."""
-    import pypdfium2
-
-    doc = pypdfium2.PdfDocument(data)
-    try:
-        texts = [doc[i].get_textpage().get_text_bounded() for i in range(len(doc))]
-    finally:
-        doc.close()
-    return [t.replace("\r\n", "\n").replace("\x02", "") for t in texts]
 
 
 def _outline(reader, items=None, depth=0):
@@ -196,7 +184,7 @@ def test_expectations_not_met_are_stated_and_fail(tmp_path, mixed):
     result = _invoke("package", mixed, "-o", out)
     assert result.exit_code == 1
     assert "1 expectations not met" in result.stderr
-    last = pypdf.PdfReader(out).pages[-1].extract_text()
+    last = page_texts(out.read_bytes())[-1]
     met, total = re.search(r"(\d+) of (\d+) expectations met", last).groups()
     assert int(total) - int(met) == 1
 

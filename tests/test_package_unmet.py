@@ -7,8 +7,7 @@ from __future__ import annotations
 import re
 import shutil
 
-import pypdf
-from conftest import EXAMPLES
+from conftest import EXAMPLES, pdf_page_texts
 
 from actions_cli import package
 
@@ -63,7 +62,7 @@ def test_the_pdf_package_lists_them_too(tmp_path):
     folder = _folder(tmp_path)
     built = package.build([folder], tmp_path / "job.pdf")
     (tmp_path / "job.pdf").write_bytes(built.content)
-    pages = [p.extract_text() for p in pypdf.PdfReader(tmp_path / "job.pdf").pages]
+    pages = pdf_page_texts(built.content)
     statement = built.document.not_met_statement
     assert statement in pages[0]
     assert any("Summary" in p and statement in p for p in pages[1:4])

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pypdf
 import pytest
-from conftest import EXAMPLES, SECTION4, assert_rejected
+from conftest import EXAMPLES, SECTION4, assert_rejected, pdf_page_texts
 
 from actions_cli import discovery, interrupts, runner
 from actions_cli.formula import Formula, Piecewise
@@ -45,7 +45,7 @@ def s4_pdf(tmp_path_factory) -> bytes:
 
 
 def _pages(data: bytes) -> list[str]:
-    return [page.extract_text() for page in pypdf.PdfReader(io.BytesIO(data)).pages]
+    return pdf_page_texts(data)
 
 
 # --------------------------------------------------------------------------- what a PDF sheet must be

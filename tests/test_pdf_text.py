@@ -12,7 +12,7 @@ import re
 from pathlib import Path
 
 import pypdf
-from conftest import EXAMPLES
+from conftest import EXAMPLES, pdf_page_texts
 
 from actions_cli import runner
 from actions_cli.report import document, pdf
@@ -93,7 +93,7 @@ def test_running_headers_name_the_cases_whose_content_is_on_the_page(case_file):
     sheets = runner.compute(loaded)
     part = document.part(loaded, sheets, runner.figures(loaded, sheets))
     data = pdf.pdf(document.build(runner.part_project(loaded), [part]))
-    pages = [page.extract_text() for page in pypdf.PdfReader(io.BytesIO(data)).pages]
+    pages = pdf_page_texts(data)
     seen_both, started = False, False
     for n, text in enumerate(pages, start=1):
         (header,) = [line for line in text.splitlines() if "Rev —" in line]
