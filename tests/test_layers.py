@@ -1,9 +1,11 @@
 """The import layers of the package, checked on the source (ast), so a change that breaks them
 fails in CI:
 
-    base ← mechanics ← provisions ← cases ← drawing ← commands ← report ← app
+    citations ← base ← mechanics ← provisions ← cases ← drawing ← commands ← report ← app
 
 A module may import modules of its own layer and of the layers before it, never after.
+``citations`` (the registered documents and the Ref value type) is at the bottom and imports
+nothing of the package, so that every module, a formula's included, can cite.
 ``drawing`` is ``report/figures/`` (arrays in, SVG out), which the commands' figures call;
 the rest of ``report/`` lays out finished sheets. Imports inside functions count; imports
 under ``if TYPE_CHECKING:`` count too (as type-only edges). There is no import cycle between
@@ -19,6 +21,7 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "actions_cli"
 
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("citations", ("actions_cli.citations",)),
     (
         "base",
         (
@@ -140,6 +143,10 @@ def test_imports_go_down_the_layers():
             if _layer(other) > _layer(module) and (module, other) not in ALLOWED:
                 wrong.append(f"{module} ({LAYERS[_layer(module)][0]}) imports {other} ({LAYERS[_layer(other)][0]})")
     assert not wrong, "imports up the layers:\n" + "\n".join(wrong)
+
+
+def test_citations_import_nothing_of_the_package():
+    assert _graph()["actions_cli.citations"] == set()
 
 
 def test_no_command_imports_another_commands_private_module():
