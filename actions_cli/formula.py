@@ -7,7 +7,7 @@ symbolic form next to the code that evaluates it, so they cannot drift apart; th
 Example::
 
     @formula(
-        ref="Unified model, Eq. (4a)",
+        ref=Ref(PAPER, "Eq. (4a)"),
         latex=r"V = \\frac{m(1+\\nu)V_o}{m+M}",
         subst=r"\\frac{<m>(1+<nu>)<v0>}{<m>+<M>}",
         units={"m": "kg", "nu": "", "v0": "m/s", "M": "kg"},
@@ -16,6 +16,8 @@ Example::
     def target_velocity(m, nu, v0, M):
         return m * (1 + nu) * v0 / (m + M)
 
+``ref`` is an :class:`actions_cli.citations.Ref` (the document and the locator, checked
+when the module is imported), from which the sheet numbers its references.
 ``subst`` is the right-hand side with ``<name>`` placeholders that the sheet fills with the
 argument values in display units. ``units`` gives each argument's SI unit as a pint-parsable
 string ("" for dimensionless); ``result_unit`` the SI unit of the return value. The wrapped

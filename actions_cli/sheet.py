@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from actions_cli import units
+from actions_cli.citations import uncited_name
 from actions_cli.formula import Formula, Piecewise
 
 
@@ -128,6 +129,9 @@ class Table:
     header: list[str]
     rows: list[list[str]]
 
+    def __post_init__(self) -> None:
+        _check_reference(f"table {self.title!r}", self.reference)
+
 
 @dataclass(frozen=True)
 class FigureSpec:
@@ -146,7 +150,14 @@ class FigureSpec:
 
 CHECK_STEPS = False
 """When set (the test suite sets it), a step recorded with a ``value`` computed by ``solve``
-is checked against a fresh evaluation of its formula on the arguments it shows."""
+is checked against a fresh evaluation of its formula on the arguments it shows, and a
+reference (a step's, an input's source, a table's) that names a document in plain text
+instead of citing it with a Ref is refused."""
+
+
+def _check_reference(where: str, reference: str) -> None:
+    if CHECK_STEPS and (name := uncited_name(reference)) is not None:
+        raise AssertionError(f"{where}: {reference!r} names {name!r} in plain text: cite it with a Ref")
 
 
 def _check_step(title: str, f: Formula, kwargs: dict[str, Any], value: float) -> None:
@@ -200,10 +211,12 @@ class CaseSheet:
         display: str | None = None,
     ) -> float:
         """Record an input value (SI) in the inputs table; return it unchanged."""
+        _check_reference(f"input {description!r}", source)
         self.inputs.append(InputRow(symbol, description, Quantity.from_si(value, si_unit, display), source))
         return value
 
     def given_text(self, symbol: str, description: str, text: str, source: str = "given") -> str:
+        _check_reference(f"input {description!r}", source)
         self.inputs.append(InputRow(symbol, description, text, source))
         return text
 
@@ -295,6 +308,7 @@ class CaseSheet:
         self._append(title, reference, latex, substituted, result, note, symbol)
 
     def _append(self, title, reference, latex, substituted, result, note, symbol="") -> None:
+        _check_reference(f"step {title!r}", reference)
         if self.host is not None:
             title = f"{self.prefix}: {title[0].lower()}{title[1:]}"
             self.host._append(title, reference, latex, substituted, result, note, symbol)

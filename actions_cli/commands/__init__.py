@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from actions_cli import registry
+from actions_cli.citations import Document
 
 if TYPE_CHECKING:
     from actions_cli.expect import ResultUnits
@@ -69,7 +70,7 @@ class Command:
     results: Mapping[str, ResultSpec]  # the declared results, in sheet order
     summary_keys: tuple[str, ...]  # shown in the terminal table
     scope: Scope
-    references: tuple[str, ...]  # keys of the documents its sheets may cite (actions_cli.report.references)
+    references: tuple[Document, ...]  # the documents its sheets may cite (actions_cli.citations)
     figures: Callable[..., None] | None = None  # figures(sheet, case, result), when record does not add them
     per_item: tuple[PerItemSpec, ...] = ()  # families of per-item results ("code_load:<id>", "name@<T>s")
     # called with a file's sheets once all its cases are computed (figures that compare cases)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from actions_cli.citations import BIGGS, Cite, PAPER, PRZEMIENIECKI, ROARK, Ref, Refs
 from actions_cli.cases.member import Member
 from actions_cli.mechanics import beams, members, modes
 from actions_cli.mechanics import impact as mech
@@ -113,7 +114,7 @@ def record_member(sheet: CaseSheet, member: Member, solution: MemberSolution, bo
         f_K,
         value=solution.K_static,
         display="kN/m",
-        ref=f"{f_K.ref}; Roark's Formulas for Stress and Strain, 8th ed., Table 8.1, case 1",
+        ref=Refs(f_K.ref, Ref(ROARK, "Table 8.1, case 1")),
         **{n: args[n] for n in f_K.units},
     )
     sheet.report(RESULTS["target_stiffness"], solution.K_static)
@@ -233,7 +234,11 @@ def _rayleigh(sheet: CaseSheet, s: MemberSolution) -> None:
     m = s.model
     sheet.record(  # an integral of the static shape (members.mass_participation, exact Gauss–Legendre)
         "Mass participation of the static deflected shape, normalised at the impact point",
-        "Rayleigh; static deflected shape under a point load at a, ψ(a) = 1 (Biggs' generalised SDOF)",
+        Cite(
+            "Rayleigh; static deflected shape under a point load at a, ψ(a) = 1 (",
+            Ref(BIGGS, numbered=False),
+            "' generalised SDOF)",
+        ),
         r"\alpha = \frac{1}{L}\int_0^L \psi(x)^2\,dx",
         Quantity(s.alpha, ""),
         note="exact Gauss–Legendre integration of the piecewise-cubic shape",
@@ -273,9 +278,10 @@ def _rayleigh(sheet: CaseSheet, s: MemberSolution) -> None:
 
 def _modal(sheet: CaseSheet, s: MemberSolution) -> None:
     mode = s.mode
-    reference = (
-        f"Rayleigh–Ritz, {modes.ELEMENTS} cubic Hermite beam elements with consistent masses "
-        "(Przemieniecki, Theory of Matrix Structural Analysis, 1968)"
+    reference = Cite(
+        f"Rayleigh–Ritz, {modes.ELEMENTS} cubic Hermite beam elements with consistent masses (",
+        Ref(PRZEMIENIECKI, "Theory of Matrix Structural Analysis, 1968", name="Przemieniecki"),
+        ")",
     )
     sheet.record(  # an eigen solution (mechanics.modes.fundamental_mode): no closed form
         "Fundamental circular frequency of the member (with its added and lumped masses)",
@@ -408,7 +414,7 @@ def record_runs(
         )
     sheet.record(  # a rule: the envelope of the idealisations
         f"{what}: the envelope of the two idealisations",
-        "Design rule of this sheet: the envelope of the idealisations it runs (Unified model, Section 6)",
+        Cite("Design rule of this sheet: the envelope of the idealisations it runs (", Ref(PAPER, "Section 6"), ")"),
         rule,
         Quantity.from_si(runs[governing].force, "N"),
         note=f"the {NAMES[runs[governing].ideal.name]} idealisation governs; the steps above are those of it",

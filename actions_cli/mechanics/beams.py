@@ -22,10 +22,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from actions_cli.citations import ROARK, Ref
 from actions_cli.formula import Formula, formula
 from actions_cli.mechanics.members import check_impact_height
 
-_TABLE = "Roark's Formulas for Stress and Strain, 8th ed., Table 8.1"
+_TABLE = Ref(ROARK, "Table 8.1")
 _MOMENT = {"result_unit": "N*m", "display": "kN*m"}
 _FORCE = {"result_unit": "N", "display": "kN"}
 
@@ -34,7 +35,7 @@ _FORCE = {"result_unit": "N", "display": "kN"}
 
 
 @formula(
-    ref=f"{_TABLE}, case 1e",
+    ref=_TABLE.plus(", case 1e"),
     latex=r"R_1 = \frac{F\,(L - a)}{L}",
     subst=r"\frac{<F> \cdot (<L> - <a>)}{<L>}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -46,7 +47,7 @@ def simply_supported_first_reaction(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1e",
+    ref=_TABLE.plus(", case 1e"),
     latex=r"R_2 = \frac{F\,a}{L}",
     subst=r"\frac{<F> \cdot <a>}{<L>}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -58,7 +59,7 @@ def simply_supported_second_reaction(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1e",
+    ref=_TABLE.plus(", case 1e"),
     latex=r"M_a = \frac{F\,a\,(L - a)}{L}",
     subst=r"\frac{<F> \cdot <a> \cdot (<L> - <a>)}{<L>}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -73,7 +74,7 @@ def simply_supported_load_moment(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1a (fixed at the first support)",
+    ref=_TABLE.plus(", case 1a (fixed at the first support)"),
     latex=r"R_1 = F",
     subst=r"<F>",
     units={"F": "N"},
@@ -85,7 +86,7 @@ def cantilever_reaction(F):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1a (fixed at the first support)",
+    ref=_TABLE.plus(", case 1a (fixed at the first support)"),
     latex=r"M_1 = F\,a",
     subst=r"<F> \cdot <a>",
     units={"F": "N", "a": "m"},
@@ -100,7 +101,7 @@ def cantilever_fixed_moment(F, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1c (fixed at the first support)",
+    ref=_TABLE.plus(", case 1c (fixed at the first support)"),
     latex=r"R_2 = \frac{F\,a^2\,(3L - a)}{2L^3}",
     subst=r"\frac{<F> \cdot <a>^2 \cdot (3 \cdot <L> - <a>)}{2 \cdot <L>^3}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -112,7 +113,7 @@ def propped_second_reaction(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1c (fixed at the first support)",
+    ref=_TABLE.plus(", case 1c (fixed at the first support)"),
     latex=r"R_1 = \frac{F\,(L - a)\left[3L^2 - (L - a)^2\right]}{2L^3}",
     subst=r"\frac{<F> \cdot (<L> - <a>) \left[3 \cdot <L>^2 - (<L> - <a>)^2\right]}{2 \cdot <L>^3}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -124,7 +125,7 @@ def propped_first_reaction(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1c (fixed at the first support)",
+    ref=_TABLE.plus(", case 1c (fixed at the first support)"),
     latex=r"M_1 = \frac{F\,a\,(L - a)\,(2L - a)}{2L^2}",
     subst=r"\frac{<F> \cdot <a> \cdot (<L> - <a>) \cdot (2 \cdot <L> - <a>)}{2 \cdot <L>^2}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -136,7 +137,7 @@ def propped_fixed_moment(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1c (fixed at the first support)",
+    ref=_TABLE.plus(", case 1c (fixed at the first support)"),
     latex=r"M_a = \frac{F\,a^2\,(L - a)\,(3L - a)}{2L^3}",
     subst=r"\frac{<F> \cdot <a>^2 \cdot (<L> - <a>) \cdot (3 \cdot <L> - <a>)}{2 \cdot <L>^3}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -151,7 +152,7 @@ def propped_load_moment(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1d",
+    ref=_TABLE.plus(", case 1d"),
     latex=r"R_1 = \frac{F\,(L - a)^2\,(L + 2a)}{L^3}",
     subst=r"\frac{<F> \cdot (<L> - <a>)^2 \cdot (<L> + 2 \cdot <a>)}{<L>^3}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -163,7 +164,7 @@ def fixed_first_reaction(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1d",
+    ref=_TABLE.plus(", case 1d"),
     latex=r"R_2 = \frac{F\,a^2\,(3L - 2a)}{L^3}",
     subst=r"\frac{<F> \cdot <a>^2 \cdot (3 \cdot <L> - 2 \cdot <a>)}{<L>^3}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -175,7 +176,7 @@ def fixed_second_reaction(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1d",
+    ref=_TABLE.plus(", case 1d"),
     latex=r"M_1 = \frac{F\,a\,(L - a)^2}{L^2}",
     subst=r"\frac{<F> \cdot <a> \cdot (<L> - <a>)^2}{<L>^2}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -187,7 +188,7 @@ def fixed_first_moment(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1d",
+    ref=_TABLE.plus(", case 1d"),
     latex=r"M_2 = \frac{F\,a^2\,(L - a)}{L^2}",
     subst=r"\frac{<F> \cdot <a>^2 \cdot (<L> - <a>)}{<L>^2}",
     units={"F": "N", "L": "m", "a": "m"},
@@ -199,7 +200,7 @@ def fixed_second_moment(F, L, a):
 
 
 @formula(
-    ref=f"{_TABLE}, case 1d",
+    ref=_TABLE.plus(", case 1d"),
     latex=r"M_a = \frac{2F\,a^2\,(L - a)^2}{L^3}",
     subst=r"\frac{2 \cdot <F> \cdot <a>^2 \cdot (<L> - <a>)^2}{<L>^3}",
     units={"F": "N", "L": "m", "a": "m"},

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from actions_cli.citations import PAPER, Ref, Refs
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import Branch, Piecewise, formula
 
@@ -34,7 +35,7 @@ def drop_velocity(h, g=STANDARD_GRAVITY):
 
 
 @formula(
-    ref="Unified model, Eq. (4a)",
+    ref=Ref(PAPER, "Eq. (4a)"),
     latex=r"V = \frac{m(1+\nu)V_o}{m+M}",
     subst=r"\frac{<m> \times (1+<nu>) \times <v0>}{<m> + <M>}",
     units={"m": "kg", "nu": "", "v0": "m/s", "M": "kg"},
@@ -46,7 +47,7 @@ def target_velocity(m, nu, v0, M):
 
 
 @formula(
-    ref="Unified model, Eq. (4b)",
+    ref=Ref(PAPER, "Eq. (4b)"),
     latex=r"V = \frac{m}{M} V_o",
     subst=r"\frac{<m>}{<M>} \times <v0>",
     units={"m": "kg", "M": "kg", "v0": "m/s"},
@@ -95,7 +96,7 @@ def initial_stiffness(F1, D1):
 
 
 @formula(
-    ref="Unified model, Eq. (5)",
+    ref=Ref(PAPER, "Eq. (5)"),
     latex=r"T_m = 2\pi\sqrt{m/k}",
     subst=r"2\pi\sqrt{<m> / <k>}",
     units={"m": "kg", "k": "N/m"},
@@ -107,7 +108,7 @@ def projectile_period(m, k):
 
 
 @formula(
-    ref="Unified model, Section 4 (Eq. 3 meets the capacity line)",
+    ref=Ref(PAPER, "Section 4 (Eq. 3 meets the capacity line)"),
     latex=r"A = \frac{2\pi}{T} V",
     subst=r"\frac{2\pi}{<T>} \times <V>",
     units={"T": "s", "V": "m/s"},
@@ -119,7 +120,7 @@ def hard_acceleration(V, T):
 
 
 @formula(
-    ref="Unified model, Section 4 (capacity line of a linear target, Figure 8a)",
+    ref=Ref(PAPER, "Section 4 (capacity line of a linear target, Figure 8a)"),
     latex=r"A = \left(\frac{2\pi}{T}\right)^2 \Delta",
     subst=r"\left(\frac{2\pi}{<T>}\right)^2 \times <displacement>",
     units={"T": "s", "displacement": "m"},
@@ -132,7 +133,7 @@ def capacity_acceleration(T, displacement):
 
 
 @formula(
-    ref="Unified model, Section 4; Section 5, Eq. (5) for Δ",
+    ref=Refs(Ref(PAPER, "Section 4"), Ref(PAPER, "Section 5, Eq. (5) for Δ", name="")),
     latex=r"\Delta = V \frac{T}{2\pi}",
     subst=r"<V> \times \frac{<T>}{2\pi}",
     units={"V": "m/s", "T": "s"},
@@ -197,7 +198,7 @@ def static_deflection(W, K):
 
 
 @formula(
-    ref="Unified model, Section 5 (Figure 13: radial line for T_m meets Eq. 3)",
+    ref=Ref(PAPER, "Section 5 (Figure 13: radial line for T_m meets Eq. 3)"),
     latex=r"F_{peak} = M \frac{2\pi}{T_m} V",
     subst=r"<M> \times \frac{2\pi}{<Tm>} \times <V>",
     units={"M": "kg", "Tm": "s", "V": "m/s"},
@@ -210,7 +211,7 @@ def peak_force_cap(M, V, Tm):
 
 
 @formula(
-    ref="Unified model, Section 5 (flat segment meets the capacity line)",
+    ref=Ref(PAPER, "Section 5 (flat segment meets the capacity line)"),
     latex=r"\Delta = \frac{F_{peak}/M}{(2\pi/T)^2}",
     subst=r"\frac{<F> / <M>}{(2\pi / <T>)^2}",
     units={"F": "N", "M": "kg", "T": "s"},
@@ -250,7 +251,7 @@ def strain_energy(F, D):
 
 
 @formula(
-    ref="Unified model, Section 5, Figure 13 (hyperbolic segment: the hard-projectile values)",
+    ref=Ref(PAPER, "Section 5, Figure 13 (hyperbolic segment: the hard-projectile values)"),
     latex=r"F_{gen} = M \frac{2\pi}{T} V",
     subst=r"<M> \times \frac{2\pi}{<T>} \times <V>",
     units={"M": "kg", "T": "s", "V": "m/s"},
@@ -263,7 +264,7 @@ def _hyperbola_branch(M, V, T):
 
 generalised_force = Piecewise(
     name="generalised_force",
-    ref="Unified model, Section 5, Figure 13",
+    ref=Ref(PAPER, "Section 5, Figure 13"),
     branches=(
         Branch(r"T \le T_m", lambda T, Tm, **_: np.asarray(T) <= np.asarray(Tm), peak_force_cap),
         Branch(r"T > T_m", lambda T, Tm, **_: np.asarray(T) > np.asarray(Tm), _hyperbola_branch),

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.citations import Cite, PAPER, Ref
 from actions_cli.formula import formula
 from actions_cli.mechanics.members import SUPPORTS, check_impact_height
 
@@ -207,7 +208,9 @@ def fundamental_mode(support: str, EI: float, mu: float, L: float, a: float, lum
 
 
 @formula(
-    ref="Effective modal mass of the fundamental mode, normalised at the impact point (Unified model, Section 6)",
+    ref=Cite(
+        "Effective modal mass of the fundamental mode, normalised at the impact point (", Ref(PAPER, "Section 6"), ")"
+    ),
     latex=r"M_1 = \frac{\int_0^L \mu\,\phi_1^2\,dx + \sum_i m_i\,\phi_1(x_i)^2}{\phi_1(a)^2}",
     subst=r"\frac{<m_gen>}{(<phi_a>)^2}",
     units={"m_gen": "kg", "phi_a": ""},

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.citations import AS1170_4, Cite, PAPER, Ref
 from actions_cli.formula import formula
 from actions_cli.mechanics import spectrum
 
@@ -583,7 +584,7 @@ PLATEAU_EXPONENT = 0.5
 
 
 @formula(
-    ref="Unified model, Eq. (2b) at the second corner period",
+    ref=Ref(PAPER, "Eq. (2b) at the second corner period"),
     latex=r"T_2 = \frac{2\pi\,D_{max}}{V_{max}}",
     subst=r"\frac{2\pi \times <dmax>}{<vmax>}",
     units={"dmax": "m", "vmax": "m/s"},
@@ -595,7 +596,7 @@ def corner_period_2(dmax, vmax):
 
 
 @formula(
-    ref="Unified model, Sec. 3 (displacement plateau over the last octave)",
+    ref=Ref(PAPER, "Sec. 3 (displacement plateau over the last octave)"),
     latex=r"p = \frac{\ln\left(SD(T_{max}) / SD(T_{max}/2)\right)}{\ln 2}",
     subst=r"\frac{\ln\left(<sd_end> / <sd_half>\right)}{\ln 2}",
     units={"sd_end": "m", "sd_half": "m"},
@@ -743,7 +744,7 @@ def _pulse_times(duration: float, steps: int):
 
 
 @formula(
-    ref="Unified model, Sec. 3, Figure 2 (ground pulse d = D(t/t_d − sin(2πt/t_d)/2π))",
+    ref=Ref(PAPER, "Sec. 3, Figure 2 (ground pulse d = D(t/t_d − sin(2πt/t_d)/2π))"),
     latex=r"PGA = \frac{2\pi D}{t_d^2}",
     subst=r"\frac{2\pi \times <displacement>}{<duration>^2}",
     units={"displacement": "m", "duration": "s"},
@@ -755,7 +756,7 @@ def ground_pulse_peak_acceleration(displacement, duration):
 
 
 @formula(
-    ref="Unified model, Sec. 3, Figure 2 (ground pulse d = D(t/t_d − sin(2πt/t_d)/2π))",
+    ref=Ref(PAPER, "Sec. 3, Figure 2 (ground pulse d = D(t/t_d − sin(2πt/t_d)/2π))"),
     latex=r"PGV = \frac{2D}{t_d}",
     subst=r"\frac{2 \times <displacement>}{<duration>}",
     units={"displacement": "m", "duration": "s"},
@@ -779,7 +780,7 @@ def ground_displacement_pulse(displacement: float, duration: float, steps: int) 
 
 
 @formula(
-    ref="Unified model, Sec. 3, Figure 4 (collision pulse: half-sine acceleration)",
+    ref=Ref(PAPER, "Sec. 3, Figure 4 (collision pulse: half-sine acceleration)"),
     latex=r"V_T = \frac{2 A t_d}{\pi}",
     subst=r"\frac{2 \times <amplitude> \times <duration>}{\pi}",
     units={"amplitude": "m/s^2", "duration": "s"},
@@ -792,7 +793,7 @@ def half_sine_terminal_velocity(amplitude, duration):
 
 
 @formula(
-    ref="Unified model, Sec. 3, Figure 4 (collision pulse: half-sine acceleration)",
+    ref=Ref(PAPER, "Sec. 3, Figure 4 (collision pulse: half-sine acceleration)"),
     latex=r"A = \frac{\pi V_T}{2 t_d}",
     subst=r"\frac{\pi \times <terminal_velocity>}{2 \times <duration>}",
     units={"terminal_velocity": "m/s", "duration": "s"},
@@ -831,7 +832,7 @@ def rectangular_pulse(amplitude: float, duration: float, steps: int = 1) -> Puls
 
 
 @formula(
-    ref="Unified model, Sec. 3 (ground pulse: Vmax about 1.3 PGV; 1.8 PGV in the code model)",
+    ref=Ref(PAPER, "Sec. 3 (ground pulse: Vmax about 1.3 PGV; 1.8 PGV in the code model)"),
     latex=r"\frac{V_{max}}{PGV}",
     subst=r"\frac{<vmax>}{<pgv>}",
     units={"vmax": "m/s", "pgv": "m/s"},
@@ -844,7 +845,7 @@ def velocity_amplification(vmax, pgv):
 
 
 @formula(
-    ref="Unified model, Sec. 3 (ground pulse: Dmax consistent with the ground translation)",
+    ref=Ref(PAPER, "Sec. 3 (ground pulse: Dmax consistent with the ground translation)"),
     latex=r"\frac{D_{max}}{PGD}",
     subst=r"\frac{<dmax>}{<pgd>}",
     units={"dmax": "m", "pgd": "m"},
@@ -857,7 +858,7 @@ def displacement_amplification(dmax, pgd):
 
 
 @formula(
-    ref="Unified model, Sec. 3 (collision pulse: Vmax consistent with the terminal velocity)",
+    ref=Ref(PAPER, "Sec. 3 (collision pulse: Vmax consistent with the terminal velocity)"),
     latex=r"\frac{V_{max}}{V_T}",
     subst=r"\frac{<vmax>}{<vt>}",
     units={"vmax": "m/s", "vt": "m/s"},
@@ -870,7 +871,7 @@ def terminal_velocity_ratio(vmax, vt):
 
 
 @formula(
-    ref="Unified model, Sec. 3 (collision pulse: contact force normalised by the target mass)",
+    ref=Ref(PAPER, "Sec. 3 (collision pulse: contact force normalised by the target mass)"),
     latex=r"a_{max} = \frac{P_{max}}{M}",
     subst=r"\frac{<pmax>}{<M>}",
     units={"pmax": "N", "M": "kg"},
@@ -882,7 +883,11 @@ def collision_peak_acceleration(pmax, M):
 
 
 @formula(
-    ref="Ratio of the computed spectrum to AS 1170.4–2007 Cl 6.4 (both 5 % damping when ζ = 5 %)",
+    ref=Cite(
+        "Ratio of the computed spectrum to ",
+        Ref(AS1170_4, "Cl 6.4", numbered=False),
+        " (both 5 % damping when ζ = 5 %)",
+    ),
     latex=r"\frac{RSA}{RSA_{code}}",
     subst=r"\frac{<rsa>}{<rsa_code>}",
     units={"rsa": "m/s^2", "rsa_code": "m/s^2"},

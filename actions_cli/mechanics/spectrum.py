@@ -39,6 +39,7 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.citations import AS1170_4, PAPER, Ref, Refs
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.formula import Branch, Formula, Piecewise, formula
 
@@ -65,7 +66,7 @@ def _out(x):
 
 
 @formula(
-    ref="Unified model, Eq. (2a)",
+    ref=Ref(PAPER, "Eq. (2a)"),
     latex=r"RSA = \frac{2\pi}{T}\,RSV",
     subst=r"\frac{2\pi}{<period>} \times <rsv>",
     units={"rsv": "m/s", "period": "s"},
@@ -78,7 +79,7 @@ def rsa_from_rsv(rsv, period):
 
 
 @formula(
-    ref="Unified model, Eq. (2a)",
+    ref=Ref(PAPER, "Eq. (2a)"),
     latex=r"RSV = \frac{T}{2\pi}\,RSA",
     subst=r"\frac{<period>}{2\pi} \times <rsa>",
     units={"rsa": "m/s^2", "period": "s"},
@@ -91,7 +92,7 @@ def rsv_from_rsa(rsa, period):
 
 
 @formula(
-    ref="Unified model, Eq. (2b)",
+    ref=Ref(PAPER, "Eq. (2b)"),
     latex=r"RSV = \frac{2\pi}{T}\,RSD",
     subst=r"\frac{2\pi}{<period>} \times <rsd>",
     units={"rsd": "m", "period": "s"},
@@ -103,7 +104,7 @@ def rsv_from_rsd(rsd, period):
 
 
 @formula(
-    ref="Unified model, Eq. (2b)",
+    ref=Ref(PAPER, "Eq. (2b)"),
     latex=r"RSD = \frac{T}{2\pi}\,RSV",
     subst=r"\frac{<period>}{2\pi} \times <rsv>",
     units={"rsv": "m/s", "period": "s"},
@@ -115,7 +116,7 @@ def rsd_from_rsv(rsv, period):
 
 
 @formula(
-    ref="Unified model, Eq. (2c)",
+    ref=Ref(PAPER, "Eq. (2c)"),
     latex=r"RSA = \left(\frac{2\pi}{T}\right)^2 RSD",
     subst=r"\left(\frac{2\pi}{<period>}\right)^2 \times <rsd>",
     units={"rsd": "m", "period": "s"},
@@ -128,7 +129,7 @@ def rsa_from_rsd(rsd, period):
 
 
 @formula(
-    ref="Unified model, Eq. (2c)",
+    ref=Ref(PAPER, "Eq. (2c)"),
     latex=r"RSD = \left(\frac{T}{2\pi}\right)^2 RSA",
     subst=r"\left(\frac{<period>}{2\pi}\right)^2 \times <rsa>",
     units={"rsa": "m/s^2", "period": "s"},
@@ -146,7 +147,7 @@ def rsd_from_rsa(rsa, period):
 
 
 @formula(
-    ref="Unified model, Eq. (3)",
+    ref=Ref(PAPER, "Eq. (3)"),
     latex=r"RSA = \frac{V_{max}^2}{RSD}",
     subst=r"\frac{<vmax>^2}{<rsd>}",
     units={"vmax": "m/s", "rsd": "m"},
@@ -159,7 +160,7 @@ def demand_hyperbola_rsa(vmax, rsd):
 
 
 @formula(
-    ref="Unified model, Eq. (3) in SI form (A·Δ = V²)",
+    ref=Ref(PAPER, "Eq. (3) in SI form (A·Δ = V²)"),
     latex=r"A = \frac{V^2}{\Delta}",
     subst=r"\frac{<velocity>^2}{<displacement>}",
     units={"velocity": "m/s", "displacement": "m"},
@@ -171,7 +172,7 @@ def hyperbola_acceleration(velocity, displacement):
 
 
 @formula(
-    ref="Unified model, Eq. (3) in SI form (A·Δ = V²)",
+    ref=Ref(PAPER, "Eq. (3) in SI form (A·Δ = V²)"),
     latex=r"\Delta = \frac{V^2}{A}",
     subst=r"\frac{<velocity>^2}{<acceleration>}",
     units={"velocity": "m/s", "acceleration": "m/s^2"},
@@ -189,7 +190,7 @@ def hyperbola_displacement(velocity, acceleration):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (plateau); Unified model, Sec. 2",
+    ref=Refs(Ref(AS1170_4, "Table 6.4 (plateau)"), Ref(PAPER, "Sec. 2")),
     latex=r"A_{max} = k_pZ\,C_{h,max}\,g",
     subst=r"<kpz> \times <cap> \times g",
     units={"kpz": "", "cap": "", "g": "m/s^2"},
@@ -202,7 +203,7 @@ def standard_max_acceleration(kpz, cap, g=G):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (c2/T branch); Unified model, Eq. (2a)",
+    ref=Refs(Ref(AS1170_4, "Table 6.4 (c2/T branch)"), Ref(PAPER, "Eq. (2a)")),
     latex=r"V_{max} = \frac{k_pZ\,c_2\,g}{2\pi}",
     subst=rf"\frac{{<kpz> \times <c2> \times {G_LATEX}}}{{2\pi}}",
     units={"kpz": "", "c2": "s", "g": "m/s^2"},
@@ -215,7 +216,7 @@ def standard_max_velocity(kpz, c2, g=G):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (c3/T² branch); Unified model, Eq. (2c)",
+    ref=Refs(Ref(AS1170_4, "Table 6.4 (c3/T² branch)"), Ref(PAPER, "Eq. (2c)")),
     latex=r"D_{max} = \frac{k_pZ\,c_3\,g}{4\pi^2}",
     subst=rf"\frac{{<kpz> \times <c3> \times {G_LATEX}}}{{4\pi^2}}",
     units={"kpz": "", "c3": "s^2", "g": "m/s^2"},
@@ -228,7 +229,7 @@ def standard_max_displacement(kpz, c3, g=G):
 
 
 @formula(
-    ref="Unified model, Sec. 2 (i)",
+    ref=Ref(PAPER, "Sec. 2 (i)"),
     latex=r"A_{max} = 3\,Z\,F_a\,g",
     subst=r"3 \times <z> \times <fa> \times g",
     units={"z": "", "fa": "", "g": "m/s^2"},
@@ -241,7 +242,7 @@ def paper_max_acceleration(z, fa, g=G):
 
 
 @formula(
-    ref="Unified model, Sec. 2 (ii)",
+    ref=Ref(PAPER, "Sec. 2 (ii)"),
     latex=r"V_{max} = 1.8\,(750\,Z\ \mathrm{mm/s})\,F_v",
     subst=r"1.8 \times 750 \times <z> \times <fv>\ \mathrm{mm/s}",
     units={"z": "", "fv": "", "pgv_per_z": "m/s"},
@@ -254,7 +255,7 @@ def paper_max_velocity(z, fv, pgv_per_z=PAPER_PGV_PER_Z):
 
 
 @formula(
-    ref="Unified model, Sec. 2 (iii)",
+    ref=Ref(PAPER, "Sec. 2 (iii)"),
     latex=r"D_{max} = V_{max}\,\frac{T_2}{2\pi}",
     subst=r"<vmax> \times \frac{<t2>}{2\pi}",
     units={"vmax": "m/s", "t2": "s"},
@@ -267,7 +268,7 @@ def paper_max_displacement(vmax, t2):
 
 
 @formula(
-    ref="Unified model, Eq. (2a) at the first corner period",
+    ref=Ref(PAPER, "Eq. (2a) at the first corner period"),
     latex=r"T_1 = \frac{2\pi\,V_{max}}{A_{max}}",
     subst=r"\frac{2\pi \times <vmax>}{<amax>}",
     units={"vmax": "m/s", "amax": "m/s^2"},
@@ -280,7 +281,7 @@ def corner_period_1(vmax, amax):
 
 
 @formula(
-    ref="Unified model, Eq. (1b)",
+    ref=Ref(PAPER, "Eq. (1b)"),
     latex=r"C_2 = C_1\,T_1",
     subst=r"<c1> \times <t1>",
     units={"c1": "m/s^2", "t1": "s"},
@@ -294,7 +295,7 @@ def coefficient_c2(c1, t1):
 
 
 @formula(
-    ref="Unified model, Eq. (1c)",
+    ref=Ref(PAPER, "Eq. (1c)"),
     latex=r"C_3 = C_2\,T_2",
     subst=r"<c2> \times <t2>",
     units={"c2": "m/s", "t2": "s"},
@@ -308,7 +309,7 @@ def coefficient_c3(c2, t2):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (c3/T² branch); Unified model, Eq. (1c)",
+    ref=Refs(Ref(AS1170_4, "Table 6.4 (c3/T² branch)"), Ref(PAPER, "Eq. (1c)")),
     latex=r"C_3 = k_pZ\,c_3\,g",
     subst=r"<kpz> \times <c3> \times g",
     units={"kpz": "", "c3": "s^2", "g": "m/s^2"},
@@ -331,7 +332,7 @@ def standard_coefficient_c3(kpz, c3, g=G):
 
 
 @formula(
-    ref="Unified model, Eq. (1a)",
+    ref=Ref(PAPER, "Eq. (1a)"),
     latex=r"RSA = C_1",
     subst=r"<c1>",
     units={"c1": "m/s^2"},
@@ -345,7 +346,7 @@ def trilinear_plateau(c1):
 
 
 @formula(
-    ref="Unified model, Eq. (1b)",
+    ref=Ref(PAPER, "Eq. (1b)"),
     latex=r"RSA = \frac{C_2}{T}",
     subst=r"\frac{<c2>}{<period>}",
     units={"c2": "m/s", "period": "s"},
@@ -359,7 +360,7 @@ def trilinear_velocity(c2, period):
 
 
 @formula(
-    ref="Unified model, Eq. (1c)",
+    ref=Ref(PAPER, "Eq. (1c)"),
     latex=r"RSA = \frac{C_3}{T^2}",
     subst=r"\frac{<c3>}{<period>^2}",
     units={"c3": "m", "period": "s"},
@@ -376,7 +377,7 @@ def trilinear_displacement(c3, period):
 #: Eq. (1a), T = T2 to Eq. (1b).
 TRILINEAR_RSA = Piecewise(
     name="RSA(T)",
-    ref="Unified model, Eq. (1a)–(1c)",
+    ref=Ref(PAPER, "Eq. (1a)–(1c)"),
     branches=(
         Branch(r"T \le T_1", lambda period, t1, **_: np.asarray(period) <= t1, trilinear_plateau),
         Branch(r"T_1 < T \le T_2", lambda period, t2, **_: np.asarray(period) <= t2, trilinear_velocity),

@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.citations import PAPER, Ref
 from actions_cli.formula import formula
 
 __all__ = ["TwoDofPeaks", "dashpot_coefficient", "default_duration", "peaks", "time_history"]
@@ -62,7 +63,7 @@ _CONTACT, _APART, _DONE = 0, 1, 2
 
 
 @formula(
-    ref="Section 5, Figure 9 (2DOF model)",
+    ref=Ref(PAPER, "Section 5, Figure 9 (2DOF model)", name=""),
     latex=r"c = 2\zeta\sqrt{KM}",
     subst=r"2 \cdot <zeta> \sqrt{<K> \cdot <M>}",
     units={"zeta": "", "K": "N/m", "M": "kg"},

@@ -13,6 +13,8 @@ Exact unit conversions: 1 kip = 4448.2216152605 N, 1 ft = 0.3048 m, 1 lb = 0.453
 """
 
 from __future__ import annotations
+from actions_cli.citations import AASHTO_LRFD, Ref
+
 
 KIP = 4448.2216152605
 """One kip (1000 lbf) in N."""
@@ -29,13 +31,15 @@ COLLISION_HEIGHT = 5.0 * FOOT
 """Height of the 600 kip force above ground, 5 ft, in m. Medium."""
 COLLISION_ANGLE_RANGE_DEG = (0.0, 15.0)
 """Direction of the force: 0–15° to the edge of pavement, in degrees. Medium."""
-REFERENCE = "AASHTO LRFD Bridge Design Specifications (6th edition, 2012, and later), Art. 3.6.5"
+REFERENCE = Ref(AASHTO_LRFD, "Art. 3.6.5")
 
 COLLISION_FORCE_2007 = 400.0 * KIP
 """AASHTO LRFD 3.6.5 (editions before the 6th, 2012): 400 kip, in N. High."""
 COLLISION_HEIGHT_2007 = 4.0 * FOOT
 """Height of the 400 kip force above ground, 4 ft, in m. Medium."""
-REFERENCE_2007 = "AASHTO LRFD Bridge Design Specifications (editions before the 6th, 2012), Art. 3.6.5"
+REFERENCE_2007 = Ref(
+    AASHTO_LRFD, "Art. 3.6.5", name="AASHTO LRFD Bridge Design Specifications (editions before the 6th, 2012)"
+)
 
 TEST_VEHICLE_MASS = 80_000.0 * POUND
 """Background test vehicle: 80 000 lb tractor-trailer (36 287 kg), in kg."""
@@ -43,4 +47,6 @@ TEST_VEHICLE_SPEED = 50.0 * MPH
 """Background test vehicle speed: 50 mph (22.352 m/s), in m/s."""
 TEST_VEHICLE_STIFFNESS = None
 """Crushing stiffness of the test vehicle: not published with Art. 3.6.5; the user states it."""
-TEST_VEHICLE_REFERENCE = "AASHTO LRFD 3.6.5 (2012) background: 80 000 lb tractor-trailer at 50 mph"
+TEST_VEHICLE_REFERENCE = Ref(
+    AASHTO_LRFD, "3.6.5 (2012) background: 80 000 lb tractor-trailer at 50 mph", name="AASHTO LRFD", sep=" "
+)

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import math
 
+from actions_cli.citations import AS1170_0, Ref
 from actions_cli.errors import ProvisionLookupError
 
 STANDARD = "AS/NZS 1170.0"
 #: Where the Australian annual probabilities of exceedance are tabulated.
-TABLE_F2 = f"{STANDARD} Appendix F, Table F2"
+TABLE_F2 = Ref(AS1170_0, "Appendix F, Table F2", name=STANDARD)
 
 #: Annual probability of exceedance of the ultimate-limit-state earthquake, Australia,
 #: 50-year design working life (Appendix F, Table F2):

@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.citations import AS1170_4, Ref
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import Branch, Piecewise, formula
@@ -32,7 +33,7 @@ from actions_cli.mechanics import spectrum as avd
 STANDARD = "AS 1170.4–2007"
 #: Amendment 2 (2018) to AS 1170.4–2007, cited by itself where it changed no clause number
 #: that could be verified (the minimum Z = 0.08).
-AMENDMENT_2 = f"{STANDARD} Amdt 2 (2018)"
+AMENDMENT_2 = Ref(AS1170_4, "Amdt 2 (2018)")
 #: The edition every seismic sheet applies, and the one it does not.
 EDITION = f"{STANDARD} including Amendment 2 (2018)"
 NOT_IMPLEMENTED_EDITION = "AS 1170.4:2024"
@@ -66,7 +67,7 @@ TABLE_3_2 = "Table 3.2 (2007)"
 #: The 2007 earthquake design category table (Amendment 2 amended it).
 TABLE_2_1 = "Table 2.1 (2007 form)"
 #: The scope of the standard (the clause number could not be verified).
-SCOPE = f"{STANDARD}, Section 1 (scope)"
+SCOPE = Ref(AS1170_4, "Section 1 (scope)", sep=", ")
 
 # ---------------------------------------------------------------------------------------
 # Name matching (case- and punctuation-insensitive) and suggestions
@@ -184,7 +185,7 @@ def minimum_kpz(annual_probability: float) -> float | None:
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 3.1, Tables 3.1 and 3.2",
+    ref=Ref(AS1170_4, "Cl 3.1, Tables 3.1 and 3.2"),
     latex=r"k_pZ = k_p\,Z",
     subst=r"<kp> \times <z>",
     units={"kp": "", "z": ""},
@@ -452,7 +453,7 @@ def corner_periods(site_class: str) -> tuple[float, float]:
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4",
+    ref=Ref(AS1170_4, "Table 6.4"),
     latex=r"T_{c1} = \frac{c_2}{C_{h,max}}",
     subst=r"\frac{<c2>}{<cap>}",
     units={"c2": "s", "cap": ""},
@@ -464,7 +465,7 @@ def first_corner_period(c2, cap):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (0–0.1 s ramp)",
+    ref=Ref(AS1170_4, "Table 6.4 (0–0.1 s ramp)"),
     latex=r"C_h = a + b\,T",
     subst=r"<intercept> + <slope> \times <period>",
     units={"intercept": "", "slope": "1/s", "period": "s"},
@@ -476,7 +477,7 @@ def shape_factor_ramp(intercept, slope, period):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (plateau)",
+    ref=Ref(AS1170_4, "Table 6.4 (plateau)"),
     latex=r"C_h = C_{h,max}",
     subst=r"<cap>",
     units={"cap": ""},
@@ -488,7 +489,7 @@ def shape_factor_plateau(cap):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (c2/T branch)",
+    ref=Ref(AS1170_4, "Table 6.4 (c2/T branch)"),
     latex=r"C_h = \frac{c_2}{T}",
     subst=r"\frac{<c2>}{<period>}",
     units={"c2": "s", "period": "s"},
@@ -500,7 +501,7 @@ def shape_factor_velocity(c2, period):
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.4 (c3/T² branch)",
+    ref=Ref(AS1170_4, "Table 6.4 (c3/T² branch)"),
     latex=r"C_h = \frac{c_3}{T^2}",
     subst=r"\frac{<c3>}{<period>^2}",
     units={"c3": "s^2", "period": "s"},
@@ -517,7 +518,7 @@ def shape_factor_displacement(c3, period):
 #: down to T = 0. T = 0.1 s belongs to the ramp, T = T_c1 to the plateau, T = 1.5 s to c2/T.
 SHAPE_FACTOR = Piecewise(
     name="Ch(T)",
-    ref="AS 1170.4–2007 Table 6.4",
+    ref=Ref(AS1170_4, "Table 6.4"),
     branches=(
         Branch(
             r"0 \le T \le 0.1\,\mathrm{s}",
@@ -591,7 +592,7 @@ def spectral_shape_rule(period: float, site_class: str, ramp: bool = True) -> st
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.4, Table 6.4",
+    ref=Ref(AS1170_4, "Cl 6.4, Table 6.4"),
     latex=r"S_a = k_pZ\,C_h(T)\,g",
     subst=r"<kpz> \times <ch> \times g",
     units={"kpz": "", "ch": "", "g": "m/s^2"},
@@ -604,7 +605,7 @@ def elastic_spectral_acceleration(kpz, ch, g=STANDARD_GRAVITY):
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.4 (RSA = kpZ·Ch(T)·g)",
+    ref=Ref(AS1170_4, "Cl 6.4 (RSA = kpZ·Ch(T)·g)"),
     latex=r"C_h = \frac{RSA}{k_pZ\,g}",
     subst=r"\frac{<rsa>}{<kpz> \times g}",
     units={"rsa": "m/s^2", "kpz": "", "g": "m/s^2"},
@@ -669,7 +670,7 @@ def period_coefficient(system: str) -> float:
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.2.3, Eq. 6.2(7)",
+    ref=Ref(AS1170_4, "Cl 6.2.3, Eq. 6.2(7)"),
     latex=r"T_1 = 1.25\,k_t\,h_n^{0.75}",
     subst=r"1.25 \times <kt> \times <hn>^{0.75}",
     units={"kt": "", "hn": "m"},
@@ -682,7 +683,7 @@ def fundamental_period(kt, hn):
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.2.1",
+    ref=Ref(AS1170_4, "Cl 6.2.1"),
     latex=r"C_d = k_pZ\,C_h(T_1)\,\frac{S_p}{\mu}",
     subst=r"<kpz> \times <ch> \times \frac{<sp>}{<mu>}",
     units={"kpz": "", "ch": "", "sp": "", "mu": ""},
@@ -694,7 +695,7 @@ def base_shear_coefficient(kpz, ch, sp, mu):
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.2.1",
+    ref=Ref(AS1170_4, "Cl 6.2.1"),
     latex=r"V = C_d\,W_t",
     subst=r"<coefficient> \times <wt>",
     units={"coefficient": "", "wt": "N"},
@@ -707,7 +708,7 @@ def base_shear(coefficient, wt):
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.3",
+    ref=Ref(AS1170_4, "Cl 6.3"),
     latex=(r"k = \min\!\left(2,\ \max\!\left(1,\ 1 + \frac{T_1 - 0.5}{2}\right)\right)"),
     subst=r"\min\!\left(2,\ \max\!\left(1,\ 1 + \frac{<t1> - 0.5}{2}\right)\right)",
     units={"t1": "s"},
@@ -738,7 +739,7 @@ def _levels(weights, heights):
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 6.3",
+    ref=Ref(AS1170_4, "Cl 6.3"),
     latex=r"F_i = V\,\frac{W_i\,h_i^{k}}{\sum_j W_j\,h_j^{k}}",
     subst=r"<v> \times \frac{W_i\,h_i^{<k>}}{\sum_j W_j\,h_j^{<k>}}",
     units={"v": "N", "weights": "N", "heights": "m", "k": ""},
@@ -792,7 +793,7 @@ EDC1_FORCE_COEFFICIENT = 0.1
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 5.3 (EDC I)",
+    ref=Ref(AS1170_4, "Cl 5.3 (EDC I)"),
     latex=r"F_i = 0.1\,W_i",
     subst=r"0.1 \times <weight>",
     units={"weight": "N"},
@@ -807,7 +808,7 @@ def edc1_level_force(weight):
 
 
 @formula(
-    ref="AS 1170.4–2007 Cl 5.3 (EDC I: the level forces 0.1 Wi summed)",
+    ref=Ref(AS1170_4, "Cl 5.3 (EDC I: the level forces 0.1 Wi summed)"),
     latex=r"V = \sum_i 0.1\,W_i = 0.1\,W_t",
     subst=r"0.1 \times <wt>",
     units={"wt": "N"},
@@ -834,7 +835,7 @@ SP_MU_STEEL_CONCRETE: tuple[tuple[float, float], ...] = (
 
 
 @formula(
-    ref="AS 1170.4–2007 Table 6.5(A) (steel and concrete)",
+    ref=Ref(AS1170_4, "Table 6.5(A) (steel and concrete)"),
     latex=r"\frac{S_p}{\mu}",
     subst=r"\frac{<sp>}{<mu>}",
     units={"sp": "", "mu": ""},

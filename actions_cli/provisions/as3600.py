@@ -9,13 +9,14 @@ Another strength than a tabulated grade is not interpolated: the user states E.
 
 from __future__ import annotations
 
+from actions_cli.citations import AS3600, Ref
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import formula
 from actions_cli.provisions import as4100
 
 DENSITY = 2400.0
 """Density of normal-weight plain concrete (AS 3600:2018 Cl 3.1.3), kg/m³."""
-DENSITY_REFERENCE = "AS 3600:2018 Cl 3.1.3"
+DENSITY_REFERENCE = Ref(AS3600, "Cl 3.1.3")
 
 TABLE_3_1_2 = {
     20e6: 24.0e9,
@@ -28,7 +29,7 @@ TABLE_3_1_2 = {
     100e6: 42.2e9,
 }
 """AS 3600:2018 Table 3.1.2: characteristic compressive strength f'c (Pa) → E_cj (Pa). Medium."""
-TABLE_REFERENCE = "AS 3600:2018 Table 3.1.2"
+TABLE_REFERENCE = Ref(AS3600, "Table 3.1.2")
 
 
 def elastic_modulus(grade: float) -> float:

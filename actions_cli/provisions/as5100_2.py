@@ -10,12 +10,14 @@ AS 5100.2:2017 Clause 11 value: not verified (Low) — never built in; the user 
 """
 
 from __future__ import annotations
+from actions_cli.citations import AS5100_2, Ref
+
 
 COLLISION_LOAD = 2000e3
 """AS 5100.2-2004 Cl 10.2 minimum equivalent static ultimate collision load, in N. Medium."""
 COLLISION_HEIGHT = None
 """Height of application: not verified (None); the user states it."""
-REFERENCE = "AS 5100.2-2004 Cl 10.2"
+REFERENCE = Ref(AS5100_2, "Cl 10.2")
 CONFIDENCE = "Medium"
 NOTE = (
     "Minimum equivalent static ultimate load on supports not behind appropriate barriers,"

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.citations import EN1991_1_7, JCSS, Ref
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import formula
 
@@ -48,7 +49,7 @@ def national_annex_note(used: list[str]) -> str:
 
 
 @formula(
-    ref="EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1)",
+    ref=Ref(EN1991_1_7, "Annex C, Eq. (C.1)"),
     latex=r"F = v_r\sqrt{k\,m}",
     subst=r"<vr> \sqrt{<k> \cdot <m>}",
     units={"vr": "m/s", "k": "N/m", "m": "kg"},
@@ -61,7 +62,7 @@ def annex_c_force(vr, k, m):
 
 
 @formula(
-    ref="EN 1991-1-7:2006+A1:2014 Annex C",
+    ref=Ref(EN1991_1_7, "Annex C"),
     latex=r"\Delta t = \sqrt{m/k}",
     subst=r"\sqrt{<m> / <k>}",
     units={"m": "kg", "k": "N/m"},
@@ -73,7 +74,7 @@ def annex_c_duration(m, k):
 
 
 @formula(
-    ref="EN 1991-1-7:2006+A1:2014 Annex C, C.3 (vr = 0 in the approach-speed expression)",
+    ref=Ref(EN1991_1_7, "Annex C, C.3 (vr = 0 in the approach-speed expression)"),
     latex=r"s_b = \frac{v_0^2}{2a}",
     subst=r"\frac{<v0>^2}{2 \cdot <a>}",
     units={"v0": "m/s", "a": "m/s^2"},
@@ -87,7 +88,7 @@ def stopping_distance(v0, a):
 
 
 @formula(
-    ref="EN 1991-1-7:2006+A1:2014 Annex C, C.3",
+    ref=Ref(EN1991_1_7, "Annex C, C.3"),
     latex=r"v_r = \sqrt{v_0^2 - 2\,a\,s}",
     subst=r"\sqrt{<v0>^2 - 2 \cdot <a> \cdot <s>}",
     units={"v0": "m/s", "a": "m/s^2", "s": "m"},
@@ -106,7 +107,7 @@ def approach_speed(v0, a, s):
 
 
 @formula(
-    ref="EN 1991-1-7:2006+A1:2014 Annex C, C.3, solved for v0",
+    ref=Ref(EN1991_1_7, "Annex C, C.3, solved for v0"),
     latex=r"v_{0,c} = \sqrt{v_c^2 + 2\,a\,s}",
     subst=r"\sqrt{(<vc>)^2 + 2 \cdot <a> \cdot <s>}",
     units={"vc": "m/s", "a": "m/s^2", "s": "m"},
@@ -129,7 +130,7 @@ LORRY_STIFFNESS = 300e3
 EN 1991-1-7:2006+A1:2014 Annex C, C.3 (recommended value). Confidence Medium (JCSS Probabilistic
 Model Code: 300 ± 60 kN/m, High).
 """
-LORRY_STIFFNESS_REF = "EN 1991-1-7:2006+A1:2014 Annex C, C.3 (k = 300 kN/m; JCSS 300 ± 60 kN/m)"
+LORRY_STIFFNESS_REF = Ref(EN1991_1_7, "Annex C, C.3") + " (k = 300 kN/m; " + Ref(JCSS).in_prose() + " 300 ± 60 kN/m)"
 
 TABLE_C1_DECELERATION = 3.0
 """Deceleration a = 3 m/s² of the Table C.1 design vehicles (m/s²). Medium."""
@@ -144,7 +145,7 @@ class DesignVehicle:
     mass: float
     speed: float
     deceleration: float
-    reference: str = "EN 1991-1-7:2006+A1:2014 Annex C, Table C.1"
+    reference: str = Ref(EN1991_1_7, "Annex C, Table C.1")
     confidence: str = "Medium"
 
 
@@ -212,7 +213,7 @@ class Table41Row:
     fdx: float
     fdy: float
     vehicle: str
-    reference: str = "EN 1991-1-7:2006+A1:2014 Cl 4.3.1, Table 4.1"
+    reference: str = Ref(EN1991_1_7, "Cl 4.3.1, Table 4.1")
     confidence: str = "Medium"
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from actions_cli.citations import Refs
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.provisions import aashto_lrfd, en1991_1_7
 
@@ -40,7 +41,7 @@ def _en(row: en1991_1_7.DesignVehicle) -> Vehicle:
         mass=row.mass,
         speed=row.speed,
         stiffness=en1991_1_7.LORRY_STIFFNESS,
-        reference=f"{row.reference}; k: {en1991_1_7.LORRY_STIFFNESS_REF}",
+        reference=Refs(row.reference, "k: " + en1991_1_7.LORRY_STIFFNESS_REF.in_prose()),
         deceleration=row.deceleration,
         confidence=row.confidence,
     )

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from actions_cli import __version__
+from actions_cli.citations import PAPER, Ref
 from actions_cli.commands import Scope
 from actions_cli.report.references import References
 from actions_cli.report.scope import scope_of
@@ -229,11 +230,11 @@ class Document:
         return f"{total - met} of {total} expectations not met (appendix B)" if met < total else ""
 
 
-def _texts(sheet: CaseSheet) -> list[str]:
-    """Every text of a case that may name a document (for the references list)."""
-    out = [sheet.model, *sheet.warnings, *sheet.notes]
-    out += [s.reference for s in sheet.steps] + [i.source for i in sheet.inputs] + [t.reference for t in sheet.tables]
-    return out
+def citations(sheet: CaseSheet) -> list[str]:
+    """The references of a case that cite documents (for the references list): its steps',
+    its inputs' sources and its tables'. Notes and warnings are prose: they cite no document
+    that a step does not (the tests check it on every example)."""
+    return [s.reference for s in sheet.steps] + [i.source for i in sheet.inputs] + [t.reference for t in sheet.tables]
 
 
 def _step_of(sheet: CaseSheet, result: Result) -> Any:
@@ -321,9 +322,9 @@ def project_fields(project: Any) -> dict[str, Any]:
 
 def build(project: dict[str, Any], parts: list[Part], package: bool = False) -> Document:
     """The document of one sheet (one part) or of a package (many parts)."""
-    refs = References.of(t for p in parts for c in p.cases for t in _texts(c))
-    if not refs.documents or refs.documents[0].key != "paper":  # the scope statements cite the paper
-        refs = References.of(["Unified model", *(d.names[0] for d in refs.documents)])
+    # the paper: every scope statement cites it (a scope is the command's general text: it numbers
+    # the documents the steps cite and writes any other in full, so it adds none to the list)
+    refs = References.of([Ref(PAPER), *(t for p in parts for c in p.cases for t in citations(c))])
     doc = Document(project, parts, refs, package=package)
     first = 1
     for p in parts:

@@ -6,6 +6,7 @@ statement)."""
 from __future__ import annotations
 
 from actions_cli import commands
+from actions_cli.citations import AS1170_4, Cite, PAPER, Ref
 from actions_cli.commands import Scope
 
 
@@ -18,13 +19,21 @@ def _code_scope(name: str) -> Scope:
     return Scope(
         "seismic",
         base.title,
-        f"Earthquake actions to {code.title}: the site hazard and the elastic site spectrum in the "
-        "acceleration–velocity–displacement form (Unified model, Sec. 2), and the code's equivalent static "
-        "method where this tool builds it in.",
+        Cite(
+            "Earthquake actions to ",
+            code.title,
+            ": the site hazard and the elastic site spectrum in the acceleration–velocity–displacement form (",
+            Ref(PAPER, "Sec. 2"),
+            "), and the code's equivalent static method where this tool builds it in.",
+        ),
         (
             "The structure is regular and responds in its first mode; its period is given.",
-            "The site's parameters and class are as stated in the input; built-in values are those the "
-            f"sheet cites ({code.built_in}).",
+            Cite(
+                "The site's parameters and class are as stated in the input; built-in values are those the sheet "
+                "cites (",
+                code.built_in,
+                ").",
+            ),
         ),
         (code.scope, "Load factors and load combinations are not applied."),
         base.design_actions,
@@ -48,8 +57,13 @@ def scope_of(command: str, keys: list[str]) -> Scope:
     return Scope(
         command,
         base.title,
-        "Earthquake actions under the seismic code each case names (AS 1170.4–2007 incl. Amdt 2 (2018) "
-        "unless stated), with the spectrum in the acceleration–velocity–displacement form (Unified model, Sec. 2).",
+        Cite(
+            "Earthquake actions under the seismic code each case names (",
+            Ref(AS1170_4, "incl. Amdt 2 (2018) unless stated"),
+            "), with the spectrum in the acceleration–velocity–displacement form (",
+            Ref(PAPER, "Sec. 2"),
+            ").",
+        ),
         base.assumptions,
         base.limitations + tuple(_code_scope(k.split(":", 1)[1]).limitations[0] for k in sorted(variants)),
         base.design_actions,

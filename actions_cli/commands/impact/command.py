@@ -4,6 +4,19 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from actions_cli.citations import (
+    AS3600,
+    AS4100,
+    BIGGS,
+    CHOPRA,
+    CLOUGH_PENZIEN,
+    Cite,
+    Document,
+    PAPER,
+    PRZEMIENIECKI,
+    ROARK,
+    Ref,
+)
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands import Command, Scope
 from actions_cli.commands.impact import build, record, solve
@@ -14,14 +27,19 @@ from actions_cli.sheet import CaseSheet
 SCOPE = Scope(
     "impact",
     "Impact of a projectile or falling object",
-    "Impact actions of a projectile or falling object on a target (Unified model, Sections 4–5), "
-    "with a two-degree-of-freedom time history.",
+    Cite(
+        "Impact actions of a projectile or falling object on a target (",
+        Ref(PAPER, "Sections 4–5"),
+        "), with a two-degree-of-freedom time history.",
+    ),
     (
         "The target is a single-degree-of-freedom oscillator: an effective mass on a linear spring "
         "(or a stated capacity backbone), with viscous damping in the time history.",
-        "Momentum is transferred at the instant of contact with the stated coefficient of "
-        "restitution (Unified model, Eq. (4a)); the projectile is rigid unless a contact stiffness "
-        "or period is given.",
+        Cite(
+            "Momentum is transferred at the instant of contact with the stated coefficient of restitution (",
+            Ref(PAPER, "Eq. (4a)"),
+            "); the projectile is rigid unless a contact stiffness or period is given.",
+        ),
         "The design values are the envelope of the models the sheet runs, unless the case names "
         "one model (design_model).",
     ),
@@ -50,8 +68,8 @@ MULTI_MODE_SCOPE = replace(
 )
 """The scope of a file with a member target analysed multi-mode (``analysis: multi-mode``)."""
 
-REFS = ("paper", "biggs", "roark", "przemieniecki", "as4100", "as3600", "clough-penzien", "chopra")
-"""The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
+REFS: tuple[Document, ...] = (PAPER, BIGGS, ROARK, PRZEMIENIECKI, AS4100, AS3600, CLOUGH_PENZIEN, CHOPRA)
+"""The documents its sheets may cite (registered in actions_cli.citations)."""
 
 
 def solve_case(case: ImpactCase):

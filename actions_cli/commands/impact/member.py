@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from actions_cli.citations import Cite, PAPER, Ref
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands import member_target
 from actions_cli.mechanics.member_target import Idealisation, MemberSolution
@@ -105,7 +106,7 @@ def _envelope(sheet: CaseSheet, case: ImpactCase, result: MemberImpactResult) ->
         mass_unit="kg",
         rule=r"F = \max(F_{Rayleigh},\ F_{modal})",
     )
-    rule = "Design rule of this sheet: the envelope of the idealisations it runs (Unified model, Section 6)"
+    rule = Cite("Design rule of this sheet: the envelope of the idealisations it runs (", Ref(PAPER, "Section 6"), ")")
     displacements = ", ".join(Quantity.from_si(run.design.D, "m", "mm").latex() for _, run in result.runs)
     sheet.record(  # a rule: the envelope of the idealisations' design displacements
         "Design displacement: the envelope of the two idealisations",

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.citations import CHOPRA, CLOUGH_PENZIEN, Cite, PRZEMIENIECKI, Ref
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands import member_target
 from actions_cli.constants import STANDARD_GRAVITY
@@ -22,14 +23,20 @@ from actions_cli.sheet import CaseSheet, FigureSpec, Quantity, Table
 
 from .solve import projectile_period
 
-METHOD = (
+CLOUGH = Ref(CLOUGH_PENZIEN, "Dynamics of Structures, 2nd ed., 1993", name="Clough & Penzien")
+METHOD = Cite(
     "Modal superposition of the member's finite-element modes with modal damping, the projectile on the "
-    "contact law, solved exactly phase by phase (Clough & Penzien, Dynamics of Structures, 2nd ed., 1993; "
-    "Chopra, Dynamics of Structures, 5th ed., 2017)"
+    "contact law, solved exactly phase by phase (",
+    CLOUGH,
+    "; ",
+    Ref(CHOPRA).in_prose(),
+    ")",
 )
-FORCES = (
+FORCES = Cite(
     "Mode-acceleration method: the member in equilibrium under the contact force and its inertia forces at "
-    "every instant (Clough & Penzien, Dynamics of Structures, 2nd ed., 1993)"
+    "every instant (",
+    CLOUGH,
+    ")",
 )
 MODAL = member_target.MODAL_RESULTS
 ENVELOPE_MOMENT_LABEL = "Largest bending moment (envelope of the equivalent static and multi-mode)"
@@ -147,9 +154,13 @@ def record(sheet: CaseSheet, result: MultiModeResult, body: str = "target") -> N
     sheet.tables.append(
         Table(
             f"Modes of the member used (the {n} lowest that move at the impact point)",
-            "Hermite finite-element modes (Przemieniecki, Theory of Matrix Structural Analysis, 1968); effective "
-            "mass 1/φᵢ(a)² and share φᵢ(a)²/(ωᵢ² · 1/K) of the static flexibility at a (Chopra, Dynamics of "
-            "Structures, 5th ed., 2017: modal contribution factors)",
+            Cite(
+                "Hermite finite-element modes (",
+                Ref(PRZEMIENIECKI, "Theory of Matrix Structural Analysis, 1968", name="Przemieniecki"),
+                "); effective mass 1/φᵢ(a)² and share φᵢ(a)²/(ωᵢ² · 1/K) of the static flexibility at a (",
+                Ref(CHOPRA, "Dynamics of Structures, 5th ed., 2017: modal contribution factors", name="Chopra"),
+                ")",
+            ),
             ["mode", "period T (s)", "ω (rad/s)", "share of the static flexibility at a", "effective mass at a (kg)"],
             [
                 [
@@ -165,8 +176,11 @@ def record(sheet: CaseSheet, result: MultiModeResult, body: str = "target") -> N
     )
     sheet.record(  # the eigen solution and the static flexibility of the finite-element model
         "Static flexibility at the impact point of the modes left out (static correction)",
-        "Mode-acceleration method (Clough & Penzien, Dynamics of Structures, 2nd ed., 1993); the modes above "
-        "act as a spring in series with the contact",
+        Cite(
+            "Mode-acceleration method (",
+            Ref(CLOUGH_PENZIEN, "Dynamics of Structures, 2nd ed., 1993", name="Clough & Penzien"),
+            "); the modes above act as a spring in series with the contact",
+        ),
         r"r_a = \frac{1}{K} - \sum_{i=1}^{n} \frac{\phi_i(a)^2}{\omega_i^2}",
         Quantity.from_si(result.residual_flexibility, "m/N", "mm/kN"),
     )

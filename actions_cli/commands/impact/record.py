@@ -7,6 +7,7 @@ computes a value the sheet reports.
 
 from __future__ import annotations
 
+from actions_cli.citations import PAPER, Ref
 from actions_cli.cases.impact import ImpactCase, Projectile
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.mechanics import impact as mech
@@ -150,7 +151,7 @@ def _projectile_period(sheet: CaseSheet, p: Projectile, result: ImpactResult) ->
             value=result.k,
             M=p.mass,
             T=result.Tm,
-            ref="Unified model, Eq. (5) rearranged",
+            ref=Ref(PAPER, "Eq. (5) rearranged"),
         )
     sheet.report(RESULTS["projectile_period"], result.Tm)
 
@@ -229,7 +230,7 @@ def _nonlinear(sheet: CaseSheet, case: ImpactCase, result: ImpactResult) -> None
     mv2 = Quantity.from_si(M * V**2, "J", "J").latex()
     sheet.record(  # a solve on the given backbone (mechanics.backbone_demand_intersection): no closed form
         "Non-linear target: displacement where the backbone meets the demand hyperbola",
-        "Unified model, Section 4, Figure 8b (linearisation)",
+        Ref(PAPER, "Section 4, Figure 8b (linearisation)"),
         rf"F(\Delta)\,\Delta = M V^2 = {mv2}",
         Quantity.from_si(nl.D, "m", "mm"),
         symbol=r"\Delta",

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.citations import PAPER, Ref
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.mechanics import impact as mech
 from actions_cli.sheet import CaseSheet, FigureSpec, Table
@@ -142,7 +143,7 @@ def add_to_sheet(sheet: CaseSheet, case: ImpactCase, v0: float) -> SweepData:
     r = case.sweep.target_period  # type: ignore[union-attr]
     sheet.record(  # a rule: the grid of the sweep (its values are in the table and the CSV)
         "Design-chart sweep of the 2DOF model",
-        "Unified model, Section 5, Figures 12, 14 and 15",
+        Ref(PAPER, "Section 5, Figures 12, 14 and 15"),
         r"K_j = M\left(\frac{2\pi}{T_j}\right)^2,\; k_i = m\left(\frac{2\pi}{T_{m,i}}\right)^2",
         f"{n} analyses",
         note=f"{len(data.Tm)} projectile periods × {len(data.T)} target periods from {r.start:g} s to "
@@ -209,7 +210,7 @@ def _summary_table(sheet: CaseSheet, data: SweepData) -> None:
     sheet.tables.append(
         Table(
             "Sweep summary (2DOF model)",
-            "Unified model, Section 5, Figures 12–15",
+            Ref(PAPER, "Section 5, Figures 12–15"),
             [
                 "Tm (s)",
                 "k (kN/m)",

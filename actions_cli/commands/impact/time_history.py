@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from actions_cli.citations import PAPER, Ref
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.mechanics import impact as mech
 from actions_cli.sheet import CaseSheet, Quantity
@@ -142,7 +143,7 @@ def _record_run(sheet: CaseSheet, case: ImpactCase, result, *, name: str) -> Non
     """The time history's peaks as steps (exact values of the run; the rule is each step's symbol)."""
     p, t, run = case.projectile, case.target, result.run
     K, v0 = result.target.K, result.momentum.v0
-    ref = "Unified model, Section 5, Figure 9: 2DOF model solved exactly phase by phase"
+    ref = Ref(PAPER, "Section 5, Figure 9: 2DOF model solved exactly phase by phase")
     run_text = f"m = {p.mass:g} kg, M = {t.mass:g} kg, K = {K / 1e3:.4g} kN/m, ζ = {t.damping * 100:.3g} %, "
     run_text += f"V0 = {v0:.4g} m/s, ν = {p.restitution:g}"
     if p.is_soft:

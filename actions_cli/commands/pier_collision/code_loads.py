@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from actions_cli.cases.pier_collision import CodeLoadEntry, PierCollisionCase
+from actions_cli.citations import given_reference
 from actions_cli.errors import CalculationError
 from actions_cli.mechanics import collision
 from actions_cli.mechanics.collision import covered_speed, utilisation
@@ -102,22 +103,16 @@ def record_code_load_inputs(sheet: CaseSheet, rows: list[CodeLoadRow], default: 
 def _code_load_row(e: CodeLoadEntry) -> CodeLoadRow:
     b = e.builtin
     user = "value given by user"
+    given = given_reference(e.reference) if e.reference is not None else None  # the user's own text
     if b is None:
-        return CodeLoadRow(
-            e.key,
-            e.name,
-            e.force,
-            e.height,
-            e.reference,  # type: ignore[arg-type]
-            f"given ({e.reference})",
-            f"given ({e.reference})",
-        )
-    ref = e.reference or b.reference
-    force_src = user if e.force is not None else f"{b.reference} ({b.confidence})"
+        source = "given (" + given + ")"  # type: ignore[operator]
+        return CodeLoadRow(e.key, e.name, e.force, e.height, given, source, source)  # type: ignore[arg-type]
+    ref = given or b.reference
+    force_src = user if e.force is not None else b.reference + f" ({b.confidence})"
     if e.height is not None:
         height_src = user
     else:
-        height_src = f"{b.reference} ({b.height_confidence or b.confidence})"
+        height_src = b.reference + f" ({b.height_confidence or b.confidence})"
         if b.height_range is not None:
             lo, hi = b.height_range
             height_src += f"; range {lo:g}–{hi:g} m"

@@ -4,6 +4,24 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from actions_cli.citations import (
+    AASHTO_LRFD,
+    AS1170_1,
+    AS3600,
+    AS4100,
+    AS5100_2,
+    BIGGS,
+    CHOPRA,
+    CLOUGH_PENZIEN,
+    Cite,
+    Document,
+    EN1991_1_7,
+    JCSS,
+    PAPER,
+    PRZEMIENIECKI,
+    ROARK,
+    Ref,
+)
 from actions_cli.cases.pier_collision import PierCollisionCase
 from actions_cli.commands import Command, Scope
 from actions_cli.commands.pier_collision import record, solve
@@ -13,8 +31,13 @@ from actions_cli.commands.pier_collision.results import PER_CODE_LOAD, RESULTS, 
 SCOPE = Scope(
     "pier-collision",
     "Vehicle collision with a bridge pier",
-    "Vehicle collision actions on a bridge pier from first principles (Unified model, Section 5) and "
-    "to EN 1991-1-7:2006+A1:2014 Annex C, compared with code equivalent static loads.",
+    Cite(
+        "Vehicle collision actions on a bridge pier from first principles (",
+        Ref(PAPER, "Section 5"),
+        ") and to ",
+        Ref(EN1991_1_7, "Annex C", numbered=False),
+        ", compared with code equivalent static loads.",
+    ),
     (
         "The vehicle is a mass on a linear crushing spring; the pier is a lumped mass on a spring "
         "(given, or from an Euler–Bernoulli column with its Rayleigh effective mass at the impact "
@@ -22,8 +45,11 @@ SCOPE = Scope(
         "Contact is compression-only: loading on the vehicle's crushing stiffness, unloading by "
         "the coefficient of restitution ν (the preset's or as given); the pier's support has "
         "viscous damping.",
-        "The speed at the pier follows the stated approach distance and deceleration "
-        "(EN 1991-1-7:2006+A1:2014 Annex C, C.3).",
+        Cite(
+            "The speed at the pier follows the stated approach distance and deceleration (",
+            Ref(EN1991_1_7, "Annex C, C.3"),
+            ").",
+        ),
     ),
     (
         "No member capacity check and no local effects at the contact: the sheet gives actions, not resistances.",
@@ -47,22 +73,22 @@ MULTI_MODE_SCOPE = replace(
 )
 """The scope of a file with a member pier analysed multi-mode (``analysis: multi-mode``)."""
 
-REFS = (
-    "paper",
-    "en1991-1-7",
-    "aashto",
-    "as5100.2",
-    "as1170.1",
-    "jcss",
-    "biggs",
-    "roark",
-    "przemieniecki",
-    "as4100",
-    "as3600",
-    "clough-penzien",
-    "chopra",
+REFS: tuple[Document, ...] = (
+    PAPER,
+    EN1991_1_7,
+    AASHTO_LRFD,
+    AS5100_2,
+    AS1170_1,
+    JCSS,
+    BIGGS,
+    ROARK,
+    PRZEMIENIECKI,
+    AS4100,
+    AS3600,
+    CLOUGH_PENZIEN,
+    CHOPRA,
 )
-"""The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
+"""The documents its sheets may cite (registered in actions_cli.citations)."""
 
 COMMAND = Command(
     name="pier-collision",

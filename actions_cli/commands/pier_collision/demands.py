@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 from pydantic import ValidationError
 
+from actions_cli.citations import EN1991_1_7, PAPER, Ref, Refs
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands import design_value
 from actions_cli.commands.impact import ImpactResult
@@ -258,10 +259,14 @@ def _record_two_dof(sheet: CaseSheet, d: Demands, *, nu, pier: PierModel) -> Non
     F_th, t_th = th.reaction_force, th.time_of_peak_reaction
     F_c, t_c = th.contact_force, th.time_of_peak_contact
     x_th = th.displacement
-    ref_2dof = (
-        "Unified model, Section 5, Figure 9: 2DOF, compression-only contact (loading k, unloading "
-        f"{'k' if nu == 1 else 'rigid' if nu == 0 else 'k/ν²'}: restitution ν = {nu:g}), support spring K with "
-        "dashpot c; exact piecewise solution"
+    unloading = "k" if nu == 1 else "rigid" if nu == 0 else "k/ν²"
+    ref_2dof = Refs(
+        Ref(
+            PAPER,
+            f"Section 5, Figure 9: 2DOF, compression-only contact (loading k, unloading {unloading}: "
+            f"restitution ν = {nu:g}), support spring K with dashpot c",
+        ),
+        "exact piecewise solution",
     )
     sheet.record(  # a peak of the exact time history: no closed form
         "2DOF time history: peak support reaction",
@@ -318,7 +323,7 @@ def no_impact(sheet: CaseSheet, *, v0, a, s, s_b) -> None:
     sheet.model = "Vehicle collision on a pier: no impact (the vehicle stops before the pier)"
     sheet.record(  # a rule: no impact, no force (Annex C, C.3)
         "Design force: no impact",
-        "EN 1991-1-7:2006+A1:2014 Annex C, C.3 (v_r = 0)",
+        Ref(EN1991_1_7, "Annex C, C.3 (v_r = 0)"),
         r"F_d = 0",
         Quantity.from_si(0.0, "N"),
         note="no demand model or 2DOF run is made",

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
+from actions_cli.citations import BIGGS, Cite, Ref
 from actions_cli.cases.pier_collision import Column, PierCollisionCase
 from actions_cli.commands import member_target
 from actions_cli.mechanics.member_target import MemberSolution
@@ -213,7 +214,11 @@ def _effective_mass(sheet: CaseSheet, col: Column, model: PierModel) -> None:
     sheet.step("Mass of the column", members.column_mass, value=c.m_c, mu=c.mu, L=L)
     sheet.record(  # an integral of the shape (members.mass_participation, Gauss–Legendre)
         "Mass participation of the static deflected shape, normalised at the impact point",
-        "Rayleigh; static deflected shape under a point load at a, ψ(a) = 1 (Biggs' generalised SDOF)",
+        Cite(
+            "Rayleigh; static deflected shape under a point load at a, ψ(a) = 1 (",
+            Ref(BIGGS, numbered=False),
+            "' generalised SDOF)",
+        ),
         r"\alpha = \frac{1}{L}\int_0^L \psi(z)^2\,dz",
         Quantity(c.alpha, ""),
         note="exact Gauss–Legendre integration of the piecewise-cubic shape",

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
+from actions_cli.citations import EN1991_1_7, Ref
 from actions_cli.cases.pier_collision import PierCollisionCase
 from actions_cli.provisions import en1991_1_7 as en
 from actions_cli.sheet import CaseSheet, Quantity
@@ -64,7 +65,7 @@ def vehicle_inputs(sheet: CaseSheet, case: PierCollisionCase) -> None:
             r"\text{vehicle}",
             "design vehicle preset",
             f"{preset.id}: {preset.name}",
-            f"{preset.reference} ({preset.confidence})",
+            preset.reference + f" ({preset.confidence})",
         )
     m, src = v.value("mass")
     sheet.given("m", "vehicle mass", m, "kg", src, display="t")
@@ -81,7 +82,7 @@ def record_approach(sheet: CaseSheet, case: PierCollisionCase, v0: float, ap: Ap
     if case.approach is None:
         sheet.record(  # a rule: no approach, no speed lost
             "Speed of the vehicle at the pier: no approach given",
-            "EN 1991-1-7:2006+A1:2014 Annex C, C.3 with s = 0",
+            Ref(EN1991_1_7, "Annex C, C.3 with s = 0"),
             r"v_r = v_0",
             Quantity.from_si(v0, "m/s", "km/h"),
         )
@@ -98,7 +99,7 @@ def record_approach(sheet: CaseSheet, case: PierCollisionCase, v0: float, ap: Ap
         if ap.stops:
             sheet.record(  # a rule (Annex C, C.3)
                 "The vehicle stops before it reaches the pier",
-                "EN 1991-1-7:2006+A1:2014 Annex C, C.3",
+                Ref(EN1991_1_7, "Annex C, C.3"),
                 r"s \geq s_b \;\Rightarrow\; v_r = 0",
                 Quantity.from_si(0.0, "m/s", "km/h"),
                 note=f"s = {q(s, 'm')} ≥ s_b = {q(ap.s_b, 'm')}: no impact",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_0, AS1170_4, BIGGS, Cite, Document, PAPER, Ref
 from actions_cli.cases.seismic import SeismicCase
 from actions_cli.commands import Command, Scope
 from actions_cli.provisions import seismic as seismic_codes
@@ -12,14 +13,23 @@ from actions_cli.commands.seismic.results import RESULTS, SUMMARY_KEYS
 SCOPE = Scope(
     "seismic",
     "Earthquake actions",
-    "Earthquake actions to AS 1170.4–2007 incl. Amdt 2 (2018) by the equivalent static method "
-    "(AS 1170.4–2007 Cl 6.2–6.3), with the spectrum in the acceleration–velocity–displacement form "
-    "(Unified model, Sec. 2).",
+    Cite(
+        "Earthquake actions to ",
+        Ref(AS1170_4, "incl. Amdt 2 (2018)", numbered=False),
+        " by the equivalent static method (",
+        Ref(AS1170_4, "Cl 6.2–6.3"),
+        "), with the spectrum in the acceleration–velocity–displacement form (",
+        Ref(PAPER, "Sec. 2"),
+        ").",
+    ),
     (
-        "The structure is regular and responds in its first mode; its period is given or "
-        "estimated by AS 1170.4–2007 Cl 6.2.3.",
+        Cite(
+            "The structure is regular and responds in its first mode; its period is given or estimated by ",
+            Ref(AS1170_4, "Cl 6.2.3", numbered=False),
+            ".",
+        ),
         "The site sub-soil class, hazard factor and importance level are as stated in the input.",
-        "Spectral values are at 5 % damping, as in AS 1170.4–2007 Table 6.4.",
+        Cite("Spectral values are at 5 % damping, as in ", Ref(AS1170_4, numbered=False), " Table 6.4."),
     ),
     (
         "Not covered: a minimum base shear, torsion and accidental eccentricity, inter-storey drift "
@@ -32,8 +42,8 @@ SCOPE = Scope(
     "governing_action",
 )
 
-REFS = ("paper", "as1170.4", "as1170.0", "biggs") + tuple(key for key, _, _ in seismic_codes.documents())
-"""The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
+REFS: tuple[Document, ...] = (PAPER, AS1170_4, AS1170_0, BIGGS) + seismic_codes.documents()
+"""The documents its sheets may cite (registered in actions_cli.citations)."""
 
 COMMAND = Command(
     name="seismic",

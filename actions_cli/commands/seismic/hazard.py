@@ -9,15 +9,16 @@ for P).
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_4, Ref
 from dataclasses import dataclass
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands.seismic.common import STD, dimless, num, probability_text
+from actions_cli.commands.seismic.common import dimless, num, probability_text
 from actions_cli.provisions import as1170_0, as1170_4
 from actions_cli.sheet import CaseSheet
 from actions_cli.commands.seismic.results import RESULTS
 
-TABLE_3_2 = f"AS 1170.4 {as1170_4.TABLE_3_2}"
+TABLE_3_2 = Ref(AS1170_4, as1170_4.TABLE_3_2, name="AS 1170.4")
 AMDT_2 = as1170_4.AMENDMENT_2
 TABLE_F2 = as1170_0.TABLE_F2
 
@@ -74,7 +75,7 @@ def _design_factor(sheet: CaseSheet, case: SeismicCase, h: Hazard) -> None:
         # a table look-up: Table 3.2
         sheet.record(
             f"Hazard design factor of the site ({name})",
-            f"{STD} Cl 3.2, {as1170_4.TABLE_3_2}",
+            Ref(AS1170_4, f"Cl 3.2, {as1170_4.TABLE_3_2}"),
             rf"Z = Z_{{\text{{Table 3.2}}}}(\text{{{name}}})",
             dimless(z_table),
             note=note,
@@ -87,7 +88,10 @@ def _design_factor(sheet: CaseSheet, case: SeismicCase, h: Hazard) -> None:
     else:
         # a given value
         sheet.record(
-            "Hazard design factor: value given by user", f"{STD} Cl 3.2 (value given by user)", "Z", dimless(z_table)
+            "Hazard design factor: value given by user",
+            Ref(AS1170_4, "Cl 3.2 (value given by user)"),
+            "Z",
+            dimless(z_table),
         )
     if site.minimum_hazard_factor:
         raised = h.z_raised
@@ -107,7 +111,7 @@ def _design_factor(sheet: CaseSheet, case: SeismicCase, h: Hazard) -> None:
         # a rule: the minimum Z not applied, by the user's choice
         sheet.record(
             "Amendment 2 minimum hazard design factor: not applied (by user)",
-            f"{AMDT_2} (not applied: site.minimum_hazard_factor is false)",
+            AMDT_2.plus(" (not applied: site.minimum_hazard_factor is false)"),
             "Z",
             dimless(z),
         )
@@ -125,7 +129,7 @@ def _annual_probability(sheet: CaseSheet, case: SeismicCase, h: Hazard) -> None:
         # a given value
         sheet.record(
             "Annual probability of exceedance: value given by user",
-            f"{TABLE_F2} (value given by user)",
+            TABLE_F2.plus(" (value given by user)"),
             "P",
             f"{probability_text(p)} ({p:.6g})",
             note=note,
@@ -136,7 +140,7 @@ def _annual_probability(sheet: CaseSheet, case: SeismicCase, h: Hazard) -> None:
         # a table look-up: AS/NZS 1170.0 Table F2
         sheet.record(
             f"Annual probability of exceedance for importance level {il}",
-            f"{TABLE_F2} (Australia)",
+            TABLE_F2.plus(" (Australia)"),
             rf"P = P(\text{{IL}}\,{il},\ {life:g}\ \text{{years}})",
             f"{probability_text(p)} ({p:.6g})",
         )
@@ -149,19 +153,22 @@ def _design_kpz(sheet: CaseSheet, case: SeismicCase, h: Hazard) -> None:
         # a given value
         sheet.record(
             "Probability factor: value given by user",
-            f"{STD} Cl 3.1 (value given by user; Table 3.1 not used)",
+            Ref(AS1170_4, "Cl 3.1 (value given by user; Table 3.1 not used)"),
             "k_p",
             dimless(kp),
         )
     else:
-        sheet.given("k_p", "probability factor", kp, "", "AS 1170.4 Table 3.1")
+        sheet.given("k_p", "probability factor", kp, "", Ref(AS1170_4, "Table 3.1", name="AS 1170.4"))
         # a table look-up: Table 3.1
         sheet.record(
-            "Probability factor", f"{STD} Cl 3.1, Table 3.1", rf"k_p = k_p(P = {probability_text(p)})", dimless(kp)
+            "Probability factor",
+            Ref(AS1170_4, "Cl 3.1, Table 3.1"),
+            rf"k_p = k_p(P = {probability_text(p)})",
+            dimless(kp),
         )
     sheet.report(RESULTS["probability_factor"], kp)
     sheet.step("Hazard: kp times Z", as1170_4.kpz_product, value=kpz_raw, kp=kp, z=h.z)
-    ref = f"{AMDT_2}, Cl 3.3 and Table 3.3"
+    ref = AMDT_2.plus(", Cl 3.3 and Table 3.3")
     if floor is None:
         why = (
             "P is not known (kp given without annual_probability or importance_level)"

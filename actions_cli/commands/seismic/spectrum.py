@@ -10,13 +10,14 @@ and at listed periods.
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_4, PAPER, Ref, Refs
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from actions_cli.cases.seismic import SeismicCase
-from actions_cli.commands.seismic.common import STD, num
+from actions_cli.commands.seismic.common import num
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.mechanics import spectrum as avd
 from actions_cli.provisions import as1170_4
@@ -94,7 +95,7 @@ def _record_c1(sheet: CaseSheet) -> Callable[[dict[str, float]], None]:
         # a rule: Eq. (1a) sets C1 equal to Amax (no computation)
         sheet.record(
             "Coefficient C1 of Eq. (1a)",
-            "Unified model, Eq. (1a)",
+            Ref(PAPER, "Eq. (1a)"),
             r"C_1 = A_{max}",
             Quantity.from_si(values["amax"], "m/s^2", "g0"),
         )
@@ -108,13 +109,13 @@ def _standard(sheet: CaseSheet, cls: str, site: SiteSpectrum) -> None:
         r"C_{h,max},\ c_2,\ c_3",
         f"Table 6.4 coefficients, class {cls}",
         f"{b.cap:g}; {b.c2:g} s; {b.c3:g} s²",
-        "AS 1170.4 Table 6.4",
+        Ref(AS1170_4, "Table 6.4", name="AS 1170.4"),
     )
     # a table look-up: the Table 6.4 coefficients of the class, beside the branches of Ch(T)
     # as as1170_4.SHAPE_FACTOR states them (the formula every Ch value on the sheet comes from)
     sheet.record(
         f"Spectral shape factor branches, site class {cls}",
-        f"{STD} Cl 6.4, Table 6.4",
+        Ref(AS1170_4, "Cl 6.4, Table 6.4"),
         as1170_4.SHAPE_FACTOR.latex,
         f"Ch,max = {b.cap:g}; c2 = {b.c2:g} s; c3 = {b.c3:g} s²; "
         f"ramp Ch = {b.ramp_intercept:g} + {b.ramp_slope:g}·T for 0 ≤ T ≤ 0.1 s (spectra only)",
@@ -123,7 +124,10 @@ def _standard(sheet: CaseSheet, cls: str, site: SiteSpectrum) -> None:
     def tc2(_: dict[str, float]) -> None:
         # a table look-up: Table 6.4 starts its c3/T² branch at T = 1.5 s
         sheet.record(
-            "Second corner period", f"{STD} Table 6.4 (c3/T² branch from T = 1.5 s)", r"T_{c2}", Quantity(b.t2, "s")
+            "Second corner period",
+            Ref(AS1170_4, "Table 6.4 (c3/T² branch from T = 1.5 s)"),
+            r"T_{c2}",
+            Quantity(b.t2, "s"),
         )
 
     layout = {
@@ -143,7 +147,7 @@ def _paper(sheet: CaseSheet, case: SeismicCase, kpz: float, site: SiteSpectrum) 
         # a rule of the paper's construct: T_c2 = 1.5 s for every subsoil class in Australia
         sheet.record(
             "Second corner period (paper's construct)",
-            "Unified model, Sec. 2 (iii)",
+            Ref(PAPER, "Sec. 2 (iii)"),
             r"T_{c2}",
             Quantity(avd.PAPER_T2, "s"),
             note="1.5 s for all subsoil classes in Australia",
@@ -184,7 +188,7 @@ def _compare_with_table_6_4(sheet: CaseSheet, site: SiteSpectrum, kpz: float, cl
     sheet.tables.append(
         Table(
             f"Paper's tri-linear construct against AS 1170.4 Table 6.4, class {cls}, same kpZ = {num(kpz, 3)}",
-            "Unified model, Sec. 2; AS 1170.4–2007 Table 6.4",
+            Refs(Ref(PAPER, "Sec. 2"), Ref(AS1170_4, "Table 6.4")),
             ["parameter", "paper (used)", f"Table 6.4 {cls}", "ratio"],
             rows,
         )
@@ -247,7 +251,7 @@ def _ordinates_table(sheet: CaseSheet, case: SeismicCase, site: SiteSpectrum, kp
             f"Spectral ordinates, Table 6.4 class {case.site.subsoil_class} with the 0–0.1 s ramp "
             "(modal analysis form; equivalent static analysis uses the plateau)"
         )
-        ref = f"{STD} Table 6.4; Unified model, Eq. (2a), (2c)"
+        ref = Refs(Ref(AS1170_4, "Table 6.4"), Ref(PAPER, "Eq. (2a), (2c)"))
         header = ["T (s)", "Ch(T)", "RSA (g)", "RSV (mm/s)", "RSD (mm)"]
     else:
         title = "Spectral ordinates, the paper's tri-linear construct"
@@ -297,7 +301,7 @@ def record_at_period(
         sheet.step(
             "Spectral shape factor at the structure's period (equivalent static: no ramp)",
             as1170_4.SHAPE_FACTOR,
-            ref=f"{STD} Table 6.4, Cl 6.2",
+            ref=Ref(AS1170_4, "Table 6.4, Cl 6.2"),
             note=as1170_4.spectral_shape_rule(t, cls, ramp=False),
             value=at.ch,
             **as1170_4.shape_factor_arguments(cls, t, ramp=False),

@@ -9,6 +9,7 @@ the design coefficient is 0.1) and statics (storey shears and overturning moment
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_4, Ref, Refs
 import math
 from dataclasses import dataclass
 
@@ -146,9 +147,9 @@ def _period(sheet: CaseSheet, case: SeismicCase, sol: Structure) -> None:
     formula_period, t = sol.t_formula, sol.t
     if sol.kt is not None:
         kt = sol.kt
-        sheet.given("k_t", "period coefficient", kt, "", "AS 1170.4 Cl 6.2.3")
+        sheet.given("k_t", "period coefficient", kt, "", Ref(AS1170_4, "Cl 6.2.3", name="AS 1170.4"))
         # a table look-up: kt of Cl 6.2.3 for the structural system
-        sheet.record(f"Period coefficient for the system '{st.system}'", f"{STD} Cl 6.2.3", "k_t", dimless(kt))
+        sheet.record(f"Period coefficient for the system '{st.system}'", Ref(AS1170_4, "Cl 6.2.3"), "k_t", dimless(kt))
         note = "for comparison only: the given period is used" if st.period is not None else ""
         sheet.step(
             "Fundamental natural period",
@@ -210,7 +211,7 @@ def _edc_from_table(sheet: CaseSheet, il: int, table: tuple[str, str], kpz_floor
     # a table look-up: Table 2.1 (the row taken is the note)
     sheet.record(
         "Earthquake design category",
-        f"{STD} {as1170_4.TABLE_2_1}",
+        Ref(AS1170_4, f"{as1170_4.TABLE_2_1}"),
         r"\text{EDC} = f(\text{IL},\ k_pZ,\ \text{site class},\ h_n)",
         cat,
         note=rule.removeprefix(f"{STD} {as1170_4.TABLE_2_1}: "),
@@ -261,7 +262,7 @@ def _edc(sheet: CaseSheet, case: SeismicCase, sol: Structure, kpz_floor: float |
         # a given value: the category stated in the case
         sheet.record(
             "Earthquake design category: value given by user",
-            f"{STD} Table 2.1 (value given by user)",
+            Ref(AS1170_4, "Table 2.1 (value given by user)"),
             r"\text{EDC}",
             stated,
         )
@@ -301,7 +302,7 @@ def _weight(sheet: CaseSheet, case: SeismicCase, sol: Structure) -> None:
     # a rule of Cl 6.2: Wt is the sum of the stated level weights, written out term by term
     sheet.record(
         "Seismic weight as the sum of the level weights",
-        f"{STD} Cl 6.2 (Wt = Σ Wi)",
+        Ref(AS1170_4, "Cl 6.2 (Wt = Σ Wi)"),
         r"W_t = \sum_i W_i",
         Quantity.from_si(wt_levels, "N", "kN"),
         substituted=rf"({terms})\,\mathrm{{kN}}",
@@ -356,14 +357,14 @@ def _edc1_level_forces(sheet: CaseSheet, sol: Structure) -> None:
     # a rule (statics): V is the sum of the level forces recorded in the step above
     sheet.record(
         "EDC I: total horizontal force",
-        f"{STD} Cl 5.3 (statics: sum of Fi)",
+        Ref(AS1170_4, "Cl 5.3 (statics: sum of Fi)"),
         r"V = \sum_i F_i",
         Quantity.from_si(v, "N", "kN"),
     )
     _level_table(
         sheet,
         "EDC I level forces, storey shears and overturning moments (level 1 = bottom)",
-        f"{STD} Cl 5.3 (Fi = 0.1 Wi); statics",
+        Refs(Ref(AS1170_4, "Cl 5.3 (Fi = 0.1 Wi)"), "statics"),
         heights,
         weights,
         forces,
@@ -387,7 +388,7 @@ def _level_forces(sheet: CaseSheet, sol: Structure) -> None:
     _level_table(
         sheet,
         "Level forces, storey shears and overturning moments (level 1 = bottom)",
-        f"{STD} Cl 6.3; statics",
+        Refs(Ref(AS1170_4, "Cl 6.3"), "statics"),
         heights,
         weights,
         forces,
@@ -427,7 +428,7 @@ def _height(sheet: CaseSheet, case: SeismicCase, sol: Structure) -> None:
         # a rule: without structure.height, hn is the height of the top level
         sheet.record(
             "Structure height taken as the height of the top level",
-            f"{STD} (hn: height of the structure above the base)",
+            Ref(AS1170_4, "(hn: height of the structure above the base)"),
             "h_n",
             Quantity(hn, "m"),
             note="no structure.height given",
@@ -462,7 +463,7 @@ def _design_coefficient(sheet: CaseSheet, case: SeismicCase, kpz: float, sol: St
     # a rule of Cl 5.3: Fi = 0.1 Wi makes V/Wt = 0.1 (a constant, nothing computed)
     sheet.record(
         "EDC I: design coefficient of the simplified method",
-        f"{STD} Cl 5.3 (EDC I: Fi = 0.1 Wi)",
+        Ref(AS1170_4, "Cl 5.3 (EDC I: Fi = 0.1 Wi)"),
         r"\frac{V}{W_t} = \frac{\sum_i F_i}{\sum_i W_i}",
         dimless(c1),
         substituted=r"\frac{\sum_i 0.1\,W_i}{\sum_i W_i}",

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import math
 
+from actions_cli.citations import PAPER, Ref, Refs
 from actions_cli.cases.base import validate_si
 from actions_cli.cases.impact import ImpactCase
 from actions_cli.commands.impact.solve import ImpactResult
@@ -92,7 +93,7 @@ def record_unified(sheet: CaseSheet, case: SeismicCase, view: UnifiedView, base_
     # a rule of the unified view: the target's period is T1
     sheet.record(
         "Impact: the target's period is the structure's period",
-        "Unified model, Sec. 6 (Table 2)",
+        Ref(PAPER, "Sec. 6 (Table 2)"),
         "T = T_1",
         Quantity(view.t, "s"),
     )
@@ -138,7 +139,7 @@ def _governing(sheet: CaseSheet, view: UnifiedView, source: str, base_note: str 
         # a rule: with no earthquake design the impact governs
         sheet.record(
             "Governing action: the impact (importance level 1 is exempt from earthquake design)",
-            f"Unified model, Sec. 6, Table 2; {as1170_4.SCOPE}",
+            Refs(Ref(PAPER, "Sec. 6, Table 2"), as1170_4.SCOPE),
             r"F",
             governing,
             note=f"the impact force ({source}) is the only design action of the two",
@@ -147,7 +148,7 @@ def _governing(sheet: CaseSheet, view: UnifiedView, source: str, base_note: str 
     # a rule: the larger of V and F governs
     sheet.record(
         "Governing action: base shear against the impact reaction force",
-        "Unified model, Sec. 6, Table 2 (one action diagram for both)",
+        Ref(PAPER, "Sec. 6, Table 2 (one action diagram for both)"),
         r"\max(V,\ F)",
         governing,
         substituted=rf"\max({Quantity.from_si(v_base, 'N').latex()},\ {Quantity.from_si(force, 'N').latex()})",

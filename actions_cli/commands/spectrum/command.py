@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_0, AS1170_4, Cite, Document, NIGAM_JENNINGS, PAPER, Ref
 from actions_cli.cases.spectrum import SpectrumCase
 from actions_cli.commands import Command, Scope
 from actions_cli.provisions import seismic as seismic_codes
@@ -14,12 +15,18 @@ from actions_cli.commands.spectrum.solve import solve
 SCOPE = Scope(
     "spectrum",
     "Response spectra of a ground record or pulse",
-    "Elastic response spectra of a ground-acceleration record or pulse in the four formats of the "
-    "Unified model, Sec. 3 (RSA, RSV, RSD, acceleration–displacement), with the tri-linear A–V–D fit.",
+    Cite(
+        "Elastic response spectra of a ground-acceleration record or pulse in the four formats of the ",
+        Ref(PAPER, "Sec. 3", numbered=False),
+        " (RSA, RSV, RSD, acceleration–displacement), with the tri-linear A–V–D fit.",
+    ),
     (
-        "The record is piecewise linear between its samples and zero after its end; the oscillator "
-        "response is exact for that excitation (Nigam & Jennings (1969)), free vibration after the "
-        "end included.",
+        Cite(
+            "The record is piecewise linear between its samples and zero after its end; the oscillator response "
+            "is exact for that excitation (",
+            Ref(NIGAM_JENNINGS, "(1969)", name="Nigam & Jennings", numbered=False),
+            "), free vibration after the end included.",
+        ),
         "Linear single-degree-of-freedom oscillators with viscous damping at the stated ratio.",
         "The tri-linear fit takes Amax, Vmax and Dmax as the peaks over the period grid; a "
         "displacement plateau is recognised only within the grid (the rule is stated on the sheet).",
@@ -27,16 +34,19 @@ SCOPE = Scope(
     (
         "No record processing beyond the stated scale and optional polynomial baseline correction "
         "(no filtering, no instrument correction).",
-        "The AS 1170.4 overlay is the code's elastic spectrum for comparison; it is not a design "
-        "check of any structure.",
+        Cite(
+            "The ",
+            Ref(AS1170_4, name="AS 1170.4", numbered=False),
+            " overlay is the code's elastic spectrum for comparison; it is not a design check of any structure.",
+        ),
         "Inelastic (constant-ductility) spectra are not computed.",
     ),
     ("max_acceleration", "max_velocity", "max_displacement"),
     None,
 )
 
-REFS = ("paper", "as1170.4", "as1170.0", "nigam-jennings") + tuple(key for key, _, _ in seismic_codes.documents())
-"""The documents its sheets may cite (keys of actions_cli.report.references.DOCUMENTS)."""
+REFS: tuple[Document, ...] = (PAPER, AS1170_4, AS1170_0, NIGAM_JENNINGS) + seismic_codes.documents()
+"""The documents its sheets may cite (registered in actions_cli.citations)."""
 
 COMMAND = Command(
     name="spectrum",

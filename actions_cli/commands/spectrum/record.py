@@ -4,6 +4,7 @@ overlay, each a numbered step with its reference."""
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_4, NIGAM_JENNINGS, PAPER, Ref, Refs
 import math
 
 import numpy as np
@@ -20,7 +21,7 @@ from actions_cli.sheet import CaseSheet, Quantity, Table
 from actions_cli.units import format_number
 from .results import RESULTS, SPECTRAL_ACCELERATION, SPECTRAL_DISPLACEMENT, SPECTRAL_VELOCITY
 
-NJ = "Nigam & Jennings (1969), Bull. Seism. Soc. Am. 59(2), 909–922"
+NJ = Ref(NIGAM_JENNINGS)
 INTEGRATION = "Exact integration of the piecewise-linear record (trapezoid rule for velocity, cubic for displacement)"
 PLATEAU_RULE = (
     f"Displacement plateau rule: SD(T) is judged over the grid's last octave, T_max/2 to T_max; when it grows "
@@ -163,7 +164,10 @@ def _collision_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) ->
         )
     sheet.record(  # the exact 2DOF run: a time history, no closed form
         "Collision pulse: contact force of the 2DOF impact model over the target mass",
-        "Unified model, Sec. 3, Figure 4; Section 5, Figure 9 (2DOF model solved exactly phase by phase)",
+        Refs(
+            Ref(PAPER, "Sec. 3, Figure 4"),
+            Ref(PAPER, "Section 5, Figure 9 (2DOF model solved exactly phase by phase)", name=""),
+        ),
         r"a_g(t) = \frac{P(t)}{M}",
         _q(ex.duration, "s"),
         symbol="t_c",
@@ -231,7 +235,7 @@ def _spectrum_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> 
     s, fit = r.spectrum, r.fit
     sheet.record(  # the exact recursion over every period: a solve
         "Response of the oscillators (exact for the piecewise-linear excitation)",
-        f"{NJ}; exact state transition",
+        Refs(NJ, "exact state transition"),
         r"\ddot u + 2\zeta\omega\dot u + \omega^2 u = -a_g(t),\quad \omega = 2\pi/T",
         f"{_periods_text(case)}, ζ = {case.damping * 100:g} %",
         note=(
@@ -241,7 +245,7 @@ def _spectrum_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> 
     )
     sheet.record(  # definitions of the three spectra
         "Spectra in the paper's formats: RSD, RSV, RSA",
-        "Unified model, Sec. 3, Eq. (2b), (2c); Figures 3 and 5",
+        Refs(Ref(PAPER, "Sec. 3, Eq. (2b), (2c)"), Ref(PAPER, "Figures 3 and 5", name="")),
         r"RSD = \max_t |u|,\ RSV = \frac{2\pi}{T} RSD,\ RSA = \left(\frac{2\pi}{T}\right)^2 RSD",
         "RSA, RSV (log–log), RSD and the A–D diagram in the figures; every ordinate in the CSV",
     )
@@ -284,7 +288,7 @@ def _spectrum_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> 
     p_limit = f"{rs.PLATEAU_EXPONENT:g}"
     sheet.record(  # the rule that decides whether a plateau exists in range
         "Displacement plateau rule",
-        "Unified model, Sec. 3 (the collision pulse has no displacement-controlled segment)",
+        Ref(PAPER, "Sec. 3 (the collision pulse has no displacement-controlled segment)"),
         rf"p \le {p_limit} \;\Rightarrow\; D_{{max}} = \max_T RSD;\quad "
         rf"p > {p_limit} \;\Rightarrow\; T_{{c2}} > T_{{max}}",
         "displacement plateau in range"
@@ -321,7 +325,7 @@ def sheet_peak(sheet: CaseSheet, title: str, latex: str, value: float, si: str, 
     """A spectral peak over the grid (a search: no formula to substitute), recorded with its period."""
     sheet.record(
         title,
-        "Unified model, Sec. 2 (i)–(iii) and Sec. 3",
+        Ref(PAPER, "Sec. 2 (i)–(iii) and Sec. 3"),
         latex,
         _q(value, si, display),
         note=f"at T = {period:.4g} s",
@@ -368,7 +372,7 @@ def _at_period_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) ->
         sd = float(r.at.sd[i])
         sheet.record(  # the peak of the exact response at this period
             f"Spectral displacement at T = {t:g} s",
-            f"{NJ}; Unified model, Sec. 3",
+            Refs(NJ, Ref(PAPER, "Sec. 3")),
             rf"RSD({t:g}\,\mathrm{{s}}) = \max_t |u|",
             _q(sd, "m", "mm"),
             symbol="RSD",
@@ -421,7 +425,7 @@ def _site_code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult, c:
         sheet.tables.append(
             Table(
                 f"Record against the {spec.label} spectrum",
-                f"{spec.piecewise.ref}; Unified model, Eq. (2c)",
+                Refs(spec.piecewise.ref, Ref(PAPER, "Eq. (2c)")),
                 ["T (s)", "RSA record (g)", "RSA code (g)", "record/code"],
                 rows,
             )
@@ -435,21 +439,32 @@ def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
     if isinstance(c, SiteCodeSpectrum):
         _site_code_steps(sheet, case, r, c)
         return
-    std = as1170_4.STANDARD
     if c.location is not None:
-        sheet.given("Z", f"hazard design factor, {c.location}", c.z_table, "", f"AS 1170.4 {as1170_4.TABLE_3_2}")
+        sheet.given(
+            "Z",
+            f"hazard design factor, {c.location}",
+            c.z_table,
+            "",
+            Ref(AS1170_4, as1170_4.TABLE_3_2, name="AS 1170.4"),
+        )
     else:
         sheet.given("Z", "hazard design factor", c.z_table, "")
     if c.z != c.z_table:
         sheet.record(
             "Amendment 2 minimum hazard design factor", as1170_4.AMENDMENT_2, r"Z = \max(Z, 0.08)", Quantity(c.z, "")
         )
-    sheet.given("k_p", f"probability factor, P = 1/{1 / c.annual_probability:.6g}", c.kp, "", "AS 1170.4 Table 3.1")
+    sheet.given(
+        "k_p",
+        f"probability factor, P = 1/{1 / c.annual_probability:.6g}",
+        c.kp,
+        "",
+        Ref(AS1170_4, "Table 3.1", name="AS 1170.4"),
+    )
     kpz = sheet.step("Hazard: kp times Z", as1170_4.kpz_product, value=c.kpz_product, kp=c.kp, z=c.z)
     if c.kpz != kpz:
         sheet.record(
             "Minimum kpZ",
-            f"{as1170_4.AMENDMENT_2}, Cl 3.3 and Table 3.3",
+            as1170_4.AMENDMENT_2.plus(", Cl 3.3 and Table 3.3"),
             r"k_pZ = \max(k_pZ, (k_pZ)_{min})",
             Quantity(c.kpz, ""),
         )
@@ -464,7 +479,7 @@ def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
             f"Spectral shape factor at T = {t:g} s (modal form, with the 0–0.1 s ramp)",
             as1170_4.SHAPE_FACTOR,
             value=float(c.shape_at[i]),
-            ref=f"{std} Table 6.4",
+            ref=Ref(AS1170_4, "Table 6.4"),
             note=as1170_4.spectral_shape_rule(t, c.site_class, ramp=True),
             **as1170_4.shape_factor_arguments(c.site_class, t, ramp=True),
         )
@@ -509,7 +524,7 @@ def _code_steps(sheet: CaseSheet, case: SpectrumCase, r: SpectrumResult) -> None
         sheet.tables.append(
             Table(
                 f"Record against AS 1170.4 Table 6.4 class {c.site_class} (kpZ = {c.kpz:.4g})",
-                f"{std} Cl 6.4, Table 6.4; Unified model, Eq. (2c)",
+                Refs(Ref(AS1170_4, "Cl 6.4, Table 6.4"), Ref(PAPER, "Eq. (2c)")),
                 ["T (s)", "RSA record (g)", "RSA code (g)", "record/code"],
                 rows,
             )

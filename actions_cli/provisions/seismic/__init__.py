@@ -17,7 +17,8 @@ its sheet without computing anything again; this layer knows no sheet. ``case`` 
 validated case model, read by attribute only (provisions import no case model).
 
 A further code is one more module here, its name in :data:`NAMES` and its module in
-``_codes``, and its site model in :mod:`actions_cli.cases.seismic` (``SITE_MODELS``,
+``_codes``, its document in :data:`actions_cli.citations.DOCUMENTS` (the registry every
+reference is checked against), and its site model in :mod:`actions_cli.cases.seismic` (``SITE_MODELS``,
 ``SiteModel``). The default code, AS 1170.4 (:mod:`actions_cli.provisions.as1170_4`), keeps the
 seismic command's own path, whose sheet records that standard's steps one by one (earthquake
 design category, Table 2.1, the trilinear comparison), as before codes were pluggable.
@@ -32,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.citations import PAPER, Cite, Document, Ref
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import Formula, Piecewise, formula
@@ -51,7 +53,7 @@ class Step:
     value: Any
     formula: Formula | Piecewise | None = None
     arguments: Mapping[str, Any] = field(default_factory=dict)
-    ref: str = ""
+    ref: str = Cite()
     latex: str = ""
     unit: str = ""
     display: str | None = None
@@ -185,8 +187,8 @@ class SeismicCode:
     equivalent_static: Callable[[Any, ElasticSpectrum, float, Log], StaticActions | None]
     scope: str = ""
     built_in: str = ""
-    #: the document the code's steps cite: (key, full citation, the names steps cite it by)
-    document: tuple[str, str, tuple[str, ...]] = ("", "", ())
+    #: the document the code's steps cite (registered in actions_cli.citations)
+    document: Document | None = None
     #: the case's own fields the code reads besides site and structure (listed as inputs)
     case_fields: tuple[str, ...] = ()
 
@@ -197,7 +199,7 @@ class SeismicCode:
 
 
 @formula(
-    ref="Unified model, Eq. (2a)",
+    ref=Ref(PAPER, "Eq. (2a)"),
     latex=r"V_{max} = \frac{A_{max}\,T_{c1}}{2\pi}",
     subst=r"\frac{<amax> \times <t1>}{2\pi}",
     units={"amax": "m/s^2", "t1": "s"},
@@ -212,7 +214,7 @@ def plateau_velocity(amax, t1):
 
 
 @formula(
-    ref="Unified model, Eq. (2b)",
+    ref=Ref(PAPER, "Eq. (2b)"),
     latex=r"D_{max} = \frac{V_{max}\,T_{c2}}{2\pi}",
     subst=r"\frac{<vmax> \times <t2>}{2\pi}",
     units={"vmax": "m/s", "t2": "s"},
@@ -226,7 +228,7 @@ def plateau_displacement(vmax, t2):
 
 
 @formula(
-    ref="Unified model, Sec. 6 (F = M·RSA, elastic)",
+    ref=Ref(PAPER, "Sec. 6 (F = M·RSA, elastic)"),
     latex=r"F_e = \frac{W_t}{g}\,RSA(T_1)",
     subst=rf"\frac{{<wt>}}{{{_G_LATEX}}} \times <rsa>",
     units={"wt": "N", "rsa": "m/s^2", "g": "m/s^2"},
@@ -284,6 +286,6 @@ def code(name: str) -> SeismicCode:
     return _codes()[name]
 
 
-def documents() -> list[tuple[str, str, tuple[str, ...]]]:
-    """The documents the pluggable codes cite, in registry order (for the references list)."""
-    return [c.document for c in _codes().values()]
+def documents() -> tuple[Document, ...]:
+    """The documents the pluggable codes cite, in the order of the registry above."""
+    return tuple(c.document for c in _codes().values() if c.document is not None)

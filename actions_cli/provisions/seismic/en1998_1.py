@@ -23,6 +23,7 @@ below TB).
 
 from __future__ import annotations
 
+from actions_cli.citations import EN1998_1, Ref
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -107,7 +108,7 @@ def ground_parameters(spectrum_type: int, ground_type: str) -> GroundParameters:
 
 
 @formula(
-    ref=f"{STANDARD} Cl 3.2.1(3)",
+    ref=Ref(EN1998_1, "Cl 3.2.1(3)"),
     latex=r"a_g = \gamma_I\,a_{gR}",
     subst=r"<gamma> \times <agr>",
     units={"gamma": "", "agr": "m/s^2"},
@@ -121,7 +122,7 @@ def design_ground_acceleration(gamma, agr):
 
 
 @formula(
-    ref=f"{STANDARD} Cl 3.2.2.2(3), Eq. (3.6)",
+    ref=Ref(EN1998_1, "Cl 3.2.2.2(3), Eq. (3.6)"),
     latex=r"\eta = \max\!\left(\sqrt{\frac{0.10}{0.05 + \xi}},\ 0.55\right)",
     subst=r"\max\!\left(\sqrt{\frac{0.10}{0.05 + <xi>}},\ 0.55\right)",
     units={"xi": ""},
@@ -133,7 +134,7 @@ def damping_correction(xi):
 
 
 @formula(
-    ref=f"{STANDARD} Cl 3.2.2.2, Eq. (3.3)",
+    ref=Ref(EN1998_1, "Cl 3.2.2.2, Eq. (3.3)"),
     latex=r"A_{max} = 2.5\,a_g\,S\,\eta",
     subst=r"2.5 \times <ag> \times <s> \times <eta>",
     units={"ag": "m/s^2", "s": "", "eta": ""},
@@ -147,7 +148,7 @@ def plateau_acceleration(ag, s, eta):
 
 
 @formula(
-    ref=f"{STANDARD} Cl 3.2.2.2, Eq. (3.2) at T = 0",
+    ref=Ref(EN1998_1, "Cl 3.2.2.2, Eq. (3.2) at T = 0"),
     latex=r"S_e(0) = a_g\,S",
     subst=r"<ag> \times <s>",
     units={"ag": "m/s^2", "s": ""},
@@ -165,7 +166,7 @@ _SHOW = {"ag": "g0"}
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.2)",
+    ref=Ref(EN1998_1, "Eq. (3.2)"),
     latex=r"S_e = a_g\,S\left[1 + \frac{T}{T_B}(2.5\,\eta - 1)\right]",
     subst=r"<ag> \times <s> \left[1 + \frac{<period>}{<tb>}(2.5 \times <eta> - 1)\right]",
     units=_ARGS,
@@ -178,7 +179,7 @@ def elastic_rise(period, ag, s, eta, tb, tc, td):
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.3)",
+    ref=Ref(EN1998_1, "Eq. (3.3)"),
     latex=r"S_e = 2.5\,a_g\,S\,\eta",
     subst=r"2.5 \times <ag> \times <s> \times <eta>",
     units=_ARGS,
@@ -191,7 +192,7 @@ def elastic_plateau(period, ag, s, eta, tb, tc, td):
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.4)",
+    ref=Ref(EN1998_1, "Eq. (3.4)"),
     latex=r"S_e = 2.5\,a_g\,S\,\eta\,\frac{T_C}{T}",
     subst=r"2.5 \times <ag> \times <s> \times <eta> \times \frac{<tc>}{<period>}",
     units=_ARGS,
@@ -204,7 +205,7 @@ def elastic_velocity(period, ag, s, eta, tb, tc, td):
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.5)",
+    ref=Ref(EN1998_1, "Eq. (3.5)"),
     latex=r"S_e = 2.5\,a_g\,S\,\eta\,\frac{T_C\,T_D}{T^2}",
     subst=r"2.5 \times <ag> \times <s> \times <eta> \times \frac{<tc> \times <td>}{<period>^2}",
     units=_ARGS,
@@ -219,7 +220,7 @@ def elastic_displacement(period, ag, s, eta, tb, tc, td):
 #: The horizontal elastic response spectrum Se(T), Cl 3.2.2.2 Eqs (3.2)–(3.5).
 ELASTIC_SPECTRUM = Piecewise(
     name="Se(T)",
-    ref=f"{STANDARD} Cl 3.2.2.2, Eqs (3.2)–(3.5)",
+    ref=Ref(EN1998_1, "Cl 3.2.2.2, Eqs (3.2)–(3.5)"),
     branches=(
         Branch(r"0 \le T \le T_B", lambda period, tb, **_: np.asarray(period) <= tb, elastic_rise),
         Branch(r"T_B < T \le T_C", lambda period, tc, **_: np.asarray(period) <= tc, elastic_plateau),
@@ -232,7 +233,7 @@ _DARGS = {"period": "s", "ag": "m/s^2", "s": "", "q": "", "beta": "", "tb": "s",
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.13)",
+    ref=Ref(EN1998_1, "Eq. (3.13)"),
     latex=r"S_d = a_g\,S\left[\frac{2}{3} + \frac{T}{T_B}\left(\frac{2.5}{q} - \frac{2}{3}\right)\right]",
     subst=r"<ag> \times <s> \left[\frac{2}{3} + \frac{<period>}{<tb>}\left(\frac{2.5}{<q>} - \frac{2}{3}\right)\right]",
     units=_DARGS,
@@ -245,7 +246,7 @@ def design_rise(period, ag, s, q, beta, tb, tc, td):
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.14)",
+    ref=Ref(EN1998_1, "Eq. (3.14)"),
     latex=r"S_d = a_g\,S\,\frac{2.5}{q}",
     subst=r"<ag> \times <s> \times \frac{2.5}{<q>}",
     units=_DARGS,
@@ -258,7 +259,7 @@ def design_plateau(period, ag, s, q, beta, tb, tc, td):
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.15)",
+    ref=Ref(EN1998_1, "Eq. (3.15)"),
     latex=r"S_d = \max\!\left(a_g\,S\,\frac{2.5}{q}\,\frac{T_C}{T},\ \beta\,a_g\right)",
     subst=(
         r"\max\!\left(<ag> \times <s> \times \frac{2.5}{<q>} \times \frac{<tc>}{<period>},\ "
@@ -274,7 +275,7 @@ def design_velocity(period, ag, s, q, beta, tb, tc, td):
 
 
 @formula(
-    ref=f"{STANDARD} Eq. (3.16)",
+    ref=Ref(EN1998_1, "Eq. (3.16)"),
     latex=r"S_d = \max\!\left(a_g\,S\,\frac{2.5}{q}\,\frac{T_C\,T_D}{T^2},\ \beta\,a_g\right)",
     subst=(
         r"\max\!\left(<ag> \times <s> \times \frac{2.5}{<q>} \times \frac{<tc> \times <td>}{<period>^2},\ "
@@ -292,7 +293,7 @@ def design_displacement(period, ag, s, q, beta, tb, tc, td):
 #: The design spectrum for elastic analysis Sd(T), Cl 3.2.2.5 Eqs (3.13)–(3.16).
 DESIGN_SPECTRUM = Piecewise(
     name="Sd(T)",
-    ref=f"{STANDARD} Cl 3.2.2.5, Eqs (3.13)–(3.16)",
+    ref=Ref(EN1998_1, "Cl 3.2.2.5, Eqs (3.13)–(3.16)"),
     branches=(
         Branch(r"0 \le T \le T_B", lambda period, tb, **_: np.asarray(period) <= tb, design_rise),
         Branch(r"T_B < T \le T_C", lambda period, tc, **_: np.asarray(period) <= tc, design_plateau),
@@ -303,7 +304,7 @@ DESIGN_SPECTRUM = Piecewise(
 
 
 @formula(
-    ref=f"{STANDARD} Cl 4.3.3.2.2(1), Eq. (4.5)",
+    ref=Ref(EN1998_1, "Cl 4.3.3.2.2(1), Eq. (4.5)"),
     latex=r"F_b = S_d(T_1)\,m\,\lambda = S_d(T_1)\,\frac{W_t}{g}\,\lambda",
     subst=r"<sd> \times \frac{<wt>}{g} \times <lam>",
     units={"sd": "m/s^2", "wt": "N", "lam": "", "g": "m/s^2"},
@@ -317,7 +318,7 @@ def base_shear(sd, wt, lam, g=STANDARD_GRAVITY):
 
 
 @formula(
-    ref=f"{STANDARD} Cl 4.3.3.2.2(1), Eq. (4.5)",
+    ref=Ref(EN1998_1, "Cl 4.3.3.2.2(1), Eq. (4.5)"),
     latex=r"\frac{F_b}{W_t} = \frac{S_d(T_1)\,\lambda}{g}",
     subst=r"\frac{<sd> \times <lam>}{g}",
     units={"sd": "m/s^2", "lam": "", "g": "m/s^2"},
@@ -330,7 +331,7 @@ def base_shear_coefficient(sd, lam, g=STANDARD_GRAVITY):
 
 
 @formula(
-    ref=f"{STANDARD} Cl 4.3.3.2.3(3), Eq. (4.11)",
+    ref=Ref(EN1998_1, "Cl 4.3.3.2.3(3), Eq. (4.11)"),
     latex=r"F_i = F_b\,\frac{z_i\,m_i}{\sum_j z_j\,m_j}",
     subst=r"<fb> \times \frac{z_i\,m_i}{\sum_j z_j\,m_j}",
     units={"fb": "N", "weights": "N", "heights": "m"},
@@ -377,7 +378,7 @@ def hazard(case, log: Log) -> Hazard:
     typ, gt = site.spectrum_type, ground_type_name(site.ground_type)
     log.rule(
         "Reference peak ground acceleration on type A ground: value given by user",
-        f"{STANDARD} Cl 3.2.1(2) (value given by user; a National Annex's zonation)",
+        Ref(EN1998_1, "Cl 3.2.1(2) (value given by user; a National Annex's zonation)"),
         "a_{gR}",
         site.reference_pga,
         "m/s^2",
@@ -386,9 +387,9 @@ def hazard(case, log: Log) -> Hazard:
     gamma = case.importance_factor
     log.rule(
         "Importance factor: value given by user" if case.given("importance_factor") else "Importance factor (default)",
-        f"{STANDARD} Cl 4.2.5 (value given by user)"
+        Ref(EN1998_1, "Cl 4.2.5 (value given by user)")
         if case.given("importance_factor")
-        else f"{STANDARD} Cl 4.2.5 (importance class II: 1.0)",
+        else Ref(EN1998_1, "Cl 4.2.5 (importance class II: 1.0)"),
         r"\gamma_I",
         gamma,
     )
@@ -396,7 +397,7 @@ def hazard(case, log: Log) -> Hazard:
         "Design ground acceleration on type A ground", design_ground_acceleration, gamma=gamma, agr=site.reference_pga
     )
     p, given = _parameters(site)
-    table = f"{STANDARD} Cl 3.2.2.2, {table_name(typ)}"
+    table = Ref(EN1998_1, f"Cl 3.2.2.2, {table_name(typ)}")
     for name, symbol, value, unit in (
         ("soil_factor", "S", p.s, ""),
         ("tb", "T_B", p.tb, "s"),
@@ -410,7 +411,7 @@ def hazard(case, log: Log) -> Hazard:
             "td": "Start of the constant displacement range",
         }[name]
         if given[name]:
-            log.rule(f"{what}: value given by user", f"{table} (value given by user)", symbol, value, unit)
+            log.rule(f"{what}: value given by user", table.plus(" (value given by user)"), symbol, value, unit)
         else:
             log.rule(f"{what}, Type {typ} spectrum, ground type {gt}", table, symbol, value, unit, note=NDP)
     xi = case.damping
@@ -451,7 +452,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     )
     log.rule(
         "First corner period (end of the plateau)",
-        f"{STANDARD} Cl 3.2.2.2",
+        Ref(EN1998_1, "Cl 3.2.2.2"),
         r"T_{c1} = T_C",
         q["tc"],
         "s",
@@ -459,7 +460,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     )
     log.rule(
         "Second corner period (start of the constant displacement range)",
-        f"{STANDARD} Cl 3.2.2.2",
+        Ref(EN1998_1, "Cl 3.2.2.2"),
         r"T_{c2} = T_D",
         q["td"],
         "s",
@@ -514,10 +515,10 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
         return None
     h = spec.arguments(t1)
     args = {**h, "q": q_factor, "beta": LOWER_BOUND_FACTOR}
-    log.rule("Behaviour factor: value given by user", f"{STANDARD} Cl 3.2.2.5 (value given by user)", "q", q_factor)
+    log.rule("Behaviour factor: value given by user", Ref(EN1998_1, "Cl 3.2.2.5 (value given by user)"), "q", q_factor)
     log.rule(
         "Lower bound factor of the design spectrum",
-        f"{STANDARD} Cl 3.2.2.5(4)P",
+        Ref(EN1998_1, "Cl 3.2.2.5(4)P"),
         r"\beta",
         LOWER_BOUND_FACTOR,
         note=NDP,
@@ -531,7 +532,7 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
         )
     storeys = len(st.levels) if st.levels is not None else None
     lam, why = correction_factor(t1, h["tc"], storeys)
-    log.rule("Correction factor", f"{STANDARD} Cl 4.3.3.2.2(1)", r"\lambda", lam, note=why)
+    log.rule("Correction factor", Ref(EN1998_1, "Cl 4.3.3.2.2(1)"), r"\lambda", lam, note=why)
     coefficient = log.formula(
         "Base shear as a fraction of the seismic weight",
         base_shear_coefficient,
@@ -561,13 +562,14 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
 
 CODE = SeismicCode(
     name=NAME,
-    title=STANDARD,
+    title=Ref(EN1998_1).in_prose(),
     hazard=hazard,
     spectrum=spectrum,
     period=given_period,  # the period formulas are not built in
     equivalent_static=equivalent_static,
     scope=(
-        f"{STANDARD}: the horizontal elastic response spectrum (Cl 3.2.2.2) and, with a behaviour factor, "
+        Ref(EN1998_1).in_prose()
+        + ": the horizontal elastic response spectrum (Cl 3.2.2.2) and, with a behaviour factor, "
         "the lateral force method (Cl 4.3.3.2). Not covered: the vertical spectrum, the displacement "
         "spectrum of Annex A, modal response spectrum analysis, torsional effects (Cl 4.3.3.2.4), "
         "second-order effects, the combination of components and the period formulas of Cl 4.3.3.2.2 "
@@ -576,12 +578,6 @@ CODE = SeismicCode(
     built_in=(
         "Tables 3.2 and 3.3 (recommended S, TB, TC, TD), η (Eq. 3.6), β = 0.2; agR, γI and q are given by the user"
     ),
-    document=(
-        "en1998-1",
-        "EN 1998-1:2004, Eurocode 8: Design of structures for earthquake resistance — Part 1: General rules, "
-        "seismic actions and rules for buildings. CEN, 2004. Nationally Determined Parameters at their "
-        "recommended values unless a sheet says otherwise.",
-        ("EN 1998-1:2004", "EN 1998-1"),
-    ),
+    document=EN1998_1,
     case_fields=("importance_factor", "damping"),
 )

@@ -45,6 +45,7 @@ constant displacement (Ch ∝ 1/T²) beyond, each scaled by N(T, D).
 
 from __future__ import annotations
 
+from actions_cli.citations import AS1170_0, Cite, NZS1170_5, PAPER, Ref, Refs
 import math
 import re
 from dataclasses import dataclass
@@ -67,19 +68,22 @@ from actions_cli.provisions.seismic import (
 )
 
 STANDARD = "NZS 1170.5:2004"
-EDITION = f"{STANDARD} incl. Amendment 1"
+EDITION = Ref(NZS1170_5, "incl. Amendment 1")
 NAME = "nzs1170.5"
-CH = f"{STANDARD} Cl 3.1.2"
-TABLE_3_3 = f"{STANDARD} Table 3.3"
-TABLE_3_5 = f"{STANDARD} Table 3.5"
-NEAR_FAULT = f"{STANDARD} Cl 3.1.6"
-SPECTRUM_REF = f"{STANDARD} Section 3"
-ESM_CLAUSE = f"{STANDARD} Cl 5.2.1.1"
+CH = Ref(NZS1170_5, "Cl 3.1.2")
+TABLE_3_3 = Ref(NZS1170_5, "Table 3.3")
+TABLE_3_5 = Ref(NZS1170_5, "Table 3.5")
+NEAR_FAULT = Ref(NZS1170_5, "Cl 3.1.6")
+SPECTRUM_REF = Ref(NZS1170_5, "Section 3")
+ESM_CLAUSE = Ref(NZS1170_5, "Cl 5.2.1.1")
 #: How the built-in values were confirmed (the sheet's notes and README say so).
-CONFIRMED = (
+CONFIRMED = Cite(
     "confirmed against published reproductions that agree, not the standard itself (confidence Medium): "
-    "M. Gauland, SLAT, University of Canterbury (2018); the engineervsheep.com NZS 1170.5 seismic coefficient "
-    "functions (2020); BVT Consulting Ltd's NZS 1170.5:2004 methods (2022)"
+    "M. Gauland, SLAT, University of Canterbury (2018); the engineervsheep.com ",
+    Ref(NZS1170_5, name="NZS 1170.5").in_prose(),
+    " seismic coefficient functions (2020); BVT Consulting Ltd's ",
+    Ref(NZS1170_5).in_prose(),
+    " methods (2022)",
 )
 SUBSOIL_CLASSES: tuple[str, ...] = ("A", "B", "C", "D", "E")
 #: The longest period of the standard's Ch(T) table (s); the built-in spectrum ends there.
@@ -377,8 +381,10 @@ def hazard(case, log: Log) -> Hazard:
         name = location_name(site.location)
         z = log.rule(
             f"Hazard factor ({name})",
-            f"{TABLE_3_3} ({'as amended by Amendment 1; ' if name == 'Christchurch' else ''}confirmed from published "
-            "reproductions)",
+            TABLE_3_3.plus(
+                f" ({'as amended by Amendment 1; ' if name == 'Christchurch' else ''}confirmed from published "
+                "reproductions)"
+            ),
             "Z",
             HAZARD_FACTORS[name],
             key="hazard_factor",
@@ -390,7 +396,7 @@ def hazard(case, log: Log) -> Hazard:
         )
     log.rule(
         "Annual probability of exceedance: value given by user",
-        "Value given by user (AS/NZS 1170.0)",
+        Cite("Value given by user (", Ref(AS1170_0, name="AS/NZS 1170.0", numbered=False), ")"),
         "P",
         f"1/{1 / p:.6g}",
     )
@@ -412,7 +418,7 @@ def hazard(case, log: Log) -> Hazard:
         d = site.fault_distance
         log.rule(
             "Shortest distance to a major fault: value given by user",
-            f"Value given by user ({NEAR_FAULT})",
+            "Value given by user (" + NEAR_FAULT + ")",
             "D",
             d,
             "m",
@@ -449,7 +455,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     n_of = lambda t: float(near_fault_factor(t, q["d"], q["p"]))  # noqa: E731
     amax = log.rule(
         f"Maximum spectral acceleration (the plateau, class {cls})",
-        f"{CH} (the plateau, modal form); Unified model, Sec. 2",
+        Refs(CH.plus(" (the plateau, modal form)"), Ref(PAPER, "Sec. 2")),
         r"A_{max} = C_{h,max}\, Z R\, g",
         s.chp * zr * g,
         "m/s^2",
@@ -472,7 +478,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     v_end = s.kv * zr * n_of(VELOCITY_END) * g / (2 * math.pi)
     vmax = log.rule(
         "Maximum spectral velocity (the constant velocity branch, 1.5–3 s)",
-        f"{CH}; Unified model, Eq. (2a)",
+        Refs(CH, Ref(PAPER, "Eq. (2a)")),
         r"V_{max} = \max_{1.5\,\mathrm{s} \le T \le 3\,\mathrm{s}} \frac{T}{2\pi} C(T)\, g",
         max(v_decay, v_end),
         "m/s",
@@ -487,7 +493,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     if n_end == 1.0:
         dmax = log.rule(
             "Maximum spectral displacement (the constant displacement branch, T ≥ 3 s)",
-            f"{CH}; Unified model, Eq. (2b)",
+            Refs(CH, Ref(PAPER, "Eq. (2b)")),
             r"D_{max} = \frac{k_d}{(2\pi)^2}\, Z R\, g",
             s.kd * zr * g / (2 * math.pi) ** 2,
             "m",
@@ -537,7 +543,7 @@ def period(case, log: Log) -> float:
 
 
 @formula(
-    ref=f"{CH} (equivalent static method form)",
+    ref=CH.plus(" (equivalent static method form)"),
     latex=r"C(T_1) = C_h(T_1)\, Z R\, N(T_1, D)",
     subst=r"<ch> \times <zr> \times <n>",
     units={"ch": "", "zr": "", "n": ""},
@@ -582,7 +588,7 @@ def design_action_coefficient(c, sp, kmu):
 
 
 @formula(
-    ref=f"{ESM_CLAUSE} (the minimum)",
+    ref=ESM_CLAUSE.plus(" (the minimum)"),
     latex=r"C_{d,min} = \max\left(\left(\frac{Z}{20} + 0.02\right) R,\ 0.03\, R\right)",
     subst=r"\max\left(\left(\frac{<z>}{20} + 0.02\right) \times <r>,\ 0.03 \times <r>\right)",
     units={"z": "", "r": ""},
@@ -594,7 +600,7 @@ def minimum_coefficient(z, r):
 
 
 @formula(
-    ref=f"{STANDARD} (equivalent static method)",
+    ref=Ref(NZS1170_5, "(equivalent static method)"),
     latex=r"V = C_d(T_1)\, W_t",
     subst=r"<cd> \times <wt>",
     units={"cd": "", "wt": "N"},
@@ -615,7 +621,7 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
     zr, n = args["zr"], float(args["n"])
     ch = log.rule(
         "Spectral shape factor for the equivalent static method",
-        f"{CH} (equivalent static method: Ch at 0.4 s for T1 < 0.4 s)",
+        CH.plus(" (equivalent static method: Ch at 0.4 s for T1 < 0.4 s)"),
         r"C_h(T_1)",
         spectral_shape_factor(t1, cls, esm=True),
     )
@@ -644,7 +650,7 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
     kmu_value, kmu_rule, kmu_subst = ductility_scaling(t1, mu, cls)
     kmu = log.rule(
         "Inelastic spectrum scaling factor",
-        f"{ESM_CLAUSE} (T1 not less than 0.4 s)",
+        ESM_CLAUSE.plus(" (T1 not less than 0.4 s)"),
         kmu_rule,
         kmu_value,
         substituted=kmu_subst,
@@ -687,13 +693,13 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
 
 CODE = SeismicCode(
     name=NAME,
-    title=EDITION,
+    title=EDITION.in_prose(),
     hazard=hazard,
     spectrum=spectrum,
     period=period,
     equivalent_static=equivalent_static,
     scope=(
-        f"{EDITION}: the elastic site hazard spectrum C(T) = Ch(T)·Z·R·N(T, D) (modal form) with the spectral "
+        EDITION + ": the elastic site hazard spectrum C(T) = Ch(T)·Z·R·N(T, D) (modal form) with the spectral "
         "values at T1, for periods up to 4.5 s, and the ultimate limit state equivalent static coefficient "
         "Cd(T1) (the equivalent static form of Ch, kμ, Sp as given, the minimum) with V = Cd(T1)·Wt. Not "
         "covered: the distribution of V over the levels, the limits of the equivalent static method, the "
@@ -704,18 +710,8 @@ CODE = SeismicCode(
     built_in=(
         "Ch(T) for subsoil classes A–E in the modal and the equivalent static forms (Cl 3.1.2); R of Table 3.5 "
         "at 1/20 … 1/2500; N(T, D) with Nmax(T) of Table 3.7 (Cl 3.1.6); Z·R ≤ 0.7; Z of Table 3.3 for "
-        "Auckland, Wellington and Christchurch; Cd(T1) with kμ and its minimum (Cl 5.2.1.1) — "
-        f"{CONFIRMED}"
+        "Auckland, Wellington and Christchurch; Cd(T1) with kμ and its minimum (Cl 5.2.1.1) — " + CONFIRMED
     ),
-    document=(
-        "nzs1170.5",
-        "NZS 1170.5:2004, Structural design actions — Part 5: Earthquake actions — New Zealand, incorporating "
-        "Amendment No. 1. Standards New Zealand, 2004. Values confirmed from published reproductions: M. Gauland, "
-        "SLAT (Seismic Loss Assessment Tool), University of Canterbury, 2018 (github.com/openslat/SLAT, "
-        "src/nzs.cpp); NZS 1170.5 seismic coefficient functions, engineervsheep.com, 2020 "
-        "(github.com/Agent6-6-6/NZS1170.5-Seismic-Coefficient-functions); BVT Consulting Ltd, NZS 1170.5:2004 "
-        "methods, 2022 (github.com/BVT-Engineering/BVT_Engineering_Methods, nzs_1170_5.py).",
-        ("NZS 1170.5:2004", "NZS 1170.5"),
-    ),
+    document=NZS1170_5,
     case_fields=("annual_probability",),
 )

@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from actions_cli.citations import PAPER, Ref, Refs, TS1170_5
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import Branch, Piecewise, formula
@@ -48,17 +49,17 @@ from actions_cli.provisions.seismic import (
 
 STANDARD = "TS 1170.5:2025"
 NAME = "ts1170.5"
-TABLE_3_1 = f"{STANDARD} Table 3.1"
+TABLE_3_1 = Ref(TS1170_5, "Table 3.1")
 DATA_FILE = "ts1170_5_table_3_1_2025.csv"
 #: How the data are cited.
-DATA_SOURCE = "Standards New Zealand TS 1170.5:2025 Table 3.1, as published by GNS Science"
+DATA_SOURCE = "Standards New Zealand " + TABLE_3_1.in_prose() + ", as published by GNS Science"
 SITE_CLASSES: tuple[str, ...] = ("I", "II", "III", "IV", "V", "VI")
 #: Table 3.1's annual probabilities of exceedance (return periods, years).
 RETURN_PERIODS: tuple[int, ...] = (25, 50, 100, 250, 500, 1000, 2500)
 #: End of the short-period rise of the spectrum (s).
 RAMP_END_PERIOD = 0.1
 RETURN_PERIOD_RTOL = 0.01
-EQS = f"{STANDARD} Eqs 3.2–3.5"
+EQS = Ref(TS1170_5, "Eqs 3.2–3.5")
 
 
 @dataclass(frozen=True)
@@ -245,7 +246,7 @@ def hazard(case, log: Log) -> Hazard:
             if _key(row.location) == _key(site.location) and row.location == site.location
             else f"'{site.location}' read as '{row.location}'"
         )
-        ref = f"{TABLE_3_1} (data as published by GNS Science)"
+        ref = TABLE_3_1.plus(" (data as published by GNS Science)")
         pga = log.rule(
             f"Peak ground acceleration ({where})",
             ref,
@@ -274,7 +275,7 @@ def hazard(case, log: Log) -> Hazard:
         )
         probability = 1.0 / row.return_period
     else:
-        ref = f"{STANDARD} (value given by user)"
+        ref = Ref(TS1170_5, "(value given by user)")
         pga = log.rule(
             "Peak ground acceleration: value given by user",
             ref,
@@ -304,7 +305,7 @@ def spectrum(case, h: Hazard, log: Log) -> ElasticSpectrum:
     q = h.parameters
     amax = log.rule(
         "Maximum spectral acceleration (the plateau)",
-        f"{EQS} (the plateau); Unified model, Sec. 2",
+        Refs(EQS.plus(" (the plateau)"), Ref(PAPER, "Sec. 2")),
         r"A_{max} = S_{a,s}",
         q["sas"],
         "m/s^2",
@@ -365,23 +366,18 @@ def equivalent_static(case, spec: ElasticSpectrum, t1: float, log: Log) -> Stati
 
 CODE = SeismicCode(
     name=NAME,
-    title=STANDARD,
+    title=Ref(TS1170_5).in_prose(),
     hazard=hazard,
     spectrum=spectrum,
     period=given_period,  # the period formulas are not built in
     equivalent_static=equivalent_static,
     scope=(
-        f"{STANDARD}: the site parameters of Table 3.1 (or given) and the elastic site spectrum, with the "
+        Ref(TS1170_5).in_prose()
+        + ": the site parameters of Table 3.1 (or given) and the elastic site spectrum, with the "
         "spectral values at T1. Not covered: an equivalent static method, the design spectrum and its "
         "structural factors, near-fault and basin adjustments, the vertical spectrum, the period rule (give T1)."
     ),
-    built_in=f"Table 3.1 ({DATA_SOURCE}): PGA, Sa,s, Tc, Td, M, D for its locations, 1/25 … 1/2500, classes I–VI",
-    document=(
-        "ts1170.5",
-        "TS 1170.5:2025, Structural design actions — Part 5: Earthquake actions — New Zealand (Technical "
-        "Specification). Standards New Zealand, 2025. Table 3.1 site parameters as published by GNS Science "
-        "(GNS-Science/TS1170.5-SDP, deliverables/v2/TS1170-5_Table3-1_2025.csv).",
-        ("TS 1170.5:2025", "TS 1170.5"),
-    ),
+    built_in="Table 3.1 (" + DATA_SOURCE + "): PGA, Sa,s, Tc, Td, M, D for its locations, 1/25 … 1/2500, classes I–VI",
+    document=TS1170_5,
     case_fields=("annual_probability",),
 )
