@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from actions_cli import commands, registry
+from actions_cli.citations import DOCUMENTS, PAPER, documents_of
 from actions_cli.cases.base import COMMANDS
 from actions_cli.cli import app
 
@@ -22,7 +23,8 @@ def test_each_entry_declares_its_command(entry):
     assert set(command.summary_keys) <= set(command.results)
     assert set(command.scope.design_actions) <= set(command.results)
     assert command.scope.governing_key is None or command.scope.governing_key in command.results
-    assert command.references and command.references[0] == "paper"
+    assert command.references and command.references[0] is PAPER
+    assert all(d in DOCUMENTS for d in command.references)
 
 
 def test_the_registries_are_generated_from_the_list():
@@ -37,13 +39,12 @@ def test_the_registries_are_generated_from_the_list():
 def test_every_document_an_example_cites_is_declared_by_its_command():
     from actions_cli import runner
     from actions_cli.discovery import discover
-    from actions_cli.report.document import _texts
-    from actions_cli.report.references import mentioned
+    from actions_cli.report.document import citations
 
     files, _ = discover([EXAMPLES])
     for path in files:
         loaded = runner.load_file(path, None)
         declared = set(loaded.definition.references)
         for sheet in runner.compute(loaded):
-            cited = {d.key for text in _texts(sheet) for d in mentioned(text)}
-            assert cited <= declared, f"{path.name}: {sorted(cited - declared)} not in its command's references"
+            cited = documents_of(citations(sheet))
+            assert cited <= declared, f"{path.name}: {sorted(d.key for d in cited - declared)} not in its REFS"

@@ -11,7 +11,8 @@ import pytest
 from conftest import EXAMPLES, ROOT, SECTION4, assert_rejected
 
 from actions_cli.report.render import md_text
-from actions_cli.report.references import DOCUMENTS, References, mentioned, parts
+from actions_cli.citations import AS1170_4, DOCUMENTS, EN1991_1_7, PAPER, Cite, Ref, Refs
+from actions_cli.report.references import References
 from actions_cli import commands
 from actions_cli.units import format_number
 
@@ -147,7 +148,7 @@ def test_assumptions_are_written_once_per_command(tmp_path, cli, case_file):
     scope = commands.load("impact").scope
     assert md.count("## Assumptions and limitations") == 1
     for text in scope.assumptions + scope.limitations:
-        cited = References.of(["Unified model"]).cite(text)
+        cited = References.of([Ref(PAPER)]).cite(text)
         assert md.count(cited.replace("_", "\\_").replace("[", "\\[").replace("]", "\\]")) == 1
 
 
@@ -188,33 +189,29 @@ def test_seismic_edition_and_amendment(tmp_path, cli):
 @pytest.mark.parametrize(
     ("text", "cited"),
     [
-        ("Unified model, Eq. (4a)", "[1] Eq. (4a)"),
+        (Ref(PAPER, "Eq. (4a)"), "[1] Eq. (4a)"),
         (
-            "AS 1170.4–2007 Table 6.4 (c2/T branch); Unified model, Eq. (2a)",
+            Refs(Ref(AS1170_4, "Table 6.4 (c2/T branch)"), Ref(PAPER, "Eq. (2a)")),
             "[2] Table 6.4 (c2/T branch); [1] Eq. (2a)",
         ),
-        ("Section 5, Figure 9 (2DOF model)", "[1] Section 5, Figure 9 (2DOF model)"),
-        ("AS 1170.4–2007 Amdt 2 (2018), Cl 3.3 and Table 3.3", "[2] Amdt 2 (2018), Cl 3.3 and Table 3.3"),
-        ("momentum (Unified model, Eq. (4a)) only", "momentum ([1] Eq. (4a)) only"),
+        (Ref(PAPER, "Section 5, Figure 9 (2DOF model)", name=""), "[1] Section 5, Figure 9 (2DOF model)"),
+        (Ref(AS1170_4, "Amdt 2 (2018), Cl 3.3 and Table 3.3"), "[2] Amdt 2 (2018), Cl 3.3 and Table 3.3"),
+        (Cite("momentum (", Ref(PAPER, "Eq. (4a)"), ") only"), "momentum ([1] Eq. (4a)) only"),
         ("Newton's second law on the effective mass", "Newton's second law on the effective mass"),
-        ("EN 1991-1-7:2006 Annex C, C.3 (a; b); x", "[3] Annex C, C.3 (a; b); x"),
-        ("EN 1991-1-7:2006+A1:2014 Annex C, Eq. (C.1)", "[3] Annex C, Eq. (C.1)"),
+        (Refs(Ref(EN1991_1_7, "Annex C, C.3 (a; b)", name="EN 1991-1-7:2006"), "x"), "[3] Annex C, C.3 (a; b); x"),
+        (Ref(EN1991_1_7, "Annex C, Eq. (C.1)"), "[3] Annex C, Eq. (C.1)"),
+        (Cite("the ", Ref(AS1170_4, "Cl 6.4", numbered=False), " spectrum"), "the AS 1170.4–2007 Cl 6.4 spectrum"),
     ],
 )
 def test_cite(text, cited):
-    refs = References.of(["Unified model", "AS 1170.4", "EN 1991-1-7"])
+    refs = References.of([Ref(PAPER), Ref(AS1170_4), Ref(EN1991_1_7)])
     assert refs.cite(text) == cited
 
 
-def test_parts_split_only_at_top_level():
-    assert parts("a (b; c); d") == ["a (b; c)", "d"]
-    assert parts("one") == ["one"]
-
-
-def test_mentioned_finds_documents_anywhere():
-    keys = [d.key for d in mentioned("given (AS/NZS 1170.1 Cl 3.8); k: JCSS 300 kN/m")]
-    assert keys == ["as1170.1", "jcss"]
-    assert [d.key for d in mentioned("Strain energy of a linear target")] == []
+def test_the_references_list_is_built_from_the_citations_not_from_text():
+    refs = References.of([Ref(EN1991_1_7, "Annex C"), "given (AS/NZS 1170.1 Cl 3.8)", Ref(PAPER, "Eq. (4a)")])
+    assert [d.key for d in refs.documents] == ["paper", "en1991-1-7"]  # registry order; plain text cites nothing
+    assert refs.cite(Ref(AS1170_4, "Table 6.4")) == "AS 1170.4–2007 Table 6.4"  # not on the list: written in full
 
 
 def test_registry_cites_only_published_documents():

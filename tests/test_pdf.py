@@ -17,6 +17,7 @@ import pytest
 from conftest import EXAMPLES, SECTION4, assert_rejected
 
 from actions_cli import discovery, interrupts, runner
+from actions_cli.citations import PAPER, Ref
 from actions_cli.formula import Formula, Piecewise
 from actions_cli.report import pdf
 from actions_cli.report.render import step_latex
@@ -191,7 +192,7 @@ def test_a_formula_that_does_not_compile_falls_back_to_its_latex():
 
 def test_a_document_with_a_bad_formula_still_compiles(tmp_path):
     sheets, lf = _sheets(S4)
-    sheets[0].record("A text step", "Unified model, Eq. (4a)", r"\text{a\\}", "done")
+    sheets[0].record("A text step", Ref(PAPER, "Eq. (4a)"), r"\text{a\\}", "done")
     from actions_cli.report import document
 
     doc = document.build(runner.part_project(lf), [document.part(lf, sheets, {})])

@@ -1,11 +1,13 @@
 """Every document a sheet cites is in its numbered references list, on every example.
 
-A sheet's text (its steps' references, the inputs' sources, tables, notes, warnings) may name
-a published document: a standard ("AS 4100:2020"), a book ("Roark's Formulas …, 8th ed.") or
-a paper with its year. Each must be a document of the registry, so that it is listed with its
-edition and its citations are numbered "[n] …". This walks every example and fails on any
-document-like citation (a standard's number, an edition, a year) that is not a listed
-document's name.
+A sheet's references (its steps', the inputs' sources, tables') cite documents with Ref objects
+(actions_cli.citations), from which the list is built; its prose (notes, warnings, the model
+line) may name a published document too: a standard ("AS 4100:2020"), a book ("Roark's
+Formulas …, 8th ed.") or a paper with its year. This walks every example and fails on any
+document-like citation (a standard's number, an edition, a year) that is not a registered
+document's name, on a reference naming a registered document in plain text instead of a Ref,
+and on prose naming a document that the sheet's list does not hold. (The scan is the test's:
+the sheet reads no text to find its references.)
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from conftest import EXAMPLES
 
 from actions_cli import runner
 from actions_cli.report import document
-from actions_cli.report.references import _NAMES, mentioned, parts
+from actions_cli.citations import DOCUMENTS, Cite, Ref, uncited_name
 
 STANDARD_OR_EDITION = re.compile(
     r"\b(?:AS/NZS|AS|NZS|TS|EN|ISO|ASCE|AASHTO)\s?\d"  # a standard's number
@@ -27,6 +29,15 @@ STANDARD_OR_EDITION = re.compile(
 )
 YEAR = re.compile(r"[(,]\s*(?:18|19|20)\d\d(?=[),;]| and| form| edition)")
 """A year as a citation gives it: "(…, 1968)", "(2007 form)"."""
+
+_NAMES = sorted(((n, d) for d in DOCUMENTS for n in d.names), key=lambda x: len(x[0]), reverse=True)
+_NAMED = [(re.compile(rf"(?<![\w.]){re.escape(n)}(?![\w:.–-])"), d) for n, d in _NAMES]  # not "AS 1170.4:2024"
+
+
+def _named(text: str) -> set:
+    """The registered documents a prose text names (the test's own scan)."""
+    return {d for pattern, d in _NAMED if pattern.search(text)}
+
 
 FILES = sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml")
 
@@ -73,22 +84,26 @@ def test_every_cited_document_is_listed(path):
         for where, text, citation in _texts(sheet):
             for found in _unlisted(text, years=citation):
                 problems.append(f"{sheet.name}: {where}: {found!r} in {text!r} is no listed document")
-            for cited in mentioned(text):
-                if cited not in listed:
-                    problems.append(f"{sheet.name}: {where}: {cited.key} cited but not in the references list")
+            if citation and (name := uncited_name(text)) is not None:
+                problems.append(f"{sheet.name}: {where}: {text!r} names {name!r} in plain text, not as a Ref")
+            cited = set(text.documents) if isinstance(text, (Ref, Cite)) else _named(text)
+            for d in cited - listed:
+                problems.append(f"{sheet.name}: {where}: {d.key} cited but not in the references list")
     assert not problems, "\n".join(problems)
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.name}")
-def test_every_step_opening_with_a_document_is_numbered(path):
-    """A step reference part that opens with a listed document is written "[n] …" on the sheet."""
+def test_every_numbered_citation_is_written_with_its_number(path):
+    """A step's Ref is written "[n] locator" on the sheet, n its document's number in the list."""
     doc = _sheet_document(path)
     for sheet in (c for p in doc.parts for c in p.cases):
         for step in sheet.steps:
-            for part, cited in zip(parts(step.reference), parts(doc.cite(step.reference)), strict=True):
-                names = [n for n, d in _NAMES if part.strip().startswith(n) and d in doc.references.documents]
-                if names:
-                    assert re.match(r"\[\d+\]", cited.strip()), (sheet.name, step.reference, cited)
+            if not isinstance(step.reference, (Ref, Cite)):
+                continue
+            written = doc.cite(step.reference)
+            for ref in (s for s in step.reference.segments if isinstance(s, Ref) and s.numbered):
+                n = doc.references.number(ref.document)
+                assert f"[{n}] {ref.locator}".rstrip() in written, (sheet.name, step.reference, written)
 
 
 def test_the_member_examples_list_roark_and_the_material_standards():
