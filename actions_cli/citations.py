@@ -7,12 +7,12 @@ the sheet writes it in full ("AS 1170.4–2007 Table 6.4 (plateau)", in JSON and
 on a sheet with a numbered references list it is written "[n] Table 6.4 (plateau)". A reference
 of several parts ("A; B") is :func:`Refs`; a reference with prose around a citation
 ("Rayleigh–Ritz (Przemieniecki, …)") is a :class:`Cite` of text and Refs. The sheet's
-references list is the documents of the Refs its steps, inputs, tables and scope carry: no
-text is searched for document names.
+references list is the documents of the Refs its steps, inputs and tables carry, and the paper:
+no text is searched for document names (but a user's own, :func:`given_reference`).
 
 Both are ``str`` (their full text), so a reference reads and compares as text wherever it is
-shown; joining one to text with ``+`` keeps its citations (an f-string does not: it gives
-plain text, which cites nothing).
+shown (two Refs of the same text are equal); joining one to text with ``+`` keeps its
+citations (an f-string does not: it gives plain text, which cites nothing).
 
 Only published documents are registered: the paper by its title (the copy this tool follows
 carries no author block, so none is given) and each standard with its number, edition and
@@ -296,7 +296,7 @@ class Ref(str):
         return (self.document, self.locator), {"name": self.name, "sep": self.sep, "numbered": self.numbered}
 
     def __repr__(self) -> str:
-        return f"Ref({self.document.key}, {self.locator!r})"
+        return f"Ref({self.document.key}, {self.locator!r})" + ("" if self.numbered else ".in_prose()")
 
     @property
     def segments(self) -> tuple[str | Ref, ...]:

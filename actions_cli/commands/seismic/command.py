@@ -29,7 +29,7 @@ SCOPE = Scope(
             ".",
         ),
         "The site sub-soil class, hazard factor and importance level are as stated in the input.",
-        Cite("Spectral values are at 5 % damping, as in ", Ref(AS1170_4, numbered=False), " Table 6.4."),
+        Cite("Spectral values are at 5 % damping, as in ", Ref(AS1170_4, "Table 6.4").in_prose(), "."),
     ),
     (
         "Not covered: a minimum base shear, torsion and accidental eccentricity, inter-storey drift "
