@@ -25,6 +25,20 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
 
 
+def pytest_collection_modifyitems(items):
+    """The test files holding a test marked ``slow`` run first, the longest first (by the largest
+    ``slow(seconds=…)`` in the file, 5 s by default; in collection order otherwise), so that
+    pytest-xdist (``--dist loadscope`` hands out a file at a time) starts the longest files while
+    the others fill in around them, and no worker is left with a long file at the end."""
+    seconds: dict[str, float] = {}
+    for item in items:
+        mark = item.get_closest_marker("slow")
+        if mark is not None:
+            name = item.module.__name__
+            seconds[name] = max(seconds.get(name, 0.0), mark.kwargs.get("seconds", 5.0))
+    items.sort(key=lambda item: -seconds.get(item.module.__name__, 0.0))  # stable: the order within kept
+
+
 # --------------------------------------------------------------------------- case builders
 # One set of helpers for every test file: a case file's text, written, run by the CLI or built in
 # process, or its validation problems. The fixtures below wrap them.

@@ -49,6 +49,7 @@ def test_ordered_keeps_the_order_of_the_items():
             assert list(results) == expected
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("command", ["impact", "pier-collision"])
 def test_jobs_give_the_serial_output_byte_for_byte(tmp_path, cli, command):
     files = _copy([n for n in BATCH if n.startswith(command + "/")], tmp_path / "in")

@@ -38,6 +38,7 @@ def batch():
     return hysteretic.peaks(*CASES.T)
 
 
+@pytest.mark.slow
 def test_every_case_of_the_grid_is_taken_and_completes(batch):
     assert batch.taken.all() and batch.complete.all()
 

@@ -44,6 +44,7 @@ def _case_files():
     return files
 
 
+@pytest.mark.slow(seconds=30)  # the module's fixture binds every example into one package
 def test_examples_package_page_count_and_contents(examples_pdf):
     reader, pages, _ = examples_pdf
     files = _case_files()

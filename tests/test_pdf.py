@@ -113,6 +113,7 @@ def test_bad_input_writes_no_pdf(tmp_path, cli, case_file):
     assert_rejected(cli("impact", path, "-o", tmp_path / "r", "--format", "pdf"), path, tmp_path / "r", ["mass"])
 
 
+@pytest.mark.slow
 def test_every_command_and_figure_compiles(tmp_path, cli):
     for command, path in (
         ("seismic", EXAMPLES / "seismic" / "unified-earthquake-and-impact.yaml"),

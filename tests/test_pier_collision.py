@@ -338,6 +338,7 @@ cases:
 """
 
 
+@pytest.mark.slow
 @settings(max_examples=12, deadline=None)
 @given(
     m=st.floats(1000, 40000),

@@ -72,6 +72,7 @@ def _two_dof_reaction(M, K, t_end=0.5):
     return float((K * sol.y[1] + c * sol.y[3]).max())
 
 
+@pytest.mark.slow
 def test_column_example_modal_peaks_against_the_full_finite_element_model(fe_reference):
     case = json_of("pier-collision", EXAMPLE)
     res = case["results"]

@@ -22,6 +22,7 @@ def _case(m, v, k, M, T, h=None):
     )
 
 
+@pytest.mark.slow
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(m=st.floats(1, 1000), v=st.floats(1, 40), k=st.floats(1e3, 1e7), M=st.floats(10, 1e5), T=st.floats(0.02, 3))
 def test_customary_units_give_the_same_si_answer(tmp_path, m, v, k, M, T):
