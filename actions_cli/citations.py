@@ -167,32 +167,6 @@ AS3600 = Document(
     ("AS 3600:2018", "AS 3600"),
 )
 
-EN1998_1 = Document(
-    "en1998-1",
-    "EN 1998-1:2004, Eurocode 8: Design of structures for earthquake resistance — Part 1: General rules, "
-    "seismic actions and rules for buildings. CEN, 2004. Nationally Determined Parameters at their "
-    "recommended values unless a sheet says otherwise.",
-    ("EN 1998-1:2004", "EN 1998-1"),
-)
-
-TS1170_5 = Document(
-    "ts1170.5",
-    "TS 1170.5:2025, Structural design actions — Part 5: Earthquake actions — New Zealand (Technical "
-    "Specification). Standards New Zealand, 2025. Table 3.1 site parameters as published by GNS Science "
-    "(GNS-Science/TS1170.5-SDP, deliverables/v2/TS1170-5_Table3-1_2025.csv).",
-    ("TS 1170.5:2025", "TS 1170.5"),
-)
-
-NZS1170_5 = Document(
-    "nzs1170.5",
-    "NZS 1170.5:2004, Structural design actions — Part 5: Earthquake actions — New Zealand, incorporating "
-    "Amendment No. 1. Standards New Zealand, 2004. Values confirmed from published reproductions: M. Gauland, "
-    "SLAT (Seismic Loss Assessment Tool), University of Canterbury, 2018 (github.com/openslat/SLAT, "
-    "src/nzs.cpp); NZS 1170.5 seismic coefficient functions, engineervsheep.com, 2020 "
-    "(github.com/Agent6-6-6/NZS1170.5-Seismic-Coefficient-functions); BVT Consulting Ltd, NZS 1170.5:2004 "
-    "methods, 2022 (github.com/BVT-Engineering/BVT_Engineering_Methods, nzs_1170_5.py).",
-    ("NZS 1170.5:2004", "NZS 1170.5"),
-)
 
 DOCUMENTS: tuple[Document, ...] = (
     PAPER,
@@ -211,13 +185,12 @@ DOCUMENTS: tuple[Document, ...] = (
     PRZEMIENIECKI,
     AS4100,
     AS3600,
-    EN1998_1,  # the seismic codes of provisions.seismic, in the order of its registry
-    TS1170_5,
-    NZS1170_5,
 )
-"""Every document a sheet may cite, in the order of a references list."""
+"""The documents of this registry, in the order of a references list. A seismic code's standard
+is declared in the code's own module (:func:`register`) and listed after these."""
 
 BY_KEY: dict[str, Document] = {d.key: d for d in DOCUMENTS}
+"""Every registered document by key: this registry's and those :func:`register` added."""
 
 
 def document(key: str) -> Document:
@@ -225,18 +198,44 @@ def document(key: str) -> Document:
     return BY_KEY[key]
 
 
-_NAMED = re.compile(
-    "|".join(
-        rf"(?<![\w.]){re.escape(n)}(?![\w:.–-])"
-        for n in sorted({n for d in DOCUMENTS for n in d.names}, key=len, reverse=True)
+def _named_pattern() -> re.Pattern:
+    return re.compile(
+        "|".join(
+            rf"(?<![\w.]){re.escape(n)}(?![\w:.–-])"
+            for n in sorted({n for d in BY_KEY.values() for n in d.names}, key=len, reverse=True)
+        )
     )
-)
+
+
+_NAMED = [_named_pattern()]  # rebuilt by register()
 """A registered document's name in a text (not "AS 1170.4" in "AS 1170.4:2024"): a locator or a
 text segment that names one must be a Ref instead (checked when a Ref or Cite is built)."""
 
 
+def register(doc: Document) -> Document:
+    """Register a document declared in the module that cites it (a seismic code's standard, in
+    its module under provisions/seismic/), before that module builds its Refs; its key and its
+    names must be its own. The references list puts such documents after this registry's, in
+    the order their owner lists them (actions_cli.provisions.seismic.documents)."""
+    if BY_KEY.get(doc.key) is doc:
+        return doc
+    if doc.key in BY_KEY:
+        raise ValueError(f"register: the key {doc.key!r} is another document's")
+    taken = {n for d in BY_KEY.values() for n in d.names} & set(doc.names)
+    if taken:
+        raise ValueError(f"register: {sorted(taken)} already name another document")
+    BY_KEY[doc.key] = doc
+    _NAMED[0] = _named_pattern()
+    return doc
+
+
+def registered() -> tuple[Document, ...]:
+    """Every registered document: this registry's, then those registered since, in that order."""
+    return tuple(BY_KEY.values())
+
+
 def _names_other(text: str, doc: Document | None) -> str | None:
-    for m in _NAMED.finditer(text):
+    for m in _NAMED[0].finditer(text):
         if doc is None or m.group(0) not in doc.names:
             return m.group(0)
     return None
@@ -268,7 +267,7 @@ class Ref(str):
         numbered: bool = True,
     ) -> Ref:
         if not isinstance(document, Document) or BY_KEY.get(document.key) is not document:
-            raise TypeError(f"Ref: {document!r} is not a registered document (actions_cli.citations.DOCUMENTS)")
+            raise TypeError(f"Ref: {document!r} is not a registered document (actions_cli.citations)")
         if not isinstance(locator, str) or locator != locator.strip() or "\n" in locator:
             raise ValueError(f"Ref: locator {locator!r} must be one line of text without surrounding blanks")
         name = document.names[0] if name is None else name
@@ -399,9 +398,10 @@ def documents_of(texts: Any) -> set[Document]:
 def given_reference(text: str) -> str:
     """A reference the user wrote in the input (a custom code load's ``reference:``): a Ref of
     the registered document its text opens with (one of its names, then a blank, a comma or the
-    end: "AS/NZS 1170.1 Cl 3.8"), else the text as written, which cites nothing. The one place a
+    end: "AS/NZS 1170.1 Cl 3.8"; one of this module's registry, not a seismic code's, which is
+    registered only where its code is used), else the text as written, which cites nothing. The one place a
     reference is read from text: the user's own, which no code can carry as an object."""
-    for doc in DOCUMENTS:
+    for doc in DOCUMENTS:  # this registry's: the same whatever else this process has imported
         for name in sorted(doc.names, key=len, reverse=True):
             rest = text[len(name) :]
             if text.startswith(name) and (not rest or rest[0] in " ,"):

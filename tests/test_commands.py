@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from actions_cli import commands, registry
-from actions_cli.citations import DOCUMENTS, PAPER, documents_of
+from actions_cli.citations import PAPER, documents_of, registered
 from actions_cli.cases.base import COMMANDS
 from actions_cli.cli import app
 
@@ -24,7 +24,7 @@ def test_each_entry_declares_its_command(entry):
     assert set(command.scope.design_actions) <= set(command.results)
     assert command.scope.governing_key is None or command.scope.governing_key in command.results
     assert command.references and command.references[0] is PAPER
-    assert all(d in DOCUMENTS for d in command.references)
+    assert all(d in registered() for d in command.references)
 
 
 def test_the_registries_are_generated_from_the_list():

@@ -215,7 +215,9 @@ def test_the_references_list_is_built_from_the_citations_not_from_text():
 
 
 def test_registry_cites_only_published_documents():
-    for d in DOCUMENTS:
+    from actions_cli.provisions import seismic
+
+    for d in (*DOCUMENTS, *seismic.documents()):
         assert "provisions" not in d.citation.lower() and "shared" not in d.citation.lower()
     paper = DOCUMENTS[0]
     assert paper.citation.startswith("A Unified Code Model for Seismic and Impact Actions")

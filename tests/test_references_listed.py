@@ -21,7 +21,8 @@ from conftest import EXAMPLES, computed
 
 from actions_cli import runner
 from actions_cli.report import document
-from actions_cli.citations import DOCUMENTS, Cite, Ref, uncited_name
+from actions_cli.citations import Cite, Ref, uncited_name
+from actions_cli.report.references import order
 
 STANDARD_OR_EDITION = re.compile(
     r"\b(?:AS/NZS|AS|NZS|TS|EN|ISO|ASCE|AASHTO)\s?\d"  # a standard's number
@@ -30,7 +31,7 @@ STANDARD_OR_EDITION = re.compile(
 YEAR = re.compile(r"[(,]\s*(?:18|19|20)\d\d(?=[),;]| and| form| edition)")
 """A year as a citation gives it: "(…, 1968)", "(2007 form)"."""
 
-_NAMES = sorted(((n, d) for d in DOCUMENTS for n in d.names), key=lambda x: len(x[0]), reverse=True)
+_NAMES = sorted(((n, d) for d in order() for n in d.names), key=lambda x: len(x[0]), reverse=True)
 _NAMED = [(re.compile(rf"(?<![\w.]){re.escape(n)}(?![\w:.–-])"), d) for n, d in _NAMES]  # not "AS 1170.4:2024"
 
 

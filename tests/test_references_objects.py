@@ -27,6 +27,7 @@ from actions_cli.citations import (
     Ref,
     Refs,
     given_reference,
+    registered,
 )
 from actions_cli.formula import Formula, Piecewise
 
@@ -104,10 +105,26 @@ def test_a_users_reference_cites_the_document_it_opens_with():
 
 
 def test_every_document_is_registered_once():
-    assert len({d.key for d in DOCUMENTS}) == len(DOCUMENTS)
-    names = [n for d in DOCUMENTS for n in d.names]
+    from actions_cli.provisions import seismic
+    from actions_cli.report.references import order
+
+    every = registered()
+    assert set(seismic.documents()) <= set(every)  # each code's own, registered by its module
+    assert len({d.key for d in every}) == len(every)
+    names = [n for d in every for n in d.names]
     assert len(set(names)) == len(names)
-    assert DOCUMENTS[0] is PAPER  # first in every references list
+    assert order()[0] is PAPER  # first in every references list
+    assert order()[: len(DOCUMENTS)] == DOCUMENTS and set(order()) == set(every)
+
+
+def test_register_refuses_a_key_or_name_already_taken():
+    from actions_cli.citations import register
+
+    with pytest.raises(ValueError, match="another document's"):
+        register(citations.Document("as1170.4", "A copy.", ("A copy",)))
+    with pytest.raises(ValueError, match="already name another document"):
+        register(citations.Document("copy", "A copy.", ("AS 1170.4",)))
+    assert register(AS1170_4) is AS1170_4  # the same document again: nothing changes
 
 
 # --------------------------------------------------------------------------- a command's REFS
@@ -177,7 +194,7 @@ def _named_in_source(module_name: str) -> dict[Document, str]:
     for node in ast.walk(tree):
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "Ref" and node.args:
             arg = node.args[0]
-            doc = getattr(citations, arg.id, None) if isinstance(arg, ast.Name) else None
+            doc = getattr(module, arg.id, getattr(citations, arg.id, None)) if isinstance(arg, ast.Name) else None
             assert isinstance(doc, Document), f"{module_name}:{node.lineno}: Ref of {ast.unparse(arg)}"
             found.setdefault(doc, f"{module_name}:{node.lineno}")
     for attr, value in vars(module).items():  # and what it holds (a formula's Ref built elsewhere)

@@ -14,7 +14,17 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from actions_cli.citations import DOCUMENTS, Cite, Document, Ref, documents_of
+from actions_cli.citations import DOCUMENTS, Cite, Document, Ref, documents_of, registered
+
+
+def order() -> tuple[Document, ...]:
+    """The order of a references list: the registry's own documents, then the seismic codes'
+    in the order of their registry (actions_cli.provisions.seismic, each code's document declared
+    in its module), then any other registered."""
+    from actions_cli.provisions import seismic
+
+    ordered = DOCUMENTS + seismic.documents()
+    return ordered + tuple(d for d in registered() if d not in ordered)
 
 
 @dataclass
@@ -27,7 +37,7 @@ class References:
     def of(cls, citations: Iterable[str]) -> References:
         """The documents the citations among ``citations`` cite (plain text cites none)."""
         cited = documents_of(citations)
-        return cls([d for d in DOCUMENTS if d in cited])
+        return cls([d for d in order() if d in cited])
 
     def number(self, doc: Document) -> int:
         return self.documents.index(doc) + 1

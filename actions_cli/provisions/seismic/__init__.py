@@ -16,9 +16,9 @@ evaluated, or a table look-up, a given value or a rule), which the seismic comma
 its sheet without computing anything again; this layer knows no sheet. ``case`` is the
 validated case model, read by attribute only (provisions import no case model).
 
-A further code is one more module here, its name in :data:`NAMES` and its module in
-``_codes``, its document in :data:`actions_cli.citations.DOCUMENTS` (the registry every
-reference is checked against), and its site model in :mod:`actions_cli.cases.seismic` (``SITE_MODELS``,
+A further code is one more module here (which declares its standard's document and
+registers it, :func:`actions_cli.citations.register`, before its Refs are built), its name in
+:data:`NAMES` and its module in ``_codes``, and its site model in :mod:`actions_cli.cases.seismic` (``SITE_MODELS``,
 ``SiteModel``). The default code, AS 1170.4 (:mod:`actions_cli.provisions.as1170_4`), keeps the
 seismic command's own path, whose sheet records that standard's steps one by one (earthquake
 design category, Table 2.1, the trilinear comparison), as before codes were pluggable.

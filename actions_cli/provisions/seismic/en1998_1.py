@@ -23,7 +23,7 @@ below TB).
 
 from __future__ import annotations
 
-from actions_cli.citations import EN1998_1, Ref
+from actions_cli.citations import Document, Ref, register
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -44,6 +44,18 @@ from actions_cli.provisions.seismic import (
     plateau_displacement,
     plateau_velocity,
 )
+
+
+EN1998_1 = register(
+    Document(
+        "en1998-1",
+        "EN 1998-1:2004, Eurocode 8: Design of structures for earthquake resistance — Part 1: General rules, "
+        "seismic actions and rules for buildings. CEN, 2004. Nationally Determined Parameters at their "
+        "recommended values unless a sheet says otherwise.",
+        ("EN 1998-1:2004", "EN 1998-1"),
+    )
+)
+"""The standard this module implements, registered here (actions_cli.citations.register)."""
 
 STANDARD = "EN 1998-1:2004"
 NAME = "en1998-1"

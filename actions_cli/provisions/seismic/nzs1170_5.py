@@ -45,7 +45,7 @@ constant displacement (Ch ∝ 1/T²) beyond, each scaled by N(T, D).
 
 from __future__ import annotations
 
-from actions_cli.citations import AS1170_0, Cite, NZS1170_5, PAPER, Ref, Refs
+from actions_cli.citations import AS1170_0, Cite, Document, PAPER, Ref, Refs, register
 import math
 import re
 from dataclasses import dataclass
@@ -66,6 +66,21 @@ from actions_cli.provisions.seismic import (
     listed,
     listed_return_period,
 )
+
+
+NZS1170_5 = register(
+    Document(
+        "nzs1170.5",
+        "NZS 1170.5:2004, Structural design actions — Part 5: Earthquake actions — New Zealand, incorporating "
+        "Amendment No. 1. Standards New Zealand, 2004. Values confirmed from published reproductions: M. Gauland, "
+        "SLAT (Seismic Loss Assessment Tool), University of Canterbury, 2018 (github.com/openslat/SLAT, "
+        "src/nzs.cpp); NZS 1170.5 seismic coefficient functions, engineervsheep.com, 2020 "
+        "(github.com/Agent6-6-6/NZS1170.5-Seismic-Coefficient-functions); BVT Consulting Ltd, NZS 1170.5:2004 "
+        "methods, 2022 (github.com/BVT-Engineering/BVT_Engineering_Methods, nzs_1170_5.py).",
+        ("NZS 1170.5:2004", "NZS 1170.5"),
+    )
+)
+"""The standard this module implements, registered here (actions_cli.citations.register)."""
 
 STANDARD = "NZS 1170.5:2004"
 EDITION = Ref(NZS1170_5, "incl. Amendment 1")

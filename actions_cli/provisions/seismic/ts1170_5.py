@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from actions_cli.citations import PAPER, Ref, Refs, TS1170_5
+from actions_cli.citations import Document, PAPER, Ref, Refs, register
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import ProvisionLookupError
 from actions_cli.formula import Branch, Piecewise, formula
@@ -46,6 +46,18 @@ from actions_cli.provisions.seismic import (
     listed_return_period,
     plateau_velocity,
 )
+
+
+TS1170_5 = register(
+    Document(
+        "ts1170.5",
+        "TS 1170.5:2025, Structural design actions — Part 5: Earthquake actions — New Zealand (Technical "
+        "Specification). Standards New Zealand, 2025. Table 3.1 site parameters as published by GNS Science "
+        "(GNS-Science/TS1170.5-SDP, deliverables/v2/TS1170-5_Table3-1_2025.csv).",
+        ("TS 1170.5:2025", "TS 1170.5"),
+    )
+)
+"""The standard this module implements, registered here (actions_cli.citations.register)."""
 
 STANDARD = "TS 1170.5:2025"
 NAME = "ts1170.5"
