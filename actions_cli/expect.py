@@ -21,8 +21,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Union
 
-import pint
-
 from actions_cli import units, yamlio
 from actions_cli.errors import Problem, shown
 
@@ -96,7 +94,11 @@ class Expected:
             return False, f"{got} (not a quantity)"
         try:
             value = units.convert(got.value, got.unit, self.unit) if self.unit != got.unit else got.value
-        except pint.errors.PintError:
+        except Exception as exc:
+            import pint  # imported already: the conversion failed in it
+
+            if not isinstance(exc, pint.errors.PintError):
+                raise
             return False, f"{got.text()} (not comparable with {self.unit})"
         tol = (
             self.abs_tol
@@ -112,22 +114,22 @@ Expectation = Expected | list[Expected]
 
 def _kind(unit: str) -> tuple[str, str]:
     """(what, example) naming a result unit in messages: ("a force", "'4.08 kN ± 1%'")."""
-    name = units.dimension_name(units.registry().parse_units(unit)) if unit else "dimensionless number"
+    name = units.dimension_name_of(unit) if unit else "dimensionless number"
     article = "an" if name[0] in "aeiou" else "a"
     return f"{article} {name}", f"'4.08 {unit} ± 1%'" if unit else "'0.25 ± 1%'"
 
 
-def _number(text: str, unit: str, whole: str) -> tuple[float, pint.Unit]:
-    """Read ``text`` as one number and unit and check it against the result's ``unit``."""
+def _number(text: str, unit: str, whole: str) -> tuple[float, str]:
+    """Read ``text`` as one number and unit and check it against the result's ``unit``: the
+    number and its unit expression."""
     what, example = _kind(unit)
     if not _STARTS_WITH_NUMBER.match(text) and not text.lower().lstrip("+-").startswith(("inf", "nan")):
         raise ExpectError(f"expected {what} such as {example}, got {shown(whole)}")
     try:
-        magnitude, written = units.read(text)
-        units.to_si(magnitude, written, unit, what, example, whole)
+        units.si_value(text, unit, what, example, whole)
+        return units.split(text)
     except units.QuantityError as exc:
         raise ExpectError(str(exc)) from None
-    return magnitude, written
 
 
 def parse_one(raw: Any, unit: str) -> Expected:
@@ -158,26 +160,24 @@ def _unit_text(head: str) -> str:
     return head[m.end() :].strip() if m else ""
 
 
-def _with_tolerance(text: str, value: float, written: pint.Unit, unit_text: str, tol_text: str) -> Expected:
-    ureg = units.registry()
+def _with_tolerance(text: str, value: float, written: str, unit_text: str, tol_text: str) -> Expected:
     try:
-        tol, tol_unit = units.read(tol_text)
+        tol, reading = units.tolerance(tol_text, written)
     except units.QuantityError as exc:
         raise ExpectError(f"{shown(text)}: cannot read the tolerance: {exc}") from None
     if not tol >= 0:
         raise ExpectError(f"{shown(text)}: a tolerance cannot be negative")
-    if tol_unit == ureg.percent:
-        rel = tol / 100.0
-        if rel > MAX_RELATIVE:
-            raise ExpectError(f"{shown(text)}: a tolerance above {MAX_RELATIVE:.0%} checks nothing")
-        return Expected(text, value, unit_text, rel=rel)
-    if tol_unit.dimensionality != written.dimensionality or (written.dimensionless and not tol_unit.dimensionless):
+    if reading is None:
         example = f"'± 0.01 {unit_text}'" if unit_text else "'± 0.01'"
         raise ExpectError(
             f"{shown(text)}: the tolerance must be a percentage or in a unit of the value (such as '± 1%' or {example})"
         )
-    tol_in_unit = float(ureg.Quantity(tol, tol_unit).to(written).magnitude)
-    return Expected(text, value, unit_text, abs_tol=tol_in_unit)
+    how, amount = reading
+    if how == "rel":
+        if amount > MAX_RELATIVE:
+            raise ExpectError(f"{shown(text)}: a tolerance above {MAX_RELATIVE:.0%} checks nothing")
+        return Expected(text, value, unit_text, rel=amount)
+    return Expected(text, value, unit_text, abs_tol=amount)
 
 
 def parse(raw: Any, unit: ResultUnit) -> Expectation:

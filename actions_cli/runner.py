@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from actions_cli import commands, interrupts, slugs, yamlio
+from actions_cli import commands, interrupts, slugs, units, yamlio
 from actions_cli.cases.base import CaseFile, file_command, validate_file
 from actions_cli.errors import CalculationError, InputError, Problem, shown
 from actions_cli.sheet import CaseSheet, Quantity
@@ -316,18 +316,21 @@ def process(item: tuple[str, str, bytes, dict, tuple[str, ...]]) -> FileResult:
     once, all or nothing.
     """
     path, command, source, records, formats = item
-    loaded = load_file(Path(path), command, source, records)
     try:
-        sheets = compute(loaded)
-    except CalculationError as exc:
-        return FileResult([], {}, exc, "compute")
-    files: dict[str, str | bytes] = {}
-    if formats:
+        loaded = load_file(Path(path), command, source, records)
         try:
-            files = render(loaded, sheets, formats)
+            sheets = compute(loaded)
         except CalculationError as exc:
-            return FileResult([], {}, exc, "render")
-    return FileResult(for_another_process(sheets), files)
+            return FileResult([], {}, exc, "compute")
+        files: dict[str, str | bytes] = {}
+        if formats:
+            try:
+                files = render(loaded, sheets, formats)
+            except CalculationError as exc:
+                return FileResult([], {}, exc, "render")
+        return FileResult(for_another_process(sheets), files)
+    finally:
+        units.remember()  # what pint said, for the next run (a worker process exits without atexit)
 
 
 Progress = Callable[[list[str], int], AbstractContextManager[Callable[[int], None]]]

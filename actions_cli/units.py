@@ -3,6 +3,12 @@
 Everything else in the package works on SI floats; this module is the edge where text such
 as "36 km/h" becomes 10.0 (m/s) after its dimension is checked, and where SI results are
 shown again in the units engineers read (kN, mm, t, ...).
+
+pint is imported only when a unit is met for the first time: what pint says of each unit
+expression a run reads or converts (its factor to the SI unit asked for, or a dimension's
+name) is kept in the user's cache (:class:`Remembered`), so that a later run that reads the
+same units gives the same numbers without importing pint (importing it and building its
+registry is about a quarter of a second, a third of a run that writes no report).
 """
 
 from __future__ import annotations
@@ -12,10 +18,12 @@ import math
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-
-import pint
+from typing import TYPE_CHECKING, Any
 
 from actions_cli.errors import shown
+
+if TYPE_CHECKING:
+    import pint
 
 
 @lru_cache(maxsize=1)
@@ -23,15 +31,149 @@ def registry() -> pint.UnitRegistry:
     """The package's single unit registry, built on first use.
 
     Building pint's registry from its definition file takes ~0.2 s; pint's own on-disk
-    cache (``cache_folder=":auto:"``, the user's cache folder) cuts that to ~0.02 s. When
-    the cache cannot be used (a read-only home, say) the registry is built without it.
+    cache (in the tool's cache folder, :func:`actions_cli.cache.folder`) cuts that to
+    ~0.02 s. When the cache cannot be used (a read-only home, say) the registry is built
+    without it.
     """
+    import pint
+
+    from actions_cli import cache
+
     try:
-        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True, cache_folder=":auto:")
-    except OSError:
+        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True, cache_folder=str(cache.folder() / "pint"))
+    except (OSError, RuntimeError):
         ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
     ureg.formatter.default_format = "~"
     return ureg
+
+
+class Remembered:
+    """pint's answers about unit expressions, kept between runs in the user's cache.
+
+    Entries (key → value): ``si|EXPR|SI`` → the factor taking a number in EXPR to SI (the
+    quantity text was accepted: the unit is known, not a trap, of SI's dimension); ``cv|A|B``
+    → the factor from unit A to unit B; ``dim|U`` → the name of U's dimension; ``tol|T|V`` →
+    how a tolerance in unit T reads for a value in unit V (``rel``, or its factor). pint
+    converts a number by multiplying it by such a factor, so ``x * factor`` is its answer to
+    the last bit; an entry is made only when that was checked on the number at hand, and only
+    from an answer that was not an error (an error is always pint's own, with its message).
+
+    The file is named by a digest of the package's version, this module's source and pint's
+    version and unit definitions, so that a change to any of them starts a new file; a file
+    that cannot be read, or an entry of the wrong type, is ignored.
+    """
+
+    def __init__(self) -> None:
+        self._entries: dict[str, Any] | None = None
+        self._new: dict[str, Any] = {}
+
+    @staticmethod
+    def file_name() -> str:
+        import importlib.util
+        from pathlib import Path
+
+        from actions_cli import __version__, cache
+
+        parts: list[str | bytes] = [__version__, Path(__file__).read_bytes()]
+        spec = importlib.util.find_spec("pint")
+        if spec is not None and spec.origin:
+            package = Path(spec.origin).parent
+            parts += sorted(p.name for p in package.parent.glob("pint-*.dist-info"))
+            for definitions in ("default_en.txt", "constants_en.txt"):
+                try:
+                    parts.append((package / definitions).read_bytes())
+                except OSError:
+                    parts.append(definitions)
+        return f"units-{cache.digest(*parts)}.json"
+
+    @staticmethod
+    def _read(name: str) -> dict[str, Any]:
+        """The entries of the cache file ``name``: none if it is unreadable or its checksum
+        does not match (a file cut short or altered), without those of the wrong type."""
+        from actions_cli import cache
+
+        stored = cache.read_json(name)
+        entries = stored.get("entries") if isinstance(stored, dict) else None
+        if not isinstance(entries, dict) or stored.get("check") != _checksum(entries):
+            return {}
+        return {k: v for k, v in entries.items() if _valid(k, v)}
+
+    def _load(self) -> dict[str, Any]:
+        if self._entries is None:
+            self._entries = self._read(self.file_name())
+        return self._entries
+
+    def get(self, key: str) -> Any:
+        return self._load().get(key)
+
+    def put(self, key: str, value: Any) -> None:
+        if _valid(key, value):
+            if not self._new:  # saved at exit too (a worker process saves after each file: it exits by os._exit)
+                import atexit
+
+                atexit.register(self.save)
+            self._load()[key] = value
+            self._new[key] = value
+
+    def save(self) -> None:
+        """Write the entries made in this process (merged with the file as it is now)."""
+        if not self._new:
+            return
+        from actions_cli import cache
+
+        name = self.file_name()
+        merged = {**self._read(name), **self._new}
+        cache.write_json(name, {"entries": merged, "check": _checksum(merged)})
+        self._new = {}
+
+
+def _checksum(entries: dict[str, Any]) -> str:
+    import json
+
+    from actions_cli import cache
+
+    return cache.digest(json.dumps(entries, sort_keys=True, allow_nan=True))
+
+
+def _valid(key: object, value: object) -> bool:
+    """Whether a cache entry has the type its kind of key calls for."""
+    if not isinstance(key, str):
+        return False
+    kind = key.split("|", 1)[0]
+    if kind in ("si", "cv"):
+        return _factor(value)
+    if kind == "dim":
+        return isinstance(value, str) and bool(value)
+    if kind == "tol":
+        return value == "rel" or _factor(value)
+    return False
+
+
+def _factor(value: object) -> bool:
+    return isinstance(value, float) and math.isfinite(value) and value != 0
+
+
+REMEMBERED = Remembered()
+"""This process's view of the cache of pint's answers (saved by :func:`remember`)."""
+
+
+def remember() -> None:
+    """Keep what pint said in this process in the user's cache (call once the work is done)."""
+    REMEMBERED.save()
+
+
+def _key(*parts: str) -> str:
+    return "|".join(parts)
+
+
+def _learned(key: str, factor: float, x: float, answer: float) -> None:
+    """Keep ``factor`` under ``key`` if multiplying by it gives pint's ``answer`` for ``x``."""
+    if isinstance(answer, float) and x * factor == answer and math.copysign(1, x * factor) == math.copysign(1, answer):
+        REMEMBERED.put(key, factor)
+
+
+def _is_multiplicative(unit: Any) -> bool:
+    return bool(registry().Quantity(1.0, unit)._is_multiplicative)
 
 
 @dataclass(frozen=True)
@@ -141,6 +283,13 @@ def read(text: str) -> tuple[float, pint.Unit]:
     arithmetic or exponent operators on numbers (``2*5 kg``, ``10**3 kg``), text longer than
     MAX_QUANTITY_CHARS, infinity, NaN, and units that are traps (see :data:`TRAPS`).
     """
+    magnitude, expression = split(text)
+    return magnitude, _unit(expression, text.strip())
+
+
+def split(text: str) -> tuple[float, str]:
+    """Quantity text as its number and its unit expression (the checks of :func:`read` that
+    need no unit registry)."""
     text = text.strip()
     if len(text) > MAX_QUANTITY_CHARS:
         raise QuantityError(f"{shown(text)} is longer than {MAX_QUANTITY_CHARS} characters; write {ACCEPTED_FORM}")
@@ -165,10 +314,31 @@ def read(text: str) -> tuple[float, pint.Unit]:
         magnitude /= denominator
     if not math.isfinite(magnitude):
         raise QuantityError(f"expected a finite number, got {shown(text)}")
-    return magnitude, _unit(m["unit"], text)
+    return magnitude, m["unit"]
+
+
+def si_value(text: str, si_unit: str, what: str, example: str, given: object) -> float:
+    """Quantity text read (:func:`read`) and converted to ``si_unit`` (:func:`to_si`), with
+    the same messages; a unit expression read before (:class:`Remembered`) needs no pint."""
+    magnitude, expression = split(text)
+    key = _key("si", expression, si_unit)
+    factor = REMEMBERED.get(key)
+    if factor is None:
+        unit = _unit(expression, text.strip())
+        si = to_si(magnitude, unit, si_unit, what, example, given)
+        target = registry().parse_units(si_unit) if si_unit else registry().dimensionless
+        if _is_multiplicative(unit) and _is_multiplicative(target):
+            _learned(key, float(registry().Quantity(1.0, unit).to(target).magnitude), magnitude, si)
+        return si
+    si = magnitude * factor
+    if not math.isfinite(si):
+        raise QuantityError(f"expected a finite value, got {_describe(given)}")
+    return si
 
 
 def _unit(expression: str, text: str) -> pint.Unit:
+    import pint
+
     ureg = registry()
     if not expression:
         return ureg.dimensionless
@@ -333,8 +503,7 @@ def parse(value: object, kind: str) -> float:
         if not math.isfinite(si):
             raise QuantityError(f"expected a finite {spec.name}, got {_describe(value)}")
     else:
-        magnitude, unit = read(value)
-        si = to_si(magnitude, unit, spec.si, f"{article} {spec.name}", f"'{spec.example}'", value)
+        si = si_value(value, spec.si, f"{article} {spec.name}", f"'{spec.example}'", value)
     check_range(si, spec.si, value)
     return si
 
@@ -354,10 +523,9 @@ def unit_factor(value: object, kind: str) -> float:
     if _STARTS_WITH_DIGIT.match(text):
         raise QuantityError(f"expected a unit alone, such as '{unit_example}', got {_describe(value)}")
     try:
-        _, unit = read(f"1 {text}")
+        return si_value(f"1 {text}", spec.si, f"{article} {spec.name} unit", f"'{unit_example}'", value)
     except QuantityError as exc:  # the messages quote the text read: say it as written
         raise QuantityError(str(exc).replace(shown(f"1 {text}"), shown(text))) from None
-    return to_si(1.0, unit, spec.si, f"{article} {spec.name} unit", f"'{unit_example}'", value)
 
 
 _STARTS_WITH_DIGIT = re.compile(r"^[-+.\d]")
@@ -465,12 +633,55 @@ def dimension_name(unit: pint.Unit) -> str:
     return _dimension_names().get(unit.dimensionality, str(unit.dimensionality))
 
 
+def dimension_name_of(unit: str) -> str:
+    """:func:`dimension_name` of a unit written as text (remembered, :class:`Remembered`)."""
+    key = _key("dim", unit)
+    name = REMEMBERED.get(key)
+    if name is None:
+        name = dimension_name(registry().parse_units(unit))
+        REMEMBERED.put(key, name)
+    return name
+
+
 def convert(value: float, from_unit: str, to_unit: str) -> float:
     """Convert a float between two pint unit strings (identity when they are equal)."""
     if from_unit == to_unit:
         return value
+    key = _key("cv", from_unit, to_unit)
+    factor = REMEMBERED.get(key)
+    if factor is not None and type(value) in (float, int):
+        return float(value * factor)
     ureg = registry()
-    return float(ureg.Quantity(value, from_unit).to(to_unit).magnitude)
+    converted = float(ureg.Quantity(value, from_unit).to(to_unit).magnitude)
+    if type(value) is float and factor is None and _is_multiplicative(from_unit) and _is_multiplicative(to_unit):
+        _learned(key, float(ureg.Quantity(1.0, from_unit).to(to_unit).magnitude), value, converted)
+    return converted
+
+
+def tolerance(text: str, written: str) -> tuple[float, tuple[str, float] | None]:
+    """A tolerance's text read (:func:`read`, with its messages) for a value written in the
+    unit expression ``written`` (read already): its number, and ("rel", the fraction) for a
+    percentage, ("abs", the tolerance in ``written``), or None for a unit of another dimension."""
+    tol, expression = split(text)
+    key = _key("tol", expression, written)
+    known = REMEMBERED.get(key)
+    if known == "rel":
+        return tol, ("rel", tol / 100.0)
+    if known is not None:
+        return tol, ("abs", tol * known)
+    tol, tol_unit = read(text)
+    ureg = registry()
+    value_unit = _unit(written, written)
+    if tol_unit == ureg.percent:
+        REMEMBERED.put(key, "rel")
+        return tol, ("rel", tol / 100.0)
+    other = tol_unit.dimensionality != value_unit.dimensionality
+    if other or (value_unit.dimensionless and not tol_unit.dimensionless):
+        return tol, None
+    absolute = float(ureg.Quantity(tol, tol_unit).to(value_unit).magnitude)
+    if _is_multiplicative(tol_unit) and _is_multiplicative(value_unit):
+        _learned(key, float(ureg.Quantity(1.0, tol_unit).to(value_unit).magnitude), tol, absolute)
+    return tol, ("abs", absolute)
 
 
 def display_unit(si_unit: str) -> str:

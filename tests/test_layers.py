@@ -23,6 +23,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
         "base",
         (
             "actions_cli",
+            "actions_cli.cache",
             "actions_cli.constants",
             "actions_cli.discovery",
             "actions_cli.errors",

@@ -171,3 +171,143 @@ def test_unit_powers_within_the_bound_are_read():
     # a record's unit (record.units) goes through the same reader
     with pytest.raises(units.QuantityError, match="a power of a power"):
         units.unit_factor("m/s**2**99", "acceleration")
+
+
+# --- what pint said, kept between runs (units.Remembered) --------------------------------
+
+REMEMBERED_TEXTS = [
+    ("10 kg", "mass"),
+    ("36 km/h", "velocity"),
+    ("50 mph", "velocity"),
+    ("25 kN/m", "stiffness"),
+    ("0.3 g0", "acceleration"),
+    ("600 kip", "force"),
+    ("0.5 %", "ratio"),
+    ("1/500", "ratio"),
+    ("32 GPa", "modulus"),
+    ("2500 kg/m^3", "density"),
+    ("86.4e6 mm^4", "second moment of area"),
+    ("126 ms", "period"),
+    ("0 mm", "displacement"),
+]
+
+
+@pytest.fixture
+def fresh_cache(tmp_path, monkeypatch):
+    """An empty user cache and a process that has remembered nothing yet."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setattr(units, "REMEMBERED", units.Remembered())
+    return tmp_path / "cache" / "actions-cli"
+
+
+def _forget(monkeypatch) -> None:
+    """A new process: the remembered answers are read from the file again."""
+    monkeypatch.setattr(units, "REMEMBERED", units.Remembered())
+
+
+def test_a_remembered_unit_gives_pints_number_to_the_last_bit(fresh_cache, monkeypatch):
+    """Values read, converted and tolerances read in a later run, from the cache (pint not
+    asked), are pint's to the last bit: each is compared with pint's own conversion here."""
+    ureg = units.registry()
+    first = [units.parse(text, kind) for text, kind in REMEMBERED_TEXTS]
+    shown = [units.convert(v, units.KINDS[k].si, units.KINDS[k].display) for v, (_, k) in zip(first, REMEMBERED_TEXTS)]
+    tolerances = [units.tolerance("0.01 m", "mm"), units.tolerance("1 %", "kN"), units.tolerance("2 lbf", "kN")]
+    units.remember()
+    (stored,) = fresh_cache.glob("units-*.json")
+    _forget(monkeypatch)
+    monkeypatch.setattr(units, "registry", lambda: pytest.fail("pint asked for a remembered unit"))
+    again = [units.parse(text, kind) for text, kind in REMEMBERED_TEXTS]
+    assert again == first
+    for value, (text, kind) in zip(again, REMEMBERED_TEXTS):
+        number, unit = text.split(" ") if " " in text else (text, "")
+        spec = units.KINDS[kind]
+        target = ureg.parse_units(spec.si) if spec.si else ureg.dimensionless
+        expected = float(ureg.Quantity(float(eval(number)), unit or "dimensionless").to(target).magnitude)
+        assert value.hex() == expected.hex(), text
+    assert [units.convert(v, units.KINDS[k].si, units.KINDS[k].display) for v, (_, k) in zip(again, REMEMBERED_TEXTS)] == shown
+    assert [units.tolerance("0.01 m", "mm"), units.tolerance("1 %", "kN"), units.tolerance("2 lbf", "kN")] == tolerances
+    assert tolerances[0] == (0.01, ("abs", float(ureg.Quantity(0.01, "m").to("mm").magnitude)))
+    assert tolerances[1] == (1.0, ("rel", 0.01))
+    assert stored.exists()
+
+
+def test_a_remembered_unit_is_checked_as_before(fresh_cache, monkeypatch):
+    """A unit remembered for one kind is not taken for another, and a value that is out of
+    range or not finite is refused as it is without the cache."""
+    units.parse("10 kN", "force")
+    units.remember()
+    _forget(monkeypatch)
+    with pytest.raises(units.QuantityError, match="expected a mass"):
+        units.parse("10 kN", "mass")
+    with pytest.raises(units.QuantityError, match="outside the range"):
+        units.parse("1e30 kN", "force")
+    with pytest.raises(units.QuantityError, match="unknown unit"):
+        units.parse("10 kNN", "force")
+
+
+def test_a_corrupt_or_foreign_cache_is_ignored(fresh_cache, monkeypatch):
+    """A cache file that is not JSON, cut short, altered (its checksum does not match), or
+    whose entries are of the wrong type is read as empty (or without those entries): the
+    numbers are pint's."""
+    import json
+
+    units.parse("36 km/h", "velocity")
+    units.remember()
+    (stored,) = fresh_cache.glob("units-*.json")
+    good = json.loads(stored.read_text())
+    assert good["entries"]["si|km/h|m/s"] == 1 / 3.6
+    wrong_types = {"si|km/h|m/s": "fast", "si|t|kg": -1e400, "si|m|m": 1.0}
+    altered = {**good, "entries": {**good["entries"], "si|km/h|m/s": 3.0}}  # its checksum no longer matches
+    texts = ["{not json", "[1, 2]", "", stored.read_text()[:-9], json.dumps(altered)]
+    texts.append(json.dumps({"entries": wrong_types, "check": units._checksum(wrong_types)}))
+    for text in texts:
+        stored.write_text(text)
+        _forget(monkeypatch)
+        assert units.parse("36 km/h", "velocity") == 10.0
+        assert units.parse("2 t", "mass") == 2000.0
+        assert units.parse("3 m", "length") == 3.0
+
+
+def test_the_cache_file_is_named_by_the_version_and_the_source(monkeypatch):
+    import actions_cli
+
+    name = units.Remembered.file_name()
+    monkeypatch.setattr(actions_cli, "__version__", "0.0.0-other")
+    assert units.Remembered.file_name() != name
+
+
+def test_a_cache_that_cannot_be_written_only_costs_time(tmp_path, monkeypatch):
+    (tmp_path / "file").write_text("")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "file"))
+    _forget(monkeypatch)
+    assert units.parse("36 km/h", "velocity") == 10.0
+    units.remember()  # no error
+    assert (tmp_path / "file").read_text() == ""
+
+
+def test_a_run_with_remembered_units_imports_no_pint(tmp_path):
+    """The second run of a case file (its units remembered by the first) gives the same JSON
+    without importing pint, matplotlib, jinja2 or rich."""
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "impact" / "nonlinear-target.yaml"
+    script = (
+        "import sys\nfrom actions_cli.cli import main\n"
+        f"sys.argv = ['actions', 'impact', {str(example)!r}, '--json', '--format', 'none', '--jobs', '1']\n"
+        "try:\n    main()\nexcept SystemExit:\n    pass\n"
+        "heavy = [m for m in ('pint', 'matplotlib', 'jinja2', 'rich') if m in sys.modules]\n"
+        "print('HEAVY:' + ','.join(heavy))\n"
+    )
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path / "cache")}
+    runs = [subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=120)]
+    runs.append(subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=120))
+    for run in runs:
+        assert run.returncode == 0, run.stderr
+    first, second = (r.stdout.rsplit("HEAVY:", 1) for r in runs)
+    assert first[1].strip() == "pint"
+    assert second[1].strip() == ""
+    assert json.loads(first[0]) == json.loads(second[0]) and first[0] == second[0]

@@ -8,7 +8,6 @@ Templates compute nothing: they lay out a :class:`~actions_cli.report.document.D
 from __future__ import annotations
 
 import html
-import os
 import re
 from dataclasses import dataclass
 from functools import lru_cache
@@ -142,10 +141,10 @@ def step_latex(step: Any) -> str:
 
 
 def cache_folder() -> Path:
-    """The tool's folder in the user's cache (``$XDG_CACHE_HOME/actions-cli``, by default
-    ``~/.cache/actions-cli``): what is kept there only saves time and may be deleted."""
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "actions-cli"
+    """The tool's folder in the user's cache (:func:`actions_cli.cache.folder`)."""
+    from actions_cli import cache
+
+    return cache.folder()
 
 
 class _TemplateCache(jinja2.FileSystemBytecodeCache):

@@ -10,6 +10,12 @@ median wall time and CPU time (user + system of the child) as ratios to the base
 runs of that tree's code (``PYTHONPATH=TREE``) are interleaved too, so that a change is
 measured against what it changes in one run.
 
+The runs use compiled bytecode as an installed package does: where the environment says
+``PYTHONDONTWRITEBYTECODE`` (these machines do), it is dropped for the runs and the bytecode
+goes to a temporary ``PYTHONPYCACHEPREFIX`` (written in the warm-up round, so neither tree's
+folders are written to); otherwise every run would compile the package's modules from source
+again (about 0.1 s) and measure that.
+
 Targets: md,html at most 1.6x the baseline; none and --json at most 0.6x. These machines are
 shared and noisy: the numbers are printed, never asserted on.
 """
@@ -54,6 +60,8 @@ def main() -> None:
         "--json --format none": [*case, "--json", "--format", "none"],
     }
     env = dict(os.environ)
+    if env.pop("PYTHONDONTWRITEBYTECODE", None):
+        env["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="bench-pycache-")
     trees = {"this tree": env}
     if args.against:
         trees[f"{args.against}"] = {**env, "PYTHONPATH": str(args.against.resolve())}
@@ -61,7 +69,10 @@ def main() -> None:
     for tree in trees:
         for name in variants:
             runs[(tree, name)] = []
-    timed([py, "-c", "import matplotlib.pyplot"], env)  # warm the file cache
+    timed([py, "-c", "import matplotlib.pyplot"], env)  # warm the file cache (and the bytecode)
+    for tree_env in trees.values():
+        for cmd in variants.values():
+            timed(cmd, tree_env)
     for _ in range(args.runs):
         runs[("baseline", "")].append(timed([py, "-c", "import matplotlib.pyplot"], env))
         for tree, tree_env in trees.items():

@@ -1,0 +1,63 @@
+"""The tool's folder in the user's cache, and small JSON files kept there between runs.
+
+What is kept there only saves time: every entry is keyed on what it was made from (the
+package's version and the source it depends on), a file that cannot be read or is not what
+it should be is ignored as if it were not there, and one that cannot be written is only not
+kept. Files are written to a temporary name and renamed into place, so that processes
+running at once (a batch's workers, two runs) never read a half-written file; the last
+writer wins, which at worst loses entries that the next run makes again.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+
+def folder() -> Path:
+    """The tool's folder in the user's cache (``$XDG_CACHE_HOME/actions-cli``, by default
+    ``~/.cache/actions-cli``): what is kept there only saves time and may be deleted."""
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "actions-cli"
+
+
+def digest(*parts: str | bytes) -> str:
+    """A short hex digest of ``parts`` (each length-prefixed, so that no two lists collide)."""
+    h = hashlib.sha256()
+    for part in parts:
+        data = part.encode() if isinstance(part, str) else part
+        h.update(f"{len(data)}:".encode())
+        h.update(data)
+    return h.hexdigest()[:16]
+
+
+def read_json(name: str) -> Any:
+    """The JSON value of the cache file ``name``, or None if it is missing or unreadable."""
+    try:
+        return json.loads((folder() / name).read_bytes())
+    except (OSError, RuntimeError, ValueError):  # RuntimeError: no home folder to be found
+        return None
+
+
+def write_json(name: str, value: Any) -> None:
+    """Write the cache file ``name`` atomically (a temporary, then a rename); a failure is
+    ignored (the cache only saves time)."""
+    try:
+        target = folder()
+        target.mkdir(mode=0o700, parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=target)
+    except (OSError, RuntimeError):
+        return
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            json.dump(value, f, allow_nan=False, separators=(",", ":"))
+        os.replace(tmp, target / name)
+    except (OSError, ValueError, TypeError):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
