@@ -210,7 +210,8 @@ def test_a_remembered_unit_gives_pints_number_to_the_last_bit(fresh_cache, monke
     asked), are pint's to the last bit: each is compared with pint's own conversion here."""
     ureg = units.registry()
     first = [units.parse(text, kind) for text, kind in REMEMBERED_TEXTS]
-    shown = [units.convert(v, units.KINDS[k].si, units.KINDS[k].display) for v, (_, k) in zip(first, REMEMBERED_TEXTS)]
+    kinds = [units.KINDS[k] for _, k in REMEMBERED_TEXTS]
+    shown = [units.convert(v, spec.si, spec.display) for v, spec in zip(first, kinds, strict=True)]
     tolerances = [units.tolerance("0.01 m", "mm"), units.tolerance("1 %", "kN"), units.tolerance("2 lbf", "kN")]
     units.remember()
     (stored,) = fresh_cache.glob("units-*.json")
@@ -218,13 +219,13 @@ def test_a_remembered_unit_gives_pints_number_to_the_last_bit(fresh_cache, monke
     monkeypatch.setattr(units, "registry", lambda: pytest.fail("pint asked for a remembered unit"))
     again = [units.parse(text, kind) for text, kind in REMEMBERED_TEXTS]
     assert again == first
-    for value, (text, kind) in zip(again, REMEMBERED_TEXTS):
+    for value, (text, kind) in zip(again, REMEMBERED_TEXTS, strict=True):
         number, unit = text.split(" ") if " " in text else (text, "")
         spec = units.KINDS[kind]
         target = ureg.parse_units(spec.si) if spec.si else ureg.dimensionless
         expected = float(ureg.Quantity(float(eval(number)), unit or "dimensionless").to(target).magnitude)
         assert value.hex() == expected.hex(), text
-    assert [units.convert(v, units.KINDS[k].si, units.KINDS[k].display) for v, (_, k) in zip(again, REMEMBERED_TEXTS)] == shown
+    assert [units.convert(v, spec.si, spec.display) for v, spec in zip(again, kinds, strict=True)] == shown
     assert [units.tolerance("0.01 m", "mm"), units.tolerance("1 %", "kN"), units.tolerance("2 lbf", "kN")] == tolerances
     assert tolerances[0] == (0.01, ("abs", float(ureg.Quantity(0.01, "m").to("mm").magnitude)))
     assert tolerances[1] == (1.0, ("rel", 0.01))
