@@ -317,7 +317,7 @@ def process(item: tuple[str, str, bytes, dict, tuple[str, ...]]) -> FileResult:
     """
     path, command, source, records, formats = item
     try:
-        loaded = load_file(Path(path), command, source, records)
+        loaded = _validated(path, command, source) or load_file(Path(path), command, source, records)
         try:
             sheets = compute(loaded)
         except CalculationError as exc:
@@ -331,6 +331,18 @@ def process(item: tuple[str, str, bytes, dict, tuple[str, ...]]) -> FileResult:
         return FileResult(for_another_process(sheets), files)
     finally:
         units.remember()  # what pint said, for the next run (a worker process exits without atexit)
+
+
+_LOADED: dict[str, LoadedFile] = {}
+"""The files of the run being computed, validated by :func:`run`'s caller (path → file): the
+serial run, and a worker forked from this process, take them from here instead of validating
+the same bytes again (about a twentieth of a file's work); a worker started afresh (spawn)
+finds none and validates its file itself."""
+
+
+def _validated(path: str, command: str, source: bytes) -> LoadedFile | None:
+    known = _LOADED.get(path)
+    return known if known is not None and known.command == command and known.source == source else None
 
 
 Progress = Callable[[list[str], int], AbstractContextManager[Callable[[int], None]]]
@@ -357,29 +369,34 @@ def run(
     if formats and jobs > 1 and len(loaded) > 1:  # forked workers inherit them: imported once, not per worker
         import actions_cli.report.figures
         import actions_cli.report.render  # noqa: F401
-    with writer.transaction(out, [lf.path.stem for lf in loaded]) if formats else nullcontext() as tx:
-        done: list[tuple[LoadedFile, FileResult]] = []
-        with (
-            batch.ordered(process, items, jobs) as outcomes,
-            progress([str(lf.path) for lf in loaded], cases) as advance,
-        ):
-            for i, result in enumerate(outcomes):
-                if result.stage == "compute":
-                    raise result.error
-                done.append((loaded[i], result))
-                advance(len(loaded[i].data.cases))
-        failed = next((r.error for _, r in done if r.error is not None), None)
-        if failed is not None:
-            raise failed
-        results = [(lf, r.sheets) for lf, r in done]
-        if tx is None:
-            return results, []
-        for lf, r in done:
-            for rel, text in r.files.items():
-                tx.add(rel, text)
-            _remove_stale_figures(tx, lf.path.stem, r.files)
-        interrupts.checkpoint()
-        return results, tx.commit()
+    _LOADED.clear()
+    _LOADED.update((str(lf.path), lf) for lf in loaded)
+    try:
+        with writer.transaction(out, [lf.path.stem for lf in loaded]) if formats else nullcontext() as tx:
+            done: list[tuple[LoadedFile, FileResult]] = []
+            with (
+                batch.ordered(process, items, jobs) as outcomes,
+                progress([str(lf.path) for lf in loaded], cases) as advance,
+            ):
+                for i, result in enumerate(outcomes):
+                    if result.stage == "compute":
+                        raise result.error
+                    done.append((loaded[i], result))
+                    advance(len(loaded[i].data.cases))
+            failed = next((r.error for _, r in done if r.error is not None), None)
+            if failed is not None:
+                raise failed
+            results = [(lf, r.sheets) for lf, r in done]
+            if tx is None:
+                return results, []
+            for lf, r in done:
+                for rel, text in r.files.items():
+                    tx.add(rel, text)
+                _remove_stale_figures(tx, lf.path.stem, r.files)
+            interrupts.checkpoint()
+            return results, tx.commit()
+    finally:
+        _LOADED.clear()
 
 
 FIGURE_FILE = re.compile(r"^\d{2,}-[a-z0-9-]+\.(svg|csv)$")
