@@ -18,8 +18,6 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
 from typing import Any, TypeVar
 
@@ -76,6 +74,9 @@ def ordered(work: Callable[[T], R], items: Sequence[T], jobs: int) -> Iterator[I
     if jobs <= 1:
         yield map(work, items)
         return
+    from concurrent.futures import ProcessPoolExecutor  # here: a serial run never loads them
+    from concurrent.futures.process import BrokenProcessPool
+
     context = interrupts.worker_context()
     state = context.Array("b", len(items), lock=False)
     pool = ProcessPoolExecutor(jobs, mp_context=context, initializer=_worker_init, initargs=(state,))

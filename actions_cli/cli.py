@@ -326,6 +326,13 @@ CPU; threads spinning against each other made one eigen-solution several times s
 loaded 2-CPU machine."""
 
 
+PYDANTIC_PLUGINS = "PYDANTIC_DISABLE_PLUGINS"
+"""Set to ``__all__`` unless the user set it: pydantic otherwise looks for plugins in the
+entry points of every installed distribution when it builds the first model (reading their
+metadata, about a tenth of the time of a run that writes no report on a machine with many
+packages); the command line uses none."""
+
+
 def main() -> None:
     """Console-script entry point. Once the command has finished, SIGINT and SIGTERM are
     ignored, so an interrupt during interpreter shutdown prints nothing."""
@@ -333,6 +340,7 @@ def main() -> None:
 
     for name in BLAS_THREADS:  # read when numpy is first imported, which is later
         os.environ.setdefault(name, "1")
+    os.environ.setdefault(PYDANTIC_PLUGINS, "__all__")
     from actions_cli import interrupts
 
     interrupts.CONSOLE.set()

@@ -11,7 +11,6 @@ signals do nothing, so interpreter shutdown prints nothing either.
 
 from __future__ import annotations
 
-import multiprocessing
 import signal
 import sys
 import threading
@@ -83,6 +82,8 @@ def ignore() -> None:
 def worker_context():
     """Fork where it is safe and cheap (Linux: the workers inherit the loaded modules); spawn
     elsewhere (macOS and Windows), where the items are pickled to fresh interpreters."""
+    import multiprocessing  # here: a serial run never loads it
+
     if sys.platform.startswith("linux"):
         return multiprocessing.get_context("fork")
     return multiprocessing.get_context("spawn")
@@ -117,6 +118,8 @@ def isolated(func: Callable[..., R], *args: Any) -> R:
     from concurrent.futures.process import BrokenProcessPool
 
     from actions_cli.errors import CalculationError
+
+    import multiprocessing
 
     if multiprocessing.parent_process() is not None or threading.current_thread() is not threading.main_thread():
         return func(*args)
