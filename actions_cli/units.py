@@ -66,15 +66,25 @@ class Remembered:
     def __init__(self) -> None:
         self._entries: dict[str, Any] | None = None
         self._new: dict[str, Any] = {}
+        self._name: str | None = ""  # "": not yet found
+
+    def _file(self) -> str | None:
+        if self._name == "":
+            self._name = self.file_name()
+        return self._name
 
     @staticmethod
-    def file_name() -> str:
+    def file_name() -> str | None:
+        """The cache file's name, or None (no cache) where this module's source cannot be read."""
         import importlib.util
         from pathlib import Path
 
         from actions_cli import __version__, cache
 
-        parts: list[str | bytes] = [__version__, Path(__file__).read_bytes()]
+        try:
+            parts: list[str | bytes] = [__version__, Path(__file__).read_bytes()]
+        except OSError:
+            return None
         spec = importlib.util.find_spec("pint")
         if spec is not None and spec.origin:
             package = Path(spec.origin).parent
@@ -87,10 +97,13 @@ class Remembered:
         return f"units-{cache.digest(*parts)}.json"
 
     @staticmethod
-    def _read(name: str) -> dict[str, Any]:
+    def _read(name: str | None) -> dict[str, Any]:
         """The entries of the cache file ``name``: none if it is unreadable or its checksum
         does not match (a file cut short or altered), without those of the wrong type."""
         from actions_cli import cache
+
+        if name is None:
+            return {}
 
         stored = cache.read_json(name)
         entries = stored.get("entries") if isinstance(stored, dict) else None
@@ -100,7 +113,7 @@ class Remembered:
 
     def _load(self) -> dict[str, Any]:
         if self._entries is None:
-            self._entries = self._read(self.file_name())
+            self._entries = self._read(self._file())
         return self._entries
 
     def get(self, key: str) -> Any:
@@ -121,7 +134,9 @@ class Remembered:
             return
         from actions_cli import cache
 
-        name = self.file_name()
+        name = self._file()
+        if name is None:
+            return
         merged = {**self._read(name), **self._new}
         cache.write_json(name, {"entries": merged, "check": _checksum(merged)})
         self._new = {}

@@ -312,3 +312,13 @@ def test_a_run_with_remembered_units_imports_no_pint(tmp_path):
     assert first[1].strip() == "pint"
     assert second[1].strip() == ""
     assert json.loads(first[0]) == json.loads(second[0]) and first[0] == second[0]
+
+
+def test_without_its_source_the_cache_is_not_used(fresh_cache, monkeypatch):
+    """Where the unit code's source cannot be read (so the cache file cannot be named by it),
+    nothing is kept: every run asks pint."""
+    monkeypatch.setattr(units, "__file__", str(fresh_cache / "missing" / "units.py"))
+    assert units.Remembered.file_name() is None
+    assert units.parse("36 km/h", "velocity") == 10.0
+    units.remember()
+    assert not fresh_cache.exists() or not list(fresh_cache.glob("units-*.json"))
