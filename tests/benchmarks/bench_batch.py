@@ -96,6 +96,11 @@ def write_pier_files(folder: Path, count: int = 20) -> list[Path]:
     return paths
 
 
+NEUTRAL = tempfile.mkdtemp(prefix="bench-cwd-")
+"""The runs' working folder: ``python -m`` puts the working folder first on the path, so a run
+from a checkout would import that checkout's package whatever ``PYTHONPATH`` says."""
+
+
 def _children_cpu() -> float:
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     return usage.ru_utime + usage.ru_stime
@@ -111,13 +116,19 @@ def run(
         check=True,
         capture_output=True,
         env=env,
+        cwd=NEUTRAL,
     )
     return time.perf_counter() - start, _children_cpu() - cpu
 
 
 def jobs_supported(env: dict[str, str]) -> bool:
     help_text = subprocess.run(
-        [sys.executable, "-m", "actions_cli", "impact", "--help"], capture_output=True, text=True, check=True, env=env
+        [sys.executable, "-m", "actions_cli", "impact", "--help"],
+        capture_output=True,
+        text=True,
+        check=True,
+        env=env,
+        cwd=NEUTRAL,
     ).stdout
     return "--jobs" in help_text
 

@@ -5,7 +5,8 @@ Run by hand: ``python tests/benchmarks/bench_start.py [--runs N] [--against TREE
 Runs, interleaved (one of each in turn, ``--runs`` rounds), the baseline ``python -c "import
 matplotlib.pyplot"`` and one impact case (``examples/impact/nonlinear-target.yaml``) with
 ``--format md,html``, ``--format none`` and ``--json --format none``, and prints for each the
-median wall time and CPU time (user + system of the child) as ratios to the baseline's. With
+median wall time and CPU time (user + system of the child) as ratios to the baseline's, and
+the ratio of the least CPU times (the run least slowed by other load). With
 ``--against TREE`` (another checkout of the project, such as the main branch's) the same
 runs of that tree's code (``PYTHONPATH=TREE``) are interleaved too, so that a change is
 measured against what it changes in one run.
@@ -36,11 +37,16 @@ ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "impact" / "nonlinear-target.yaml"
 
 
+NEUTRAL = tempfile.mkdtemp(prefix="bench-cwd-")
+"""The runs' working folder: ``python -m`` puts the working folder first on the path, so a run
+from a checkout would import that checkout's package whatever ``PYTHONPATH`` says."""
+
+
 def timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
     """Wall and CPU time (user + system of the child) of one run."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    subprocess.run(cmd, check=True, capture_output=True, env=env)
+    subprocess.run(cmd, check=True, capture_output=True, env=env, cwd=NEUTRAL)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
@@ -80,14 +86,22 @@ def main() -> None:
                 runs[(tree, name)].append(timed(cmd, tree_env))
     base_wall = statistics.median(w for w, _ in runs[("baseline", "")])
     base_cpu = statistics.median(c for _, c in runs[("baseline", "")])
-    print(f"baseline: import matplotlib.pyplot  wall {base_wall * 1e3:6.0f} ms  cpu {base_cpu * 1e3:6.0f} ms")
+    base_min = min(c for _, c in runs[("baseline", "")])
+    print(
+        f"baseline: import matplotlib.pyplot  wall {base_wall * 1e3:6.0f} ms  cpu {base_cpu * 1e3:6.0f} ms"
+        f"  (least cpu {base_min * 1e3:.0f} ms)"
+    )
     for (tree, name), times in runs.items():
         if tree == "baseline":
             continue
         wall = statistics.median(w for w, _ in times)
         cpu = statistics.median(c for _, c in times)
+        least = min(c for _, c in times)
         target = "1.6" if name == "md,html" else "0.6"
-        print(f"{tree:>12s}  {name:22s} wall {wall / base_wall:5.2f}x  cpu {cpu / base_cpu:5.2f}x  (target {target}x)")
+        print(
+            f"{tree:>12s}  {name:22s} wall {wall / base_wall:5.2f}x  cpu {cpu / base_cpu:5.2f}x  "
+            f"least cpu {least / base_min:5.2f}x  (target {target}x)"
+        )
 
 
 if __name__ == "__main__":
