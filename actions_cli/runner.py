@@ -336,8 +336,8 @@ def process(item: tuple[str, str, bytes, dict, tuple[str, ...]]) -> FileResult:
 _LOADED: dict[str, LoadedFile] = {}
 """The files of the run being computed, validated by :func:`run`'s caller (path → file): the
 serial run, and a worker forked from this process, take them from here instead of validating
-the same bytes again (about a twentieth of a file's work); a worker started afresh (spawn)
-finds none and validates its file itself."""
+the same bytes again (about 1.5 ms of a one-case impact file's 0.2 s); a worker started
+afresh (spawn) finds none and validates its file itself."""
 
 
 def _validated(path: str, command: str, source: bytes) -> LoadedFile | None:
