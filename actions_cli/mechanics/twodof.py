@@ -45,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from actions_cli.citations import PAPER, Ref
+from actions_cli.errors import CalculationError
 from actions_cli.formula import formula
 
 __all__ = ["TwoDofPeaks", "dashpot_coefficient", "default_duration", "peaks", "time_history"]
@@ -609,7 +610,7 @@ class _Run:
         self.safe[idx], ahead = _apart_bounds(y, self.p.take(idx))
         self.peak_done[idx], self.t_peak[idx] = ~ahead, np.nan
         self._record(idx, _APART)
-        over = ~ahead & (self.safe[idx] <= 0)
+        over = (~ahead & (self.safe[idx] <= 0)) | self._at_stop(idx, t)  # or the stop time reached at separation
         self._finish(idx[over], t[over], y[over, 2])
 
     def _enter_contact(self, idx, t, y):
@@ -619,6 +620,15 @@ class _Run:
         self.kind[idx], self.t0[idx], self.y0[idx], self.tau[idx] = _CONTACT, t, y, 0.0
         self.contacts[idx] += 1
         self._record(idx, _CONTACT)
+        done = self._at_stop(idx, t)  # the stop time reached at the re-contact itself: no window is left
+        self._finish(idx[done], t[done], y[done, 2])
+
+    def _at_stop(self, idx, t):
+        """Whether an event at ``t`` is at the run's stop time (within a few units in its last place:
+        a window of no length is left, whose search would find the same event again and again)."""
+        stop = self.t_stop[idx]
+        with np.errstate(invalid="ignore"):  # no stop time (inf): never
+            return t >= stop - 8.0 * np.spacing(stop)
 
     def _apart_window(self, idx):
         """Search one window of the apart phase for re-contact and the first target peak."""
@@ -741,6 +751,11 @@ def time_history(m, k, M, K, zeta, v0, t) -> dict[str, np.ndarray]:
         raise ValueError("2DOF time history: sample times must be finite and non-negative")
     _, p = _broadcast(m, k, M, K, zeta, v0)
     run = _Run(p, np.array([t.max()]), record=True).run()
+    if not run.complete[0]:
+        raise CalculationError(
+            f"2DOF time history: the run reached its window limit ({_MAX_WINDOWS}) at t = {run.t_end[0]:.6g} s, "
+            f"before the last sample time {t.max():.6g} s"
+        )
     state, force = _replay(run, p, t.ravel())
     names = ("x_projectile", "x_target", "v_projectile", "v_target")
     out = {name: state[:, j].reshape(t.shape) for j, name in enumerate(names)}

@@ -503,3 +503,25 @@ def test_dashpot_coefficient_formula():
     assert twodof.dashpot_coefficient(0.05, 1.0e8, 2.0e4) == pytest.approx(2 * 0.05 * math.sqrt(2.0e12))
     assert "Figure 9" in twodof.dashpot_coefficient.ref
     assert twodof.dashpot_coefficient.placeholders == ["zeta", "K", "M"]
+
+
+def test_a_time_history_ending_at_the_separation_itself_finishes_there():
+    """The run stops at its last sample time even when an event falls on it to the last bit (the
+    separation here): it ran 20 000 windows of no length before, and now one contact phase."""
+    case = case_from_ratios(5.804715642072467, 2.6443055571417973, 0.0)
+    t_sep = float(twodof.peaks(*case).separation_time)
+    at = twodof.time_history(*case, np.array([t_sep]))
+    near = twodof.time_history(*case, np.array([t_sep * (1 - 1e-12)]))
+    assert at["v_projectile"][0] == pytest.approx(near["v_projectile"][0], rel=1e-9)
+    assert at["v_target"][0] == pytest.approx(near["v_target"][0], rel=1e-9)
+    assert at["contact_force"][0] == 0.0  # separated
+
+
+def test_a_time_history_past_the_window_limit_fails_loudly(monkeypatch):
+    """Samples the run never reached are not extrapolated from its last phase: it raises."""
+    from actions_cli.errors import CalculationError
+
+    case = case_from_ratios(5.0, 0.5, 0.0)
+    monkeypatch.setattr(twodof, "_MAX_WINDOWS", 1)  # the first contact phase only
+    with pytest.raises(CalculationError, match="window limit"):
+        twodof.time_history(*case, np.linspace(0.0, 50.0, 11))
