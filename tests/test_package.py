@@ -107,12 +107,13 @@ def test_appendix_a_has_every_input_verbatim_with_its_hash(examples_pdf):
         assert first in appendix
 
 
-def test_appendix_b_states_the_expectations_met(examples_pdf, examples_check):
+def test_appendix_b_states_the_expectations_met(examples_pdf):
+    """Appendix B counts every expectation the example files state (one line of an ``expect:``
+    block each, counted here from the YAML), all met (tests/test_examples.py checks them)."""
     _, pages, result = examples_pdf
-    counts = re.search(r"checked \d+ files: (\d+) expectations met, (\d+) not met", examples_check.stdout)
-    met, unmet = int(counts[1]), int(counts[2])
-    total = met + unmet
-    assert unmet == 0 and total > 100
+    total = sum(len(case.get("expect", {})) for f in _case_files() for case in yaml.safe_load(f.read_text())["cases"])
+    met = total
+    assert total > 100
     last = pages[-1]
     assert f"{met} of {total} expectations met" in last
     assert "actions-cli 0.1.0" in last
