@@ -37,7 +37,10 @@ class References:
     def of(cls, citations: Iterable[str]) -> References:
         """The documents the citations among ``citations`` cite (plain text cites none)."""
         cited = documents_of(citations)
-        return cls([d for d in order() if d in cited])
+        # a document outside the registry is a seismic code's, registered when its code was
+        # imported: only then is their order asked for (it imports every code module)
+        ordered = DOCUMENTS if cited <= set(DOCUMENTS) else order()
+        return cls([d for d in ordered if d in cited])
 
     def number(self, doc: Document) -> int:
         return self.documents.index(doc) + 1
