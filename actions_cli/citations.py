@@ -24,6 +24,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 
@@ -198,18 +199,16 @@ def document(key: str) -> Document:
     return BY_KEY[key]
 
 
+@lru_cache(maxsize=1)
 def _named_pattern() -> re.Pattern:
+    """A registered document's name in a text (not "AS 1170.4" in "AS 1170.4:2024"): a locator or
+    a text segment that names one must be a Ref instead (checked when a Ref or Cite is built)."""
     return re.compile(
         "|".join(
             rf"(?<![\w.]){re.escape(n)}(?![\w:.–-])"
             for n in sorted({n for d in BY_KEY.values() for n in d.names}, key=len, reverse=True)
         )
     )
-
-
-_NAMED = [_named_pattern()]  # rebuilt by register()
-"""A registered document's name in a text (not "AS 1170.4" in "AS 1170.4:2024"): a locator or a
-text segment that names one must be a Ref instead (checked when a Ref or Cite is built)."""
 
 
 def register(doc: Document) -> Document:
@@ -225,7 +224,7 @@ def register(doc: Document) -> Document:
     if taken:
         raise ValueError(f"register: {sorted(taken)} already name another document")
     BY_KEY[doc.key] = doc
-    _NAMED[0] = _named_pattern()
+    _named_pattern.cache_clear()
     return doc
 
 
@@ -235,7 +234,7 @@ def registered() -> tuple[Document, ...]:
 
 
 def _names_other(text: str, doc: Document | None) -> str | None:
-    for m in _NAMED[0].finditer(text):
+    for m in _named_pattern().finditer(text):
         if doc is None or m.group(0) not in doc.names:
             return m.group(0)
     return None
