@@ -112,12 +112,11 @@ def test_appendix_b_states_the_expectations_met(examples_pdf):
     block each, counted here from the YAML), all met (tests/test_examples.py checks them)."""
     _, pages, result = examples_pdf
     total = sum(len(case.get("expect", {})) for f in _case_files() for case in yaml.safe_load(f.read_text())["cases"])
-    met = total
     assert total > 100
     last = pages[-1]
-    assert f"{met} of {total} expectations met" in last
+    assert f"{total} of {total} expectations met" in last
     assert "actions-cli 0.1.0" in last
-    assert f"{met} of {total} expectations met" in result.stderr
+    assert f"{total} of {total} expectations met" in result.stderr
 
 
 # --------------------------------------------------------------------------- smaller packages
