@@ -81,7 +81,8 @@ def ordered(work: Callable[[T], R], items: Sequence[T], jobs: int) -> Iterator[I
     state = context.Array("b", len(items), lock=False)
     pool = ProcessPoolExecutor(jobs, mp_context=context, initializer=_worker_init, initargs=(state,))
     try:
-        futures = [pool.submit(_call, work, i, item) for i, item in enumerate(items)]
+        with interrupts.workers_starting():  # the workers are forked by the first submit
+            futures = [pool.submit(_call, work, i, item) for i, item in enumerate(items)]
 
         def results() -> Iterator[R]:
             for future in futures:

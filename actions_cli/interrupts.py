@@ -102,9 +102,28 @@ def stop_workers(pool) -> None:
 
 def worker_signals() -> None:
     """In a worker process: Ctrl-C (which a terminal sends to the whole process group) is left
-    to the main process, and SIGTERM ends the worker (the main process cleans up)."""
+    to the main process, and SIGTERM ends the worker (the main process cleans up). The worker
+    was started with Ctrl-C held back (:func:`workers_starting`): it is let through once ignored."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+@contextmanager
+def workers_starting() -> Iterator[None]:
+    """Ctrl-C held back (blocked: delivered when the block ends, not lost) while worker processes
+    are started, which happens in a pool's ``submit``: a worker inherits the block, so a Ctrl-C
+    to the process group cannot reach it before :func:`worker_signals` has set it ignored (it
+    printed the start of a traceback, "Process ForkProcess-2:", when it came in between)."""
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)
 
 
 def isolated(func: Callable[..., R], *args: Any) -> R:
@@ -125,7 +144,9 @@ def isolated(func: Callable[..., R], *args: Any) -> R:
         return func(*args)
     pool = ProcessPoolExecutor(1, mp_context=worker_context(), initializer=worker_signals)
     try:
-        result = pool.submit(func, *args).result()
+        with workers_starting():
+            future = pool.submit(func, *args)
+        result = future.result()
     except BrokenProcessPool:
         raise CalculationError("a worker process died (killed, out of memory, or crashed)") from None
     finally:
