@@ -23,3 +23,23 @@ def test_no_file_cites_the_design_note_or_an_issue_number():
             if CITATION.search(line):
                 found.append(f"{path.relative_to(ROOT)}:{n}: {line.strip()}")
     assert not found, "\n".join(found)
+
+
+CONFLICT = re.compile(r"^(<{7}|>{7})( |$)|^={7}$")
+"""A line git writes into a file whose merge it could not finish."""
+
+
+def test_no_file_holds_an_unresolved_merge():
+    files = [ROOT / "README.md", ROOT / "pyproject.toml"] + [
+        p
+        for folder in FOLDERS
+        for p in (ROOT / folder).rglob("*")
+        if p.suffix in {".py", ".md", ".yaml", ".j2", ".css"}
+    ]
+    found = [
+        f"{path.relative_to(ROOT)}:{n}"
+        for path in files
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1)
+        if CONFLICT.match(line)
+    ]
+    assert not found, "unresolved merge markers at " + ", ".join(found)
