@@ -44,20 +44,33 @@ def read_json(name: str) -> Any:
 
 
 def write_json(name: str, value: Any) -> None:
-    """Write the cache file ``name`` atomically (a temporary, then a rename); a failure is
-    ignored (the cache only saves time)."""
+    """Write the cache file ``name`` atomically (:func:`write_file`); a value that is not JSON
+    is not kept."""
     try:
-        target = folder()
-        target.mkdir(mode=0o700, parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=target)
-    except (OSError, RuntimeError):
+        data = json.dumps(value, allow_nan=False, separators=(",", ":")).encode("utf-8")
+    except (ValueError, TypeError):
         return
+    write_file(name, data)
+
+
+def write_file(name: str, data: bytes) -> bool:
+    """Write ``data`` to the cache file ``name`` (a path under :func:`folder`, whose folders
+    are made) atomically: a temporary file, then a rename. A failure is ignored (the cache
+    only saves time): False."""
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(value, f, allow_nan=False, separators=(",", ":"))
-        os.replace(tmp, target / name)
-    except (OSError, ValueError, TypeError):
+        target = folder() / name
+        target.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    except (OSError, RuntimeError):  # RuntimeError: no home folder to be found
+        return False
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, target)
+        return True
+    except OSError:
         try:
             os.unlink(tmp)
         except OSError:
             pass
+        return False

@@ -6,6 +6,10 @@ import re
 from dataclasses import dataclass
 
 
+QUIET_WARNINGS = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
+"""Warnings that say nothing about a case (library notices): never put on a sheet."""
+
+
 class ProvisionLookupError(ValueError):
     """A value asked of a code table does not exist there (unknown location, class, probability).
 

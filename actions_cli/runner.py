@@ -25,7 +25,7 @@ from typing import Any
 
 from actions_cli import commands, interrupts, slugs, units, yamlio
 from actions_cli.cases.base import CaseFile, file_command, validate_file
-from actions_cli.errors import CalculationError, InputError, Problem, shown
+from actions_cli.errors import QUIET_WARNINGS, CalculationError, InputError, Problem, shown
 from actions_cli.sheet import CaseSheet, Quantity
 
 
@@ -126,9 +126,6 @@ def load_files(paths: list[Path], command: str | None) -> list[LoadedFile]:
     return loaded
 
 
-_QUIET_CATEGORIES = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
-
-
 @contextmanager
 def guarded(case_name: str, figure: str | None = None) -> Iterator[list[str]]:
     """Run a case's calculation (or one of its figures) with its warnings caught, not printed.
@@ -142,7 +139,7 @@ def guarded(case_name: str, figure: str | None = None) -> Iterator[list[str]]:
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            for category in _QUIET_CATEGORIES:
+            for category in QUIET_WARNINGS:
                 warnings.simplefilter("ignore", category)
             yield messages
     except OverflowError:

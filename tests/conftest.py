@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import atexit
 import functools
 import os
+import shutil
+import tempfile
 import textwrap
 from pathlib import Path
 
@@ -11,6 +14,21 @@ import pytest
 from typer.testing import CliRunner
 
 from actions_cli.cli import BLAS_THREADS, app  # imports no numpy
+
+
+def _session_cache() -> None:
+    """One fresh user cache (``XDG_CACHE_HOME``) for the whole run, shared by its processes
+    (pytest-xdist's workers inherit it, as do the CLI processes the tests start): what a test
+    run computes does not depend on what an earlier run, or the user, left in the cache, and
+    nothing is written into the user's. Made by the first process, removed when it ends."""
+    if os.environ.get("ACTIONS_CLI_TEST_CACHE"):
+        return  # a worker: its controller made it
+    folder = tempfile.mkdtemp(prefix="actions-cli-test-cache-")
+    os.environ["ACTIONS_CLI_TEST_CACHE"] = os.environ["XDG_CACHE_HOME"] = folder
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
+
+
+_session_cache()
 
 for _name in BLAS_THREADS:  # as the console entry point does, before numpy is first imported (in
     os.environ.setdefault(_name, "1")  # these processes and in the processes the tests start)
@@ -101,6 +119,15 @@ def problems_of(text: str, command: str | None = None) -> list[str]:
 def cli():
     """Invoke `actions ...` in-process (:func:`invoke`)."""
     return invoke
+
+
+@pytest.fixture
+def drawn_afresh(monkeypatch):
+    """Every figure drawn, none read from the figure cache: for the tests that two drawings of
+    the same figure give the same bytes (the cache would give the first drawing's bytes back)."""
+    from actions_cli.report import figure_cache
+
+    monkeypatch.setenv(figure_cache.SWITCH, "off")
 
 
 @pytest.fixture

@@ -49,6 +49,7 @@ def test_ordered_keeps_the_order_of_the_items():
             assert list(results) == expected
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 @pytest.mark.slow
 @pytest.mark.parametrize("command", ["impact", "pier-collision"])
 def test_jobs_give_the_serial_output_byte_for_byte(tmp_path, cli, command):

@@ -185,6 +185,7 @@ def _sweep_data():
     )  # fmt: skip
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 @pytest.mark.parametrize("i", range(len(INPUTS) + len(FIGURES[sweep])))
 def test_two_renders_give_identical_bytes_without_a_date(i):
     if i < len(INPUTS):

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import shutil
 
+import pytest
 from conftest import EXAMPLES
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 def test_package_with_two_jobs_is_byte_identical_to_serial(cli, tmp_path):
     folder = tmp_path / "cases"
     folder.mkdir()

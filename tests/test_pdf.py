@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 
 import importlib
@@ -14,7 +15,7 @@ from pathlib import Path
 
 import pypdf
 import pytest
-from conftest import EXAMPLES, SECTION4, assert_rejected, pdf_page_texts
+from conftest import EXAMPLES, SECTION4, assert_rejected, computed, pdf_page_texts
 
 from actions_cli import discovery, interrupts, runner
 from actions_cli.citations import PAPER, Ref
@@ -63,6 +64,7 @@ def test_every_page_has_the_header_and_sheet_number(s4_pdf):
         assert "actions-cli 0.1.0" in text and digest in text  # footer: tool, input SHA-256
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 def test_two_runs_give_identical_bytes(tmp_path, cli, s4_pdf):
     assert _pdf(cli, S4, tmp_path / "a") == s4_pdf
 
@@ -133,6 +135,7 @@ def test_user_text_is_not_read_as_typst(tmp_path, cli, case_file):
 # --------------------------------------------------------------------------- formulas to Typst math
 
 
+@functools.lru_cache(maxsize=1)
 def _all_formulas() -> list[str]:
     """The LaTeX of every Formula in the code and of every step and symbol on the example sheets."""
     found = []
@@ -145,20 +148,18 @@ def _all_formulas() -> list[str]:
                 elif isinstance(obj, Piecewise):
                     found += [b.formula.latex for b in obj.branches] + [b.when for b in obj.branches]
     files, _ = discovery.discover([EXAMPLES])
-    for lf in runner.load_files(files, None):
-        for sheet in runner.compute(lf):
+    for path in files:
+        for sheet in computed(path)[1]:
             found += [step_latex(s) for s in sheet.steps] + [i.symbol for i in sheet.inputs]
     return sorted({f for f in found if f and f.strip()})
 
 
-FORMULAS = _all_formulas()
-
-
 def test_every_formula_converts_and_compiles():
-    assert len(FORMULAS) > 300
-    bad = [f for f in FORMULAS if pdf.typst_math(f) is None]
+    formulas = _all_formulas()  # computed here, not when the file is collected (in every worker)
+    assert len(formulas) > 300
+    bad = [f for f in formulas if pdf.typst_math(f) is None]
     assert not bad
-    body = "\n\n".join(f"$ {pdf.typst_math(f)} $" for f in FORMULAS)
+    body = "\n\n".join(f"$ {pdf.typst_math(f)} $" for f in formulas)
     # in a process of its own, as the tool compiles: the compiler leaves threads in the process it
     # runs in, and a later fork of this process (the next test's compile) would wait on their locks
     out = interrupts.isolated(pdf._compile, body.encode(), {})  # raises on any error

@@ -525,6 +525,7 @@ def test_json_contract(tmp_path):
         assert key in results, key
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 def test_deterministic_output(tmp_path):
     path = EXAMPLES / "car-park-column.yaml"
     a, b = tmp_path / "a", tmp_path / "b"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+import pytest
 from conftest import EXAMPLES, SECTION4
 
 from actions_cli.report import render
@@ -85,6 +86,7 @@ def test_heavy_projectile_warning(tmp_path, cli, case_file):
     assert "m/M = 0.5: the projectile is not small compared with the target" in md
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 def test_two_runs_give_identical_bytes(tmp_path, cli):
     src = EXAMPLES / "impact" / "nonlinear-target.yaml"
     a = _run(cli, src, tmp_path / "a")

@@ -433,6 +433,7 @@ def test_result_keys_are_declared():
     assert set(cmd.RESULT_KEYS) - CONTRACT_KEYS == {"impact_reaction_force", "impact_displacement", "governing_action"}
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 def test_four_figures_and_deterministic_output(cli, tmp_path):
     path = EXAMPLES / "seismic" / "melbourne-office.yaml"
     a, b = tmp_path / "a", tmp_path / "b"

@@ -63,6 +63,7 @@ def within(e: expect.Expected, value_si: float) -> bool:
 # ---------------------------------------------------------------------------------------
 
 
+@pytest.mark.usefixtures("drawn_afresh")
 @pytest.mark.slow
 def test_cli_writes_sheets_figures_and_csv_deterministically(cli, tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"

@@ -14,6 +14,7 @@ import numpy as np
 
 from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement, inertia_force
 from actions_cli.mechanics.spectrum import hyperbola_acceleration
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -100,6 +101,7 @@ class ActionDiagramData:
     """Further markers (Δ, A, legend label), for example the 2DOF peak reaction."""
 
 
+@kept
 def impact_action_diagram(data: ActionDiagramData) -> str:
     """Action diagram of an impact case (paper Figures 8 and 13), as SVG text."""
     V, T, Tm, M, design, hard = data.V, data.T, data.Tm, data.M, data.design, data.hard
@@ -190,6 +192,7 @@ def proportional_stiffness(reaction: np.ndarray, displacement: np.ndarray) -> fl
     return K if K > 0 and float(np.max(np.abs(r - K * x))) <= 1e-9 * scale else None
 
 
+@kept
 def time_history_figure(data: TimeHistoryData) -> str:
     """Contact and reaction force against time, the struck body's displacement on a second
     axis (paper Figures 10–11), as SVG text.

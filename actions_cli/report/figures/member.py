@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from actions_cli.mechanics import members
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import CAPACITY, DEMAND, GREY, SOFT, new_figure, set_limits, styled, to_svg
 
 
@@ -30,6 +31,7 @@ class MemberShapesData:
     lumped: Sequence[tuple[float, float]] = ()
 
 
+@kept
 def member_shapes_figure(data: MemberShapesData) -> str:
     """ψ(x) (static, Rayleigh) and φ₁(x)/φ₁(a) (fundamental mode) along the member, as SVG."""
     x = np.linspace(0.0, data.L, 241)

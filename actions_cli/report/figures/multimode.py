@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import CAPACITY, CURVE_COLORS, DEMAND, GREY, new_figure, styled, to_svg
 
 
@@ -30,6 +31,7 @@ class EnvelopesData:
     x_label: str = "position along the member from the first support, x (m)"
 
 
+@kept
 def envelopes_figure(data: EnvelopesData) -> str:
     """Two panels: M(x) and V(x), the multi-mode envelope (band) and the equivalent static diagram."""
     with styled():
@@ -63,6 +65,7 @@ class HistoriesData:
     supports: tuple[str, ...] = ()  # the supports' names, from the first ("base", "top"); default "support j"
 
 
+@kept
 def histories_figure(data: HistoriesData) -> str:
     """The contact force and every support reaction against time."""
     with styled():

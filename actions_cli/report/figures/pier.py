@@ -23,6 +23,7 @@ import numpy as np
 
 from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement
 from actions_cli.report.figures.impact import demand_curve
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     CODE_STYLES,
@@ -82,6 +83,7 @@ class PierDiagramData:
     """The model labelled as the design point."""
 
 
+@kept
 def pier_action_diagram(data: PierDiagramData) -> str:
     """Action diagram of a pier collision: demand (Eq. 3 capped at 2πV/Tm), capacity line
     A = (2π/T)²Δ, and each model's force F as the point (F/K, F/M) on the capacity line."""
@@ -176,6 +178,7 @@ class DesignChartData:
     """(speed m/s, force N) where this vehicle's curve meets a code load."""
 
 
+@kept
 def design_chart(data: DesignChartData) -> str:
     """Design force against impact speed, one curve per vehicle mass, code loads as lines."""
     masses, speeds, forces, case_mass = data.masses, data.speeds, data.forces, data.case_mass

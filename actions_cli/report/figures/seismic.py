@@ -20,6 +20,7 @@ from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 from actions_cli.constants import STANDARD_GRAVITY as G
 from actions_cli.mechanics.spectrum import rsa_from_rsd, rsd_from_rsa
 from actions_cli.report.figures.impact import demand_curve
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -96,6 +97,7 @@ def _compare(ax, c: SpectrumCurves, key: str, x, scale: float = 1.0) -> None:
         ax.plot(x, getattr(cmp, key) * scale, color=GREY, ls="--", lw=1.1, label=literal(cmp.label))
 
 
+@kept
 def rsa_figure(c: SpectrumCurves) -> str:
     """RSA(T) in g against period (paper Figure 1a)."""
     with styled():
@@ -126,6 +128,7 @@ def rsa_figure(c: SpectrumCurves) -> str:
         return to_svg(fig)
 
 
+@kept
 def rsv_figure(c: SpectrumCurves) -> str:
     """RSV(T) in mm/s on log–log axes (paper Figure 1b): three straight segments."""
     with styled():
@@ -153,6 +156,7 @@ def rsv_figure(c: SpectrumCurves) -> str:
         return to_svg(fig)
 
 
+@kept
 def rsd_figure(c: SpectrumCurves) -> str:
     """RSD(T) in mm against period (paper Figure 1c)."""
     with styled():
@@ -186,6 +190,7 @@ def _radial(ax, period: float, x_end_m: float, color: str, label: str, ls: str =
     ax.plot(x * 1e3, rsa_from_rsd(x, period) / G, color=color, ls=ls, lw=lw, label=label)
 
 
+@kept
 def action_diagram(c: SpectrumCurves) -> str:
     """RSA (g) against RSD (mm) along the spectrum, with radial lines for T_c1, T_c2 (Figure 1d)."""
     with styled():
@@ -216,6 +221,7 @@ def action_diagram(c: SpectrumCurves) -> str:
         return to_svg(fig)
 
 
+@kept
 def unified_diagram(
     c: SpectrumCurves, *, unified: UnifiedView, ductility: float, performance: float, base_label: str | None = None
 ) -> str:

@@ -14,6 +14,7 @@ import numpy as np
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.mechanics.spectrum import TrilinearSpectrum, rsa_from_rsd, rsd_from_rsa, rsv_from_rsa
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -66,6 +67,7 @@ class SpectrumCurves:
     code_label: str = ""
 
 
+@kept
 def time_history_figure(h: TimeHistory) -> str:
     """Acceleration, velocity and displacement of the excitation against time (Figures 2, 4)."""
     with styled():
@@ -139,11 +141,13 @@ def _linear_figure(c: SpectrumCurves, kind: str, scale: float, ylabel: str, lege
         return to_svg(fig)
 
 
+@kept
 def rsa_figure(c: SpectrumCurves) -> str:
     """RSA(T) (paper Figures 3a, 5a)."""
     return _linear_figure(c, "rsa", 1.0, "spectral acceleration RSA (m/s²)", "upper right")
 
 
+@kept
 def rsv_figure(c: SpectrumCurves) -> str:
     """RSV(T) on log–log axes (paper Figures 3b, 5b): the tri-linear model is three lines."""
     with styled():
@@ -170,6 +174,7 @@ def rsv_figure(c: SpectrumCurves) -> str:
         return to_svg(fig)
 
 
+@kept
 def rsd_figure(c: SpectrumCurves) -> str:
     """RSD(T) (paper Figures 3c, 5c)."""
     return _linear_figure(c, "rsd", 1e3, "spectral displacement RSD (mm)", "lower right")
@@ -210,6 +215,7 @@ def _ad_axes(ax, curves: list[tuple[SpectrumCurves, str]], code: SpectrumCurves 
     ax.set_ylabel("spectral acceleration RSA (m/s²)")
 
 
+@kept
 def ad_figure(c: SpectrumCurves) -> str:
     """The acceleration–displacement diagram with radial period lines (Figures 3d, 5d)."""
     with styled():
@@ -221,6 +227,7 @@ def ad_figure(c: SpectrumCurves) -> str:
         return to_svg(fig)
 
 
+@kept
 def comparison_figure(ground: SpectrumCurves, collision: SpectrumCurves) -> str:
     """A ground and a collision pulse in the four formats on one page (the paper's Figure 6)."""
     with styled():

@@ -8,6 +8,7 @@ import numpy as np
 
 from actions_cli.mechanics.impact import hard_acceleration, hard_displacement
 from actions_cli.mechanics.spectrum import hyperbola_acceleration
+from actions_cli.report.figure_cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
@@ -24,6 +25,7 @@ if TYPE_CHECKING:
     from actions_cli.commands.impact.sweep import SweepData
 
 
+@kept
 def action_diagram(data: SweepData) -> str:
     """2DOF points (Δ, R/M) per Tm against the simplified generalised line (Figure 12)."""
     with styled():
@@ -62,6 +64,7 @@ def action_diagram(data: SweepData) -> str:
         return to_svg(fig)
 
 
+@kept
 def acceleration_spectrum(data: SweepData) -> str:
     """Acceleration demand R/M against the target period for each Tm (Figure 14a)."""
     with styled():
@@ -81,6 +84,7 @@ def acceleration_spectrum(data: SweepData) -> str:
         return to_svg(fig)
 
 
+@kept
 def force_ratio(data: SweepData) -> str:
     """Peak reaction / peak contact force against T/Tm (Figure 14b)."""
     with styled():
@@ -98,6 +102,7 @@ def force_ratio(data: SweepData) -> str:
         return to_svg(fig)
 
 
+@kept
 def displacement_spectrum(data: SweepData) -> str:
     """Peak target displacement against T for each Tm, with Δ = V·T/2π (Figure 15)."""
     with styled():

@@ -1,0 +1,280 @@
+"""Figures kept between runs: a figure drawn before, from the same data by the same code in
+the same drawing environment, is read back from the user cache instead of drawn again.
+
+Drawing is most of the time of a report (about a tenth of a second a figure), and a batch
+run again after one case changed draws every other case's figures as before. A figure
+function decorated with :func:`kept` is keyed on:
+
+* its data, every value exactly (floats by their bits, arrays by dtype, shape and bytes,
+  dataclasses field by field): data holding anything else (a callable, a pydantic model)
+  is drawn every time and never kept;
+* the code: the text of every module of the package (a figure depends on its module, the
+  house style and layout, and the methods of its data), so an edited or upgraded tool
+  draws again;
+* the drawing environment: the Python, numpy and matplotlib versions and the matplotlib
+  configuration that can change a figure (the ``matplotlibrc`` files matplotlib reads and
+  its font list).
+
+A figure whose drawing raised a warning (which goes on the sheet) is not kept, so a later
+run draws it again and warns again. Each entry carries a SHA-256 checksum of its text: an
+entry that does not match is ignored. ``ACTIONS_CLI_FIGURE_CACHE=off`` turns the cache off
+(every figure is drawn, nothing is kept). The files live in ``figures/`` of the tool's
+cache folder (:func:`actions_cli.cache.folder`), are written atomically and are pruned,
+oldest first, past :data:`LIMIT_BYTES`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import functools
+import hashlib
+import os
+import struct
+import sys
+import warnings
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from actions_cli import cache
+from actions_cli.errors import QUIET_WARNINGS
+
+FORMAT = "actions-cli figure 1"
+"""The first line of an entry, before its checksum: entries of another format are ignored."""
+
+LIMIT_BYTES = 256 * 2**20
+"""Size of the figure cache past which the entries used longest ago are removed."""
+
+SWITCH = "ACTIONS_CLI_FIGURE_CACHE"
+"""The environment variable that turns the cache off (``off``, ``0``, ``no`` or ``false``)."""
+
+
+class _NotKeyable(Exception):
+    """The data of a figure holds a value that cannot be keyed exactly."""
+
+
+def enabled() -> bool:
+    """Whether figures are read from and kept in the cache (:data:`SWITCH`)."""
+    return os.environ.get(SWITCH, "").strip().lower() not in {"off", "0", "no", "false"}
+
+
+def encode(value: Any, out: list[bytes]) -> None:
+    """Append an exact, unambiguous byte form of ``value`` to ``out`` (each part tagged and
+    length-prefixed), or raise :class:`_NotKeyable`."""
+    if value is None or isinstance(value, bool):
+        out.append(b"N" if value is None else b"T" if value else b"F")
+    elif type(value).__module__ == "numpy":  # arrays and numpy scalars, with their dtype
+        _array(value, out)
+    elif isinstance(value, enum.Enum):
+        _type(value, out)
+        encode(value.value, out)
+    elif isinstance(value, float):
+        out.append(b"f" + struct.pack("<d", value))
+    elif isinstance(value, int):
+        text = str(int(value)).encode()
+        out.append(b"i%d:" % len(text) + text)
+    elif isinstance(value, str):
+        text = value.encode("utf-8", "surrogatepass")
+        out.append(b"s%d:" % len(text) + text)
+    elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+        _type(value, out)
+        fields = dataclasses.fields(value)
+        out.append(b"D%d:" % len(fields))
+        for field in fields:
+            encode(field.name, out)
+            encode(getattr(value, field.name), out)
+    elif isinstance(value, (tuple, list)):
+        _type(value, out)
+        out.append(b"L%d:" % len(value))
+        for item in value:
+            encode(item, out)
+    elif isinstance(value, dict):
+        items = []
+        for k, v in value.items():
+            part: list[bytes] = []
+            encode(k, part)
+            encode(v, part)
+            items.append(b"".join(part))
+        out.append(b"M%d:" % len(items) + b"".join(sorted(items)))
+    else:
+        raise _NotKeyable(type(value).__qualname__)
+
+
+def _type(value: Any, out: list[bytes]) -> None:
+    name = f"{type(value).__module__}.{type(value).__qualname__}".encode()
+    out.append(b"t%d:" % len(name) + name)
+
+
+def _array(value: Any, out: list[bytes]) -> None:
+    import numpy as np
+
+    array = np.asarray(value)
+    if array.dtype.hasobject:
+        raise _NotKeyable("an array of objects")
+    data = np.ascontiguousarray(array).tobytes()
+    head = f"{array.dtype.str}{array.shape}".encode()
+    out.append(b"a%d:" % len(head) + head + b"%d:" % len(data) + data)
+
+
+def _package_root() -> Path:
+    return Path(__file__).resolve().parents[1]
+
+
+@functools.lru_cache(maxsize=1)
+def _code() -> str:
+    """A digest of the text of every module of the package (read once a process)."""
+    root = _package_root()
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        try:
+            data = path.read_bytes()
+        except OSError:
+            data = b"?"
+        name = path.relative_to(root).as_posix().encode()
+        h.update(b"%d:%s%d:" % (len(name), name, len(data)))
+        h.update(data)
+    return h.hexdigest()
+
+
+def _file_state(path: Path) -> str:
+    """A file's identity for the key: its size and modification time, or that it is absent."""
+    try:
+        st = path.stat()
+    except OSError:
+        return f"{path}:-"
+    return f"{path}:{st.st_size}:{st.st_mtime_ns}"
+
+
+def _package_file(package: str, name: str) -> bytes:
+    """The bytes of a file next to an installed package's ``__init__`` (found, not imported)."""
+    from importlib.util import find_spec
+
+    spec = find_spec(package)
+    if spec is None or not spec.origin:
+        return b"-"
+    try:
+        return (Path(spec.origin).parent / name).read_bytes()
+    except OSError:
+        return b"-"
+
+
+@functools.lru_cache(maxsize=1)
+def _environment() -> str:
+    """What besides the code and the data can change a drawn figure: the Python, numpy and
+    matplotlib versions, the ``matplotlibrc`` files matplotlib reads (in its own order: the
+    working folder, ``$MATPLOTLIBRC``, the configuration folder, its defaults) and the font
+    list it chooses fonts from."""
+    home = Path.home()
+    config = Path(
+        os.environ.get("MPLCONFIGDIR") or Path(os.environ.get("XDG_CONFIG_HOME") or home / ".config") / "matplotlib"
+    )
+    fonts = Path(
+        os.environ.get("MPLCONFIGDIR") or Path(os.environ.get("XDG_CACHE_HOME") or home / ".cache") / "matplotlib"
+    )
+    rc = [Path.cwd() / "matplotlibrc", config / "matplotlibrc"]
+    if os.environ.get("MATPLOTLIBRC"):
+        given = Path(os.environ["MATPLOTLIBRC"])
+        rc += [given, given / "matplotlibrc"]
+    try:
+        font_lists = sorted(fonts.glob("fontlist-*.json"))
+    except OSError:
+        font_lists = []
+    parts = [
+        sys.version,
+        _package_file("numpy", "version.py").decode("utf-8", "replace"),
+        _package_file("matplotlib", "_version.py").decode("utf-8", "replace"),
+        hashlib.sha256(_package_file("matplotlib", "mpl-data/matplotlibrc")).hexdigest(),
+        *(_file_state(p) for p in rc),
+        *(_file_state(p) for p in font_lists),
+    ]
+    return "\n".join(parts)
+
+
+def key(draw: Callable[..., str], args: tuple, kwargs: dict) -> str | None:
+    """The cache key of ``draw(*args, **kwargs)``, or None where the data cannot be keyed."""
+    out: list[bytes] = []
+    try:
+        encode(list(args), out)
+        encode(dict(kwargs), out)
+    except _NotKeyable:
+        return None
+    h = hashlib.sha256()
+    for part in (FORMAT, f"{draw.__module__}.{draw.__qualname__}", _code(), _environment()):
+        data = part.encode()
+        h.update(b"%d:" % len(data) + data)
+    h.update(b"".join(out))
+    return h.hexdigest()
+
+
+def _folder() -> Path:
+    return cache.folder() / "figures"
+
+
+def read(name: str) -> str | None:
+    """The text kept under ``name``, or None if it is missing, of another format or does not
+    match its checksum."""
+    path = _folder() / f"{name}.svg"
+    try:
+        data = path.read_bytes()
+    except (OSError, RuntimeError):  # RuntimeError: no home folder to be found
+        return None
+    head, _, body = data.partition(b"\n")
+    if head != f"{FORMAT} {hashlib.sha256(body).hexdigest()}".encode():
+        return None
+    try:
+        os.utime(path)  # used now: pruned last
+        return body.decode("utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
+def write(name: str, text: str) -> None:
+    """Keep ``text`` under ``name`` (atomically, :func:`actions_cli.cache.write_file`); a failure
+    is ignored."""
+    body = text.encode("utf-8")
+    data = f"{FORMAT} {hashlib.sha256(body).hexdigest()}\n".encode() + body
+    if cache.write_file(f"figures/{name}.svg", data) and name.startswith("00"):
+        prune(_folder())  # about one write in 256 looks at the cache's size
+
+
+def prune(folder: Path, limit: int = LIMIT_BYTES) -> None:
+    """Remove the entries used longest ago until the folder holds at most ``limit`` bytes."""
+    try:
+        entries = []
+        for entry in os.scandir(folder):
+            if entry.name.endswith(".svg"):
+                st = entry.stat()
+                entries.append((st.st_mtime_ns, st.st_size, entry.path))
+    except OSError:
+        return
+    total = sum(size for _, size, _ in entries)
+    for _, size, path in sorted(entries):
+        if total <= limit:
+            break
+        try:
+            os.unlink(path)
+            total -= size
+        except OSError:
+            pass
+
+
+def kept(draw: Callable[..., str]) -> Callable[..., str]:
+    """A figure function (data → SVG text) whose figures are kept in the cache (module
+    docstring); what it returns is what ``draw`` returns, byte for byte."""
+
+    @functools.wraps(draw)
+    def figure(*args: Any, **kwargs: Any) -> str:
+        name = key(draw, args, kwargs) if enabled() else None
+        if name is not None and (text := read(name)) is not None:
+            return text
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            text = draw(*args, **kwargs)
+        for w in caught:  # on to the caller (the sheet's warnings), as if not caught here
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno, source=w.source)
+        if name is not None and not any(not issubclass(w.category, QUIET_WARNINGS) for w in caught):
+            write(name, text)
+        return text
+
+    return figure
