@@ -125,7 +125,7 @@ def cli():
 def drawn_afresh(monkeypatch):
     """Every figure drawn, none read from the figure cache: for the tests that two drawings of
     the same figure give the same bytes (the cache would give the first drawing's bytes back)."""
-    from actions_cli.report import figure_cache
+    from actions_cli.report.figures import cache as figure_cache
 
     monkeypatch.setenv(figure_cache.SWITCH, "off")
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from conftest import EXAMPLES
 
-from actions_cli.report import figure_cache as fc
+from actions_cli.report.figures import cache as fc
 
 CALLS: list[object] = []
 

@@ -5,7 +5,10 @@
 * :mod:`.impact`: the impact action diagram and the 2DOF time history (also drawn for piers);
 * :mod:`.sweep`: the design-chart sweep of the impact command;
 * :mod:`.pier`: the pier-collision action diagram and design chart;
-* :mod:`.seismic`: the four spectrum formats of the paper's Figure 1 and the unified view.
+* :mod:`.seismic`: the four spectrum formats of the paper's Figure 1 and the unified view;
+* :mod:`.cache`: figures kept between runs (each figure function is decorated with
+  :func:`~.cache.kept`), read back instead of drawn again when data, code and drawing
+  environment are the same.
 
 Import a figure from
 its module; the names below are re-exported so that ``from actions_cli.report.figures import

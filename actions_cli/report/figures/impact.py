@@ -14,7 +14,7 @@ import numpy as np
 
 from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement, inertia_force
 from actions_cli.mechanics.spectrum import hyperbola_acceleration
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,

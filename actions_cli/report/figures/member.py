@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from actions_cli.mechanics import members
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import CAPACITY, DEMAND, GREY, SOFT, new_figure, set_limits, styled, to_svg
 
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import CAPACITY, CURVE_COLORS, DEMAND, GREY, new_figure, styled, to_svg
 
 

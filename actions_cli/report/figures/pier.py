@@ -23,7 +23,7 @@ import numpy as np
 
 from actions_cli.mechanics.impact import capacity_acceleration, hard_acceleration, hard_displacement
 from actions_cli.report.figures.impact import demand_curve
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     CODE_STYLES,

@@ -20,7 +20,7 @@ from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 from actions_cli.constants import STANDARD_GRAVITY as G
 from actions_cli.mechanics.spectrum import rsa_from_rsd, rsd_from_rsa
 from actions_cli.report.figures.impact import demand_curve
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,

@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.mechanics.spectrum import TrilinearSpectrum, rsa_from_rsd, rsd_from_rsa, rsv_from_rsa
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,

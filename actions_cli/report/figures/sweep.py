@@ -8,7 +8,7 @@ import numpy as np
 
 from actions_cli.mechanics.impact import hard_acceleration, hard_displacement
 from actions_cli.mechanics.spectrum import hyperbola_acceleration
-from actions_cli.report.figure_cache import kept
+from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
     CAPACITY,
     DEMAND,
