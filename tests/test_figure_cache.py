@@ -171,16 +171,24 @@ def test_pruning_removes_the_entries_used_longest_ago(tmp_path):
         ("spectrum", "spectrum/paper-section3-pulses.yaml"),
     ],
 )
-def test_reports_from_kept_figures_are_the_reports_drawn_afresh(cli, tmp_path, monkeypatch, command, example):
-    """The same example written with every figure drawn (cache off), with the figures drawn and
-    kept (an empty cache), and with every figure read back: the same bytes, every file."""
+def test_reports_from_kept_figures_are_the_reports_drawn(cli, tmp_path, monkeypatch, command, example):
+    """An example written with an empty cache (every figure drawn, and kept), then again with
+    nothing drawn (matplotlib's layout made to fail): the same bytes, every file."""
+    from actions_cli.report.figures import layout
+
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.delenv(fc.SWITCH, raising=False)
     trees = []
-    for run, switch in (("afresh", "off"), ("kept", "on"), ("read", "on")):
-        monkeypatch.setenv(fc.SWITCH, switch)
+    for run in ("drawn", "read"):
         out = tmp_path / run
         assert cli(command, EXAMPLES / example, "-o", out, "--quiet").exit_code == 0
         trees.append({p.relative_to(out).as_posix(): p.read_bytes() for p in out.rglob("*") if p.is_file()})
-    assert trees[0] == trees[1] == trees[2]
-    assert sum(name.endswith(".svg") for name in trees[0]) >= 2
-    assert len(list((tmp_path / "cache" / "actions-cli" / "figures").glob("*.svg"))) >= 2
+
+        def not_drawn(fig):
+            raise AssertionError("a figure was drawn, not read from the cache")
+
+        monkeypatch.setattr(layout, "fit", not_drawn)
+    assert trees[0] == trees[1]
+    svgs = {name for name in trees[0] if name.endswith(".svg")}
+    assert len(svgs) >= 2
+    assert len(list((tmp_path / "cache" / "actions-cli" / "figures").glob("*.svg"))) == len(svgs)
