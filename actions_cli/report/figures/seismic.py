@@ -15,13 +15,13 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.constants import STANDARD_GRAVITY as G
 from actions_cli.mechanics.spectrum import rsa_from_rsd, rsd_from_rsa
 from actions_cli.report.figures.impact import demand_curve
 from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
+    plain_log_ticks,
     CAPACITY,
     DEMAND,
     GREY,
@@ -148,10 +148,7 @@ def rsv_figure(c: SpectrumCurves) -> str:
         ax.set_ylabel("spectral velocity RSV (mm/s)")
         ax.grid(True, which="both", lw=0.4)
         # plain numbers (0.1, 1, 10) rather than mathtext powers: easier to read, faster to draw
-        for axis in (ax.xaxis, ax.yaxis):
-            axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-            axis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
-            axis.set_minor_formatter(NullFormatter())
+        plain_log_ticks(ax)
         ax.legend(loc="lower right")
         return to_svg(fig)
 

@@ -11,11 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from actions_cli.mechanics.spectrum import TrilinearSpectrum, rsa_from_rsd, rsd_from_rsa, rsv_from_rsa
 from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
+    plain_log_ticks,
     CAPACITY,
     DEMAND,
     GREY,
@@ -164,10 +164,7 @@ def rsv_figure(c: SpectrumCurves) -> str:
             ax, x=(float(c.periods[0]), float(c.periods[-1])), y=(0.5 * low * 1e3, 3.0 * _top(c.psv, fit, code) * 1e3)
         )
         ax.grid(True, which="both", lw=0.4)
-        for axis in (ax.xaxis, ax.yaxis):
-            axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-            axis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
-            axis.set_minor_formatter(NullFormatter())
+        plain_log_ticks(ax)
         ax.set_xlabel("natural period T (s)")
         ax.set_ylabel("spectral velocity RSV (mm/s)")
         ax.legend(loc="lower right")
@@ -250,9 +247,7 @@ def comparison_figure(ground: SpectrumCurves, collision: SpectrumCurves) -> str:
         d.set_ylabel("RSD (mm)")
         for ax in (a, v, d):
             ax.set_xlabel("T (s)")
-        for axis in (v.xaxis, v.yaxis):
-            axis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
-            axis.set_minor_formatter(NullFormatter())
+        plain_log_ticks(v, minor_ticks=False)
         handles, labels = a.get_legend_handles_labels()
         fig.legend(handles, labels, loc="outside upper center", fontsize=7)
         ad.set_xlabel("RSD (mm)")

@@ -13,15 +13,16 @@ import io
 import math
 from contextlib import contextmanager
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from cycler import cycler
-from matplotlib import rc_context
-from matplotlib.backends.backend_svg import FigureCanvasSVG
-from matplotlib.figure import Figure
 
 from actions_cli.constants import STANDARD_GRAVITY
 from actions_cli.errors import CalculationError
-from actions_cli.report.figures import layout
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 SVG_DPI = 72
 """Resolution of the figures while they are built: that of SVG output, so that what the
@@ -88,7 +89,11 @@ def sequential_colours(n: int) -> list:
 
 @contextmanager
 def styled():
-    """The house style, applied to figures created inside the block."""
+    """The house style, applied to figures created inside the block (matplotlib is imported
+    here, when a figure is first drawn, not with the figure modules: a figure read from the
+    cache needs none of it)."""
+    from matplotlib import rc_context
+
     with rc_context(STYLE):
         yield
 
@@ -96,6 +101,9 @@ def styled():
 def new_figure(width_in: float = 6.3, height_in: float = 3.9) -> Figure:
     """An empty figure of the given size (inches) on an SVG canvas, at the SVG resolution of 72
     dots per inch; :func:`to_svg` lays it out (:func:`.layout.fit`)."""
+    from matplotlib.backends.backend_svg import FigureCanvasSVG
+    from matplotlib.figure import Figure
+
     fig = Figure(figsize=(width_in, height_in), dpi=SVG_DPI)
     FigureCanvasSVG(fig)
     return fig
@@ -103,6 +111,10 @@ def new_figure(width_in: float = 6.3, height_in: float = 3.9) -> Figure:
 
 def to_svg(fig: Figure) -> str:
     """SVG text of a figure, laid out by :func:`.layout.fit`, deterministic (no date, fixed ids)."""
+    from matplotlib import rc_context
+
+    from actions_cli.report.figures import layout
+
     buf = io.StringIO()
     with rc_context(STYLE):
         if fig.get_layout_engine() is None:
@@ -129,6 +141,19 @@ def set_limits(ax, *, x: tuple[float, float] | None = None, y: tuple[float, floa
                 f"the {axis} axis would run from {lo:.4g} to {hi:.4g}: the values are too large to draw"
             )
         setter(lo, hi)
+
+
+def plain_log_ticks(ax, *, minor_ticks: bool = True) -> None:
+    """Plain numbers (0.1, 1, 10) on both log axes of ``ax`` rather than mathtext powers (easier
+    to read, faster to draw); unlabelled minor ticks at 2 and 5 of each decade unless
+    ``minor_ticks`` is False."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        if minor_ticks:
+            axis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
+        axis.set_minor_formatter(NullFormatter())
 
 
 def add_g_axis(ax) -> None:
