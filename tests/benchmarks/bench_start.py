@@ -4,7 +4,9 @@ Run by hand: ``python tests/benchmarks/bench_start.py [--runs N] [--against TREE
 
 Runs, interleaved (one of each in turn, ``--runs`` rounds), the baseline ``python -c "import
 matplotlib.pyplot"`` and one impact case (``examples/impact/nonlinear-target.yaml``) with
-``--format md,html``, ``--format none`` and ``--json --format none``, and prints for each the
+``--format md,html`` (its figures drawn, as in a first run: ``ACTIONS_CLI_FIGURE_CACHE=off``; and
+read from the figure cache, as in a run of a case met before), ``--format none`` and ``--json
+--format none``, and prints for each the
 median wall time and CPU time (user + system of the child) as ratios to the baseline's, and
 the ratio of the least CPU times (the run least slowed by other load). With
 ``--against TREE`` (another checkout of the project, such as the main branch's) the same
@@ -17,6 +19,7 @@ goes to a temporary ``PYTHONPYCACHEPREFIX`` (written in the warm-up round, so ne
 folders are written to); otherwise every run would compile the package's modules from source
 again (about 0.1 s) and measure that.
 
+The runs use a user cache of their own (``XDG_CACHE_HOME``), filled in the warm-up round.
 Targets: md,html at most 1.6x the baseline; none and --json at most 0.6x. These machines are
 shared and noisy: the numbers are printed, never asserted on.
 """
@@ -60,12 +63,15 @@ def main() -> None:
     py = sys.executable
     out = tempfile.mkdtemp()
     case = [py, "-m", "actions_cli", "impact", str(EXAMPLE), "--jobs", "1"]
-    variants = {
-        "md,html": [*case, "-o", out, "--quiet"],
-        "none": [*case, "-o", out, "--quiet", "--format", "none"],
-        "--json --format none": [*case, "--json", "--format", "none"],
+    drawn = {"ACTIONS_CLI_FIGURE_CACHE": "off"}
+    variants = {  # name: (command, environment added)
+        "md,html figures drawn": ([*case, "-o", out, "--quiet"], drawn),
+        "md,html figures kept": ([*case, "-o", out, "--quiet"], {}),
+        "none": ([*case, "-o", out, "--quiet", "--format", "none"], {}),
+        "--json --format none": ([*case, "--json", "--format", "none"], {}),
     }
     env = dict(os.environ)
+    env["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="bench-cache-")  # the user's cache neither read nor written
     if env.pop("PYTHONDONTWRITEBYTECODE", None):
         env["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="bench-pycache-")
     trees = {"this tree": env}
@@ -77,13 +83,13 @@ def main() -> None:
             runs[(tree, name)] = []
     timed([py, "-c", "import matplotlib.pyplot"], env)  # warm the file cache (and the bytecode)
     for tree_env in trees.values():
-        for cmd in variants.values():
-            timed(cmd, tree_env)
+        for cmd, extra in variants.values():
+            timed(cmd, {**tree_env, **extra})
     for _ in range(args.runs):
         runs[("baseline", "")].append(timed([py, "-c", "import matplotlib.pyplot"], env))
         for tree, tree_env in trees.items():
-            for name, cmd in variants.items():
-                runs[(tree, name)].append(timed(cmd, tree_env))
+            for name, (cmd, extra) in variants.items():
+                runs[(tree, name)].append(timed(cmd, {**tree_env, **extra}))
     base_wall = statistics.median(w for w, _ in runs[("baseline", "")])
     base_cpu = statistics.median(c for _, c in runs[("baseline", "")])
     base_min = min(c for _, c in runs[("baseline", "")])
@@ -97,7 +103,7 @@ def main() -> None:
         wall = statistics.median(w for w, _ in times)
         cpu = statistics.median(c for _, c in times)
         least = min(c for _, c in times)
-        target = "1.6" if name == "md,html" else "0.6"
+        target = "1.6" if name.startswith("md,html") else "0.6"
         print(
             f"{tree:>12s}  {name:22s} wall {wall / base_wall:5.2f}x  cpu {cpu / base_cpu:5.2f}x  "
             f"least cpu {least / base_min:5.2f}x  (target {target}x)"
