@@ -5,7 +5,10 @@ Writes 50 one-case impact files and 20 one-case pier-collision files (varied inp
 soft projectiles, lumped and column piers) into a temporary folder, then runs each batch
 with reports (md,html) serially (`--jobs 1`) and with `--jobs 2`, and prints the wall times
 and the marginal cost per file: (time of the batch − time of a run of one file) / (files − 1),
-so the start-up of the interpreter and the imports are not counted per file.
+so the start-up of the interpreter and the imports are not counted per file. Every figure is
+drawn (``ACTIONS_CLI_FIGURE_CACHE=off``), as in a first run of new cases; a last measurement
+runs the batch again with the figure cache on (a batch re-run after its figures were kept).
+The runs use a user cache of their own (``XDG_CACHE_HOME``).
 
 It prints the speed-up of ``--jobs 2`` over the serial run (serial wall time / --jobs 2 wall
 time, the medians). With ``--against TREE`` (another checkout, such as the main branch's) the
@@ -177,6 +180,16 @@ def bench(command: str, files: list[Path], tmp: Path, trees: dict[str, dict[str,
     for tree, env in trees.items():
         none, none_cpu = run(command, files, tmp / "none", "--format", "none", env=env)
         print(f"  {tree}: --format none {none:.2f} s wall ({none_cpu:.2f} s CPU)")
+    for tree, env in trees.items():  # a batch run again: every figure read from the figure cache
+        kept = {**env, "ACTIONS_CLI_FIGURE_CACHE": "on"}
+        serial = ("--jobs", "1") if jobs[tree] else ()
+        run(command, files, tmp / "fill", *serial, env=kept)
+        alone = statistics.median(run(command, files[:1], tmp / "single", *serial, env=kept)[0] for _ in range(repeat))
+        total = statistics.median(run(command, files, tmp / "kept", *serial, env=kept)[0] for _ in range(repeat))
+        print(
+            f"  {tree}: run again, figures kept: {total:.2f} s wall serial, "
+            f"{(total - alone) / (len(files) - 1):.3f} s marginal per file"
+        )
 
 
 def main() -> None:
@@ -192,6 +205,8 @@ def main() -> None:
         print(f"wrote the batch files under {args.files_only}")
         return
     env = dict(os.environ)
+    env["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="bench-cache-")  # the user's cache neither read nor written
+    env["ACTIONS_CLI_FIGURE_CACHE"] = "off"  # every figure drawn, as in a first run (except where said)
     if env.pop("PYTHONDONTWRITEBYTECODE", None):
         env["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="bench-pycache-")
     trees = {"this tree": env}
