@@ -40,6 +40,13 @@ def warning_drawing(data: Data, category: str) -> str:
     return "<svg>w</svg>"
 
 
+@fc.kept
+def failing_drawing(data: Data) -> str:
+    CALLS.append(data)
+    warnings.warn("overflow in the curve", RuntimeWarning, stacklevel=1)
+    raise ValueError("the axis limits are not finite")
+
+
 @pytest.fixture
 def cache_home(tmp_path, monkeypatch):
     """A fresh user cache, the figure cache on, the call count reset."""
@@ -131,6 +138,15 @@ def test_a_figure_that_warned_warns_again_and_is_not_kept(cache_home):
         warning_drawing(data, "DeprecationWarning")
         warning_drawing(data, "DeprecationWarning")
     assert len(CALLS) == 3
+
+
+def test_a_figure_that_fails_passes_on_its_warnings_and_is_not_kept(cache_home):
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        with pytest.raises(ValueError, match="not finite"):
+            failing_drawing(Data(1.0, np.ones(3)))
+    assert [str(w.message) for w in caught] == ["overflow in the curve"]
+    assert not cache_home.exists()
 
 
 def test_the_switch_turns_the_cache_off(cache_home, monkeypatch):

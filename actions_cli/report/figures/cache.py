@@ -8,9 +8,9 @@ function decorated with :func:`kept` is keyed on:
 * its data, every value exactly (floats by their bits, arrays by dtype, shape and bytes,
   dataclasses field by field): data holding anything else (a callable, a pydantic model)
   is drawn every time and never kept;
-* the code: the text of every module of the package (a figure depends on its module, the
-  house style and layout, and the methods of its data), so an edited or upgraded tool
-  draws again;
+* the code: every file of the package, its modules and its data (a figure depends on its
+  module, the house style and layout, and the methods of its data), so an edited or
+  upgraded tool draws again;
 * the drawing environment: the Python, numpy and matplotlib versions and the matplotlib
   configuration that can change a figure (the ``matplotlibrc`` files matplotlib reads and
   its font list).
@@ -123,10 +123,10 @@ def _package_root() -> Path:
 
 @functools.lru_cache(maxsize=1)
 def _code() -> str:
-    """A digest of the text of every module of the package (read once a process)."""
+    """A digest of every file of the package, its modules and its data (read once a process)."""
     root = _package_root()
     h = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
+    for path in sorted(p for p in root.rglob("*") if "__pycache__" not in p.parts and p.is_file()):
         try:
             data = path.read_bytes()
         except OSError:
@@ -268,11 +268,14 @@ def kept(draw: Callable[..., str]) -> Callable[..., str]:
         name = key(draw, args, kwargs) if enabled() else None
         if name is not None and (text := read(name)) is not None:
             return text
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            text = draw(*args, **kwargs)
-        for w in caught:  # on to the caller (the sheet's warnings), as if not caught here
-            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno, source=w.source)
+        caught: list[warnings.WarningMessage] = []
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                text = draw(*args, **kwargs)
+        finally:  # on to the caller (the sheet's warnings), as if not caught here, raised or not
+            for w in caught:
+                warnings.warn_explicit(w.message, w.category, w.filename, w.lineno, source=w.source)
         if name is not None and not any(not issubclass(w.category, QUIET_WARNINGS) for w in caught):
             write(name, text)
         return text
