@@ -170,6 +170,21 @@ def computed(path: Path) -> tuple:
     return _COMPUTED[path]
 
 
+_RENDERED: dict[tuple, dict] = {}
+
+
+def rendered(path: Path, formats: tuple[str, ...] = ("md", "html")) -> dict:
+    """The report files of a case file (relative path → text; figures too), rendered once in this
+    test process from :func:`computed`, as the CLI renders them before writing."""
+    key = (Path(path).resolve(), formats)
+    if key not in _RENDERED:
+        from actions_cli import runner
+
+        loaded, sheets = computed(path)
+        _RENDERED[key] = runner.render(loaded, sheets, formats)
+    return _RENDERED[key]
+
+
 @pytest.fixture(scope="session")
 def examples_check():
     """`actions check examples --jobs 1`, run once in this test process: click's Result."""

@@ -235,15 +235,6 @@ def test_confidence_tags_are_explained_where_they_appear(tmp_path, cli):
     assert "(Medium)" not in md2 and "A tag (High)" not in md2
 
 
-@pytest.mark.parametrize("path", sorted((EXAMPLES / "impact").glob("*.yaml")), ids=lambda p: p.stem)
-def test_impact_example_sheets_cite_no_unpublished_notes(cli, path, tmp_path):
-    out = tmp_path / "r"
-    assert cli("impact", path, "-o", out).exit_code == 0
-    for name in (f"{path.stem}.md", f"{path.stem}.html"):
-        text = (out / name).read_text(encoding="utf-8").lower()
-        assert "provisions" not in text and "shared/" not in text
-
-
 def test_no_template_cites_unpublished_notes():
     for path in sorted((ROOT / "templates").iterdir()):
         assert "provisions" not in path.read_text(encoding="utf-8").lower(), path.name

@@ -14,7 +14,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLES, ROOT, assert_rejected, one_case
+from conftest import EXAMPLE_FILES, EXAMPLES, ROOT, assert_rejected, computed, one_case, rendered
 
 from actions_cli import runner as rn
 from actions_cli.commands.pier_collision import code_loads as pier_code_loads
@@ -455,18 +455,14 @@ def test_no_citation_of_unpublished_notes(path):
         assert not any(word in text for word in forbidden), f"{path.name}:{n}: {line}"
 
 
-@pytest.mark.parametrize(
-    ("command", "path"),
-    [("pier-collision", p) for p in sorted((EXAMPLES / "pier-collision").glob("*.yaml"))]
-    # the seismic examples without an impact (an impact's own warnings come from `actions impact`)
-    + [("seismic", p) for p in sorted((EXAMPLES / "seismic").glob("*.yaml")) if "impact" not in p.stem],
-    ids=lambda x: getattr(x, "stem", x),
-)
-def test_example_sheets_cite_no_unpublished_notes(cli, command, path, tmp_path):
-    out = tmp_path / "r"
-    assert cli(command, path, "-o", out, "--format", "md").exit_code == 0
-    md = (out / f"{path.stem}.md").read_text(encoding="utf-8").lower()
-    assert "provisions" not in md and "shared" not in md
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: f"{p.parent.name}-{p.stem}")
+def test_no_example_sheet_cites_unpublished_notes(path):
+    """Every example's Markdown and HTML sheets name neither the team's notes on the standards
+    nor their folder (a user has neither)."""
+    files = rendered(path)
+    for name in (f"{path.stem}.md", f"{path.stem}.html"):
+        text = files[name].lower()
+        assert "provisions" not in text and "shared" not in text, name
 
 
 LATEX_IN_TEXT = re.compile(r"\\[A-Za-z]+|\\[,;]|[_^]\{")
@@ -479,7 +475,7 @@ raw ("T\\_C &lt; T \\le T\\_D")."""
     "path", sorted(p for p in EXAMPLES.rglob("*.yaml") if p.name != "package.yaml"), ids=lambda p: p.stem
 )
 def test_no_step_text_of_an_example_is_latex(path):
-    for sheet in rn.compute(rn.load_file(path, None)):
+    for sheet in computed(path)[1]:
         for step in sheet.steps:
             for what, text in (("title", step.title), ("reference", step.reference), ("note", step.note)):
                 assert not LATEX_IN_TEXT.search(text), f"{sheet.name}: step {step.number} {what}: {text!r}"
