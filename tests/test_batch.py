@@ -49,15 +49,18 @@ def test_ordered_keeps_the_order_of_the_items():
             assert list(results) == expected
 
 
-@pytest.mark.usefixtures("drawn_afresh")
 @pytest.mark.slow
 @pytest.mark.parametrize("command", ["impact", "pier-collision"])
-def test_jobs_give_the_serial_output_byte_for_byte(tmp_path, cli, command):
+def test_jobs_give_the_serial_output_byte_for_byte(tmp_path, cli, command, monkeypatch):
+    from actions_cli.report.figures import cache
+
     files = _copy([n for n in BATCH if n.startswith(command + "/")], tmp_path / "in")
     runs = {}
     for jobs in ("1", "2"):
         out = tmp_path / f"out{jobs}"
+        monkeypatch.setenv(cache.SWITCH, "off")  # every figure drawn, in this process and in the workers
         table = cli(command, *files, "-o", out, "--jobs", jobs)
+        monkeypatch.setenv(cache.SWITCH, "on")  # the figures as kept (drawn by the first of these runs)
         as_json = cli(command, *files, "-o", tmp_path / f"json{jobs}", "--jobs", jobs, "--json")
         assert table.exit_code == 0 and as_json.exit_code == 0, table.output
         runs[jobs] = (
