@@ -116,6 +116,18 @@ def test_another_tool_code_or_environment_draws_again(cache_home, monkeypatch):
     assert len(CALLS) == 3
 
 
+def test_matplotlib_settings_changed_in_the_process_draw_again(cache_home):
+    import matplotlib
+
+    data = Data(1.0, np.ones(3))
+    drawing(data)
+    with matplotlib.rc_context({"lines.linewidth": 3.0}):  # as a notebook might set it
+        drawing(data)
+        drawing(data)
+    drawing(data)  # the settings as read again: the first drawing's
+    assert len(CALLS) == 2
+
+
 def test_an_entry_that_does_not_match_its_checksum_is_drawn_again(cache_home):
     data = Data(1.0, np.ones(3))
     text = drawing(data)

@@ -12,8 +12,8 @@ function decorated with :func:`kept` is keyed on:
   module, the house style and layout, and the methods of its data), so an edited or
   upgraded tool draws again;
 * the drawing environment: the Python, numpy and matplotlib versions and the matplotlib
-  configuration that can change a figure (the ``matplotlibrc`` files matplotlib reads and
-  its font list).
+  configuration that can change a figure (the ``matplotlibrc`` files matplotlib reads, its
+  font list, and any of its settings changed in the process, as a notebook may).
 
 A figure whose drawing raised a warning (which goes on the sheet) is not kept, so a later
 run draws it again and warns again. Each entry carries a SHA-256 checksum of its text: an
@@ -165,14 +165,18 @@ def _environment() -> str:
     matplotlib versions, the ``matplotlibrc`` files matplotlib reads (in its own order: the
     working folder, ``$MATPLOTLIBRC``, the configuration folder, its defaults) and the font
     list it chooses fonts from."""
-    home = Path.home()
+    home = Path(os.path.expanduser("~"))  # "~" itself where there is no home: no error
     config = Path(
         os.environ.get("MPLCONFIGDIR") or Path(os.environ.get("XDG_CONFIG_HOME") or home / ".config") / "matplotlib"
     )
     fonts = Path(
         os.environ.get("MPLCONFIGDIR") or Path(os.environ.get("XDG_CACHE_HOME") or home / ".cache") / "matplotlib"
     )
-    rc = [Path.cwd() / "matplotlibrc", config / "matplotlibrc"]
+    try:
+        here = Path.cwd()
+    except OSError:  # the working folder was removed: matplotlib reads no matplotlibrc there either
+        here = Path("-")
+    rc = [here / "matplotlibrc", config / "matplotlibrc"]
     if os.environ.get("MATPLOTLIBRC"):
         given = Path(os.environ["MATPLOTLIBRC"])
         rc += [given, given / "matplotlibrc"]
@@ -191,6 +195,20 @@ def _environment() -> str:
     return "\n".join(parts)
 
 
+def _runtime_style() -> str:
+    """matplotlib settings changed in this process since it read its configuration (by a
+    notebook, say): they can change a figure, so they name it too. None while matplotlib is not
+    loaded, nor where nothing changed, so that such runs share their figures."""
+    mpl = sys.modules.get("matplotlib")
+    if mpl is None or not hasattr(mpl, "rcParamsOrig"):
+        return ""
+    orig = mpl.rcParamsOrig
+    changed = [
+        f"{k}={v!r}" for k, v in dict.items(mpl.rcParams) if not (dict.get(orig, k) is v or dict.get(orig, k) == v)
+    ]
+    return "\n".join(sorted(changed))
+
+
 def key(draw: Callable[..., str], args: tuple, kwargs: dict) -> str | None:
     """The cache key of ``draw(*args, **kwargs)``, or None where the data cannot be keyed."""
     out: list[bytes] = []
@@ -200,7 +218,7 @@ def key(draw: Callable[..., str], args: tuple, kwargs: dict) -> str | None:
     except _NotKeyable:
         return None
     h = hashlib.sha256()
-    for part in (FORMAT, f"{draw.__module__}.{draw.__qualname__}", _code(), _environment()):
+    for part in (FORMAT, f"{draw.__module__}.{draw.__qualname__}", _code(), _environment(), _runtime_style()):
         data = part.encode()
         h.update(b"%d:" % len(data) + data)
     h.update(b"".join(out))
