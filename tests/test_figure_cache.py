@@ -245,3 +245,17 @@ def test_a_report_whose_figures_are_all_kept_imports_no_matplotlib(tmp_path):
     runs = [subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True) for _ in range(2)]
     assert [r.returncode for r in runs] == [0, 0], runs[-1].stderr
     assert [r.stdout.strip() for r in runs] == ["['matplotlib', 'pint']", "[]"]
+
+
+def test_font_lists_key_by_the_fonts_they_name_in_any_order(tmp_path):
+    import json
+
+    a = {"ttflist": [{"fname": "a.ttf", "name": "A"}, {"fname": "b.ttf", "name": "B"}], "afmlist": [], "version": 1}
+    b = {**a, "ttflist": a["ttflist"][::-1]}  # as two processes that made the list at once write it
+    c = {**a, "ttflist": [*a["ttflist"], {"fname": "c.ttf", "name": "C"}]}
+    digests = []
+    for name, fonts in (("a", a), ("b", b), ("c", c)):
+        path = tmp_path / f"fontlist-{name}.json"
+        path.write_text(json.dumps(fonts), encoding="utf-8")
+        digests.append(fc._font_list_digest(path))
+    assert digests[0] == digests[1] != digests[2]

@@ -146,6 +146,23 @@ def _file_state(path: Path) -> str:
     return f"{path}:{st.st_size}:{st.st_mtime_ns}"
 
 
+def _font_list_digest(path: Path) -> str:
+    """A digest of the fonts a matplotlib font list names, in a sorted order: two processes that
+    made the list at once write the same fonts in different orders (and the last one's file is
+    kept), and must key their figures alike."""
+    import json
+
+    try:
+        fonts = json.loads(path.read_bytes())
+    except (OSError, ValueError):
+        return "-"
+    if isinstance(fonts, dict):
+        for name in ("afmlist", "ttflist"):
+            if isinstance(fonts.get(name), list):
+                fonts[name] = sorted(json.dumps(f, sort_keys=True) for f in fonts[name])
+    return hashlib.sha256(json.dumps(fonts, sort_keys=True).encode()).hexdigest()
+
+
 def _package_file(package: str, name: str) -> bytes:
     """The bytes of a file next to an installed package's ``__init__`` (found, not imported)."""
     from importlib.util import find_spec
@@ -157,6 +174,13 @@ def _package_file(package: str, name: str) -> bytes:
         return (Path(spec.origin).parent / name).read_bytes()
     except OSError:
         return b"-"
+
+
+def _font_lists(folder: Path) -> list[Path]:
+    try:
+        return sorted(folder.glob("fontlist-*.json"))
+    except OSError:
+        return []
 
 
 @functools.lru_cache(maxsize=1)
@@ -180,17 +204,18 @@ def _environment() -> str:
     if os.environ.get("MATPLOTLIBRC"):
         given = Path(os.environ["MATPLOTLIBRC"])
         rc += [given, given / "matplotlibrc"]
-    try:
-        font_lists = sorted(fonts.glob("fontlist-*.json"))
-    except OSError:
-        font_lists = []
+    font_lists = _font_lists(fonts)
+    if not font_lists:  # matplotlib's first use here: it makes its font list when loaded, so that
+        import matplotlib.font_manager  # noqa: F401  - every run after this one keys as this one
+
+        font_lists = _font_lists(fonts)
     parts = [
         sys.version,
         _package_file("numpy", "version.py").decode("utf-8", "replace"),
         _package_file("matplotlib", "_version.py").decode("utf-8", "replace"),
         hashlib.sha256(_package_file("matplotlib", "mpl-data/matplotlibrc")).hexdigest(),
         *(_file_state(p) for p in rc),
-        *(_file_state(p) for p in font_lists),
+        *(f"{p.name}:{_font_list_digest(p)}" for p in font_lists),
     ]
     return "\n".join(parts)
 
