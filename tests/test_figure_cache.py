@@ -259,3 +259,20 @@ def test_font_lists_key_by_the_fonts_they_name_in_any_order(tmp_path):
         path.write_text(json.dumps(fonts), encoding="utf-8")
         digests.append(fc._font_list_digest(path))
     assert digests[0] == digests[1] != digests[2]
+
+
+def test_runs_from_other_folders_share_their_figures_and_a_matplotlibrc_there_does_not(
+    cache_home, monkeypatch, tmp_path
+):
+    data = Data(1.0, np.ones(3))
+    for name in ("a", "b"):
+        (tmp_path / name).mkdir()
+        monkeypatch.chdir(tmp_path / name)
+        fc._environment.cache_clear()
+        drawing(data)
+    assert len(CALLS) == 1
+    (tmp_path / "b" / "matplotlibrc").write_text("lines.linewidth: 3\n", encoding="utf-8")
+    fc._environment.cache_clear()
+    drawing(data)
+    assert len(CALLS) == 2
+    fc._environment.cache_clear()

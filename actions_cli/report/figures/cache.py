@@ -138,12 +138,12 @@ def _code() -> str:
 
 
 def _file_state(path: Path) -> str:
-    """A file's identity for the key: its size and modification time, or that it is absent."""
+    """A configuration file's part of the key: a digest of its text, or "-" where there is none
+    (not its path, so that runs from different folders without one share their figures)."""
     try:
-        st = path.stat()
+        return hashlib.sha256(path.read_bytes()).hexdigest()
     except OSError:
-        return f"{path}:-"
-    return f"{path}:{st.st_size}:{st.st_mtime_ns}"
+        return "-"
 
 
 def _font_list_digest(path: Path) -> str:
