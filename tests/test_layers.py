@@ -15,6 +15,7 @@ modules. An exception is listed in :data:`ALLOWED` with its reason.
 from __future__ import annotations
 
 import ast
+import functools
 import itertools
 from pathlib import Path
 
@@ -124,7 +125,9 @@ def _imports(module: str, path: Path, known: set[str]) -> set[str]:
     return out
 
 
+@functools.lru_cache(maxsize=1)
 def _graph() -> dict[str, set[str]]:
+    """Module → the package modules it imports (parsed once a test process; not to be changed)."""
     modules = _modules()
     known = set(modules)
     return {m: _imports(m, p, known) for m, p in modules.items()}

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import functools
 import importlib
 import pickle
 from pathlib import Path
@@ -186,8 +187,10 @@ ONLY_GIVEN: dict[str, set[str]] = {"pier-collision": {"as1170.1"}}
 ``reference:``, read by :func:`actions_cli.citations.given_reference`)."""
 
 
+@functools.cache
 def _named_in_source(module_name: str) -> dict[Document, str]:
-    """The documents a module's source cites: every ``Ref(DOCUMENT, …)`` it builds."""
+    """The documents a module's source cites: every ``Ref(DOCUMENT, …)`` it builds (parsed once a
+    test process; not to be changed)."""
     module = importlib.import_module(module_name)
     tree = ast.parse(Path(module.__file__).read_text(encoding="utf-8"))
     found: dict[Document, str] = {}
