@@ -32,8 +32,8 @@ def registry() -> pint.UnitRegistry:
 
     Building pint's registry from its definition file takes ~0.2 s; pint's own on-disk
     cache (in the tool's cache folder, :func:`actions_cli.cache.folder`) cuts that to
-    ~0.02 s. When the cache cannot be used (a read-only home, say) the registry is built
-    without it.
+    ~0.02 s. When the cache cannot be used (a read-only home, a file another run is still
+    writing, a damaged file) the registry is built without it.
     """
     import pint
 
@@ -41,7 +41,9 @@ def registry() -> pint.UnitRegistry:
 
     try:
         ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True, cache_folder=str(cache.folder() / "pint"))
-    except (OSError, RuntimeError):
+    except Exception:  # noqa: BLE001 - no cache to be had (a read-only home), one that another process is
+        # writing (pint writes its cache in place: a run started at the same time reads half a pickle) or a
+        # damaged one: unpickling raises whatever it met, and the registry is built without the cache
         ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
     ureg.formatter.default_format = "~"
     return ureg

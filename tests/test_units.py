@@ -322,3 +322,24 @@ def test_without_its_source_the_cache_is_not_used(fresh_cache, monkeypatch):
     assert units.parse("36 km/h", "velocity") == 10.0
     units.remember()
     assert not fresh_cache.exists() or not list(fresh_cache.glob("units-*.json"))
+
+
+def test_a_pint_cache_another_run_is_still_writing_is_not_read(tmp_path):
+    """pint writes its registry cache in place, so a run that starts while another writes it reads
+    half a pickle (two test workers starting at once did): the registry is then built without it."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path / "cache")}
+    script = "from actions_cli import units\nprint(units.parse('36 km/h', 'velocity'))\n"
+    runs = [subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=120)]
+    pickles = list((tmp_path / "cache" / "actions-cli" / "pint").glob("*.pickle"))
+    assert pickles  # pint kept its registry there
+    for path in pickles:
+        path.write_bytes(b"")  # as another run leaves it between making the file and writing it
+    for path in (tmp_path / "cache" / "actions-cli").glob("units-*.json"):
+        path.unlink()  # so that pint is asked
+    runs.append(subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=120))
+    assert [r.returncode for r in runs] == [0, 0], runs[-1].stderr
+    assert [r.stdout.strip() for r in runs] == ["10.0", "10.0"]
