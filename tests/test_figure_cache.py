@@ -224,8 +224,8 @@ def test_reports_from_kept_figures_are_the_reports_drawn(cli, tmp_path, monkeypa
 
 def test_a_report_whose_figures_are_all_kept_imports_no_matplotlib(tmp_path):
     """The figure modules import matplotlib only to draw: a run that reads every figure from
-    the cache (the second run below; matplotlib's font list made before the first, as it is once
-    a machine) does not load it."""
+    the cache (the second run below, in a new matplotlib configuration folder: the first run
+    makes its font list) does not load it."""
     import os
     import subprocess
     import sys
@@ -240,8 +240,6 @@ def test_a_report_whose_figures_are_all_kept_imports_no_matplotlib(tmp_path):
         "try:\n    main()\nexcept SystemExit as exc:\n    assert not exc.code, exc.code\n"
         "print(sorted(m for m in ('matplotlib', 'pint') if m in sys.modules))\n"
     )
-    fonts = subprocess.run([sys.executable, "-c", "import matplotlib.font_manager"], env=env, capture_output=True)
-    assert fonts.returncode == 0, fonts.stderr
     runs = [subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True) for _ in range(2)]
     assert [r.returncode for r in runs] == [0, 0], runs[-1].stderr
     assert [r.stdout.strip() for r in runs] == ["['matplotlib', 'pint']", "[]"]
