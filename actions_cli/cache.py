@@ -25,14 +25,15 @@ def folder() -> Path:
     return Path(base) / "actions-cli"
 
 
-def digest(*parts: str | bytes) -> str:
-    """A short hex digest of ``parts`` (each length-prefixed, so that no two lists collide)."""
+def digest(*parts: str | bytes, length: int = 16) -> str:
+    """A hex digest of ``parts`` (SHA-256, each part length-prefixed, so that no two lists
+    collide), its first ``length`` digits (64 for all of it)."""
     h = hashlib.sha256()
     for part in parts:
         data = part.encode() if isinstance(part, str) else part
         h.update(f"{len(data)}:".encode())
         h.update(data)
-    return h.hexdigest()[:16]
+    return h.hexdigest()[:length]
 
 
 def read_json(name: str) -> Any:

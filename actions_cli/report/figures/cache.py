@@ -125,19 +125,17 @@ def _package_root() -> Path:
 def _code() -> str:
     """A digest of every file of the package, its modules and its data (read once a process)."""
     root = _package_root()
-    h = hashlib.sha256()
+    parts: list[str | bytes] = []
     for path in sorted(p for p in root.rglob("*") if "__pycache__" not in p.parts and p.is_file()):
         try:
             data = path.read_bytes()
         except OSError:
             data = b"?"
-        name = path.relative_to(root).as_posix().encode()
-        h.update(b"%d:%s%d:" % (len(name), name, len(data)))
-        h.update(data)
-    return h.hexdigest()
+        parts += [path.relative_to(root).as_posix(), data]
+    return cache.digest(*parts, length=64)
 
 
-def _file_state(path: Path) -> str:
+def _file_digest(path: Path) -> str:
     """A configuration file's part of the key: a digest of its text, or "-" where there is none
     (not its path, so that runs from different folders without one share their figures)."""
     try:
@@ -214,7 +212,7 @@ def _environment() -> str:
         _package_file("numpy", "version.py").decode("utf-8", "replace"),
         _package_file("matplotlib", "_version.py").decode("utf-8", "replace"),
         hashlib.sha256(_package_file("matplotlib", "mpl-data/matplotlibrc")).hexdigest(),
-        *(_file_state(p) for p in rc),
+        *(_file_digest(p) for p in rc),
         *(f"{p.name}:{_font_list_digest(p)}" for p in font_lists),
     ]
     return "\n".join(parts)
@@ -242,16 +240,16 @@ def key(draw: Callable[..., str], args: tuple, kwargs: dict) -> str | None:
         encode(dict(kwargs), out)
     except _NotKeyable:
         return None
-    h = hashlib.sha256()
-    for part in (FORMAT, f"{draw.__module__}.{draw.__qualname__}", _code(), _environment(), _runtime_style()):
-        data = part.encode()
-        h.update(b"%d:" % len(data) + data)
-    h.update(b"".join(out))
-    return h.hexdigest()
+    code = f"{draw.__module__}.{draw.__qualname__}"
+    return cache.digest(FORMAT, code, _code(), _environment(), _runtime_style(), b"".join(out), length=64)
+
+
+FOLDER = "figures"
+"""The cache's folder in the tool's cache folder."""
 
 
 def _folder() -> Path:
-    return cache.folder() / "figures"
+    return cache.folder() / FOLDER
 
 
 def read(name: str) -> str | None:
@@ -277,7 +275,7 @@ def write(name: str, text: str) -> None:
     is ignored."""
     body = text.encode("utf-8")
     data = f"{FORMAT} {hashlib.sha256(body).hexdigest()}\n".encode() + body
-    if cache.write_file(f"figures/{name}.svg", data) and name.startswith("00"):
+    if cache.write_file(f"{FOLDER}/{name}.svg", data) and name.startswith("00"):
         prune(_folder())  # about one write in 256 looks at the cache's size
 
 
