@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 import hashlib
 
 import importlib
@@ -135,7 +134,6 @@ def test_user_text_is_not_read_as_typst(tmp_path, cli, case_file):
 # --------------------------------------------------------------------------- formulas to Typst math
 
 
-@functools.lru_cache(maxsize=1)
 def _all_formulas() -> list[str]:
     """The LaTeX of every Formula in the code and of every step and symbol on the example sheets."""
     found = []

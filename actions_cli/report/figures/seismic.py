@@ -21,7 +21,6 @@ from actions_cli.mechanics.spectrum import rsa_from_rsd, rsd_from_rsa
 from actions_cli.report.figures.impact import demand_curve
 from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
-    plain_log_ticks,
     CAPACITY,
     DEMAND,
     GREY,
@@ -30,6 +29,7 @@ from actions_cli.report.figures.style import (
     literal,
     new_figure,
     period_line,
+    plain_log_ticks,
     styled,
     to_svg,
 )

@@ -15,7 +15,6 @@ import numpy as np
 from actions_cli.mechanics.spectrum import TrilinearSpectrum, rsa_from_rsd, rsd_from_rsa, rsv_from_rsa
 from actions_cli.report.figures.cache import kept
 from actions_cli.report.figures.style import (
-    plain_log_ticks,
     CAPACITY,
     DEMAND,
     GREY,
@@ -24,6 +23,7 @@ from actions_cli.report.figures.style import (
     literal,
     new_figure,
     period_line,
+    plain_log_ticks,
     set_limits,
     styled,
     to_svg,

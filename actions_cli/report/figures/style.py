@@ -12,7 +12,6 @@ from __future__ import annotations
 import io
 import math
 from contextlib import contextmanager
-
 from typing import TYPE_CHECKING
 
 import numpy as np
